@@ -1,0 +1,4 @@
+# The X3 rules compile in one translation unit (parse.cpp); everything else sees parse.hpp only.
+add_library(iinv_grammar STATIC parse.cpp)
+target_include_directories(iinv_grammar PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(iinv_grammar PUBLIC iinv_ast PRIVATE Boost::boost iinv_warnings)

@@ -1,0 +1,20 @@
+# Unit tests per module, golden spec tests, CLI tests. Each folder registers its own GoogleTest binaries.
+include(GoogleTest)
+
+# iinv_add_test(NAME SOURCES... LIBS ...): one GoogleTest binary, discovered by ctest.
+function(iinv_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main iinv_warnings)
+  target_compile_definitions(${name} PRIVATE
+    IINV_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    IINV_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${test_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
