@@ -1,0 +1,2 @@
+# Tests of the MEMS module and of the plotting wrapper it uses.
+iinv_add_test(plot_test SOURCES plot_test.cpp LIBS iinv_plot)
