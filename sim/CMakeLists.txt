@@ -1,0 +1,28 @@
+# The Bullet simulator (docs/simulator.md). Links Debian's double-precision Bullet only (bullet-float64).
+file(GLOB_RECURSE iinv_sim_sources CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sensors/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/behaviours/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/program/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/stats/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/runner/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/pictures/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sim_commands.cpp)
+add_library(iinv_sim STATIC ${iinv_sim_sources})
+# Headers are included as "sim/physics/...", so the include root is the repository root.
+target_include_directories(iinv_sim PUBLIC ${PROJECT_SOURCE_DIR})
+# PkgConfig::BULLET carries -DBT_USE_DOUBLE_PRECISION; an imported target's headers count as system headers,
+# so Bullet's own warnings do not drown ours.
+target_link_libraries(iinv_sim PUBLIC PkgConfig::BULLET nlohmann_json::nlohmann_json CLI11::CLI11
+                      Threads::Threads PRIVATE iinv_warnings)
+# The elaborated protocol types (src/calculus) are used header-only until the calculus library lands.
+if(TARGET iinv_calculus)
+  target_link_libraries(iinv_sim PUBLIC iinv_calculus)
+else()
+  target_include_directories(iinv_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
+endif()
+if(TARGET iinv_plot)
+  target_link_libraries(iinv_sim PUBLIC iinv_plot)
+  target_compile_definitions(iinv_sim PUBLIC IINV_SIM_HAVE_PLOT=1)
+endif()
