@@ -1,6 +1,10 @@
 # iinv_mems: polygons, squeeze fields, the parallel-jaw gripper, orienting plans, the actuator array, sorting.
-# Depends on Eigen, nlohmann-json and the plotting wrapper; never on the prover.
+# Depends on Eigen, nlohmann-json, CLI11 (for the command registration) and the plotting wrapper; never on the prover.
 if(NOT TARGET iinv_plot)
   # Until the lead adds src/plot to src/CMakeLists.txt, build it from here.
   add_subdirectory(../plot ${CMAKE_BINARY_DIR}/src/plot)
 endif()
+add_library(iinv_mems STATIC
+  polygon.cpp squeeze_field.cpp gripper.cpp equilibria.cpp planner.cpp)
+target_include_directories(iinv_mems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(iinv_mems PUBLIC Eigen3::Eigen PRIVATE iinv_warnings)

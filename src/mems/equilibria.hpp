@@ -1,0 +1,87 @@
+#pragma once
+/// Equilibria of a device acting on a part, found robustly: the slope dU/dtheta is sampled densely, every
+/// sign change is refined by bisection to 1e-13 rad, and between samples where |slope| dips without a sign
+/// change the extremum is located (golden section) to catch pairs of roots closer than the sampling step.
+/// Also the symmetry period and the squeeze function (which stable angle each start angle ends in).
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "polygon.hpp"
+
+namespace iinv::mems {
+
+/// Which device acts on the part.
+enum class Device { squeeze_field, gripper };
+
+/// Readable name of a device ("squeeze", "gripper").
+const char* device_name(Device device);
+
+/// A device acting on one part: its potential over the line angle (period pi) and the potential's slope.
+struct OrientationModel {
+  Device device = Device::squeeze_field;
+  std::function<double(double)> potential;
+  std::function<double(double)> slope;   ///< dU/dtheta (right derivative where U has kinks)
+  std::size_t vertex_count = 0;          ///< sets the sampling density
+};
+
+/// The squeeze field acting on `part` (potential: squeeze_field.hpp).
+OrientationModel squeeze_field_model(const Polygon& part);
+/// The parallel-jaw gripper acting on `part` (potential: the diameter of its convex hull).
+OrientationModel gripper_model(const Polygon& part);
+/// The model for a device.
+OrientationModel orientation_model(const Polygon& part, Device device);
+
+/// One equilibrium angle on [0, pi).
+struct Equilibrium {
+  double angle = 0.0;
+  bool stable = false;     ///< a local minimum of the potential
+  double potential = 0.0;
+};
+
+/// All equilibria on [0, pi), sorted by angle. `samples` = 0 picks max(2048, 16 * vertices).
+std::vector<Equilibrium> find_equilibria(const OrientationModel& model, std::size_t samples = 0);
+
+/// The smallest period T = pi / k (k >= 1) under which the potential and the equilibria repeat.
+double symmetry_period(const OrientationModel& model, const std::vector<Equilibrium>& equilibria);
+
+/// The squeeze function on one period: the basins (between unstable angles) and their stable angles, lifted so
+/// that unstable(k) < stable(k) < unstable(k + 1) and unstable(count) = unstable(0) + period.
+class SqueezeFunction {
+ public:
+  /// Builds it from equilibria on [0, pi); nullopt with `error` when they do not alternate or none is stable.
+  static std::optional<SqueezeFunction> build(const std::vector<Equilibrium>& equilibria, double period,
+                                              std::string& error);
+  double period() const { return period_; }
+  /// Number of stable angles per period.
+  std::size_t count() const { return stable_.size(); }
+  /// k-th stable angle of the lift, any integer k (k outside [0, count) shifts by whole periods).
+  double stable(long k) const;
+  /// k-th unstable angle of the lift (basin k is [unstable(k), unstable(k + 1))).
+  double unstable(long k) const;
+  /// Index k of the basin containing theta (on the lift).
+  long basin_of(double theta) const;
+  /// The stable angle reached from theta (on the same lift as theta).
+  double apply(double theta) const { return stable(basin_of(theta)); }
+
+ private:
+  double period_ = 0.0;
+  std::vector<double> stable_;
+  std::vector<double> unstable_;
+};
+
+/// Everything about one part under one device.
+struct DeviceAnalysis {
+  OrientationModel model;
+  std::vector<Equilibrium> equilibria;
+  double period = 0.0;
+  std::optional<SqueezeFunction> squeeze_function;
+  std::string error;  ///< why squeeze_function is empty
+};
+
+/// Equilibria, symmetry period and squeeze function of `part` under `device`.
+DeviceAnalysis analyse(const Polygon& part, Device device);
+
+}  // namespace iinv::mems
