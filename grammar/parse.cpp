@@ -1,0 +1,63 @@
+// The one translation unit that instantiates the X3 rules, and the statement loop around them: parse one
+// declaration at a time so a syntax error costs one statement, then recover and go on.
+#include "grammar/parse.hpp"
+
+#include "grammar/lexical.hpp"
+#include "grammar/recovery.hpp"
+#include "grammar/rules_def.hpp"
+
+namespace iinv::grammar {
+
+namespace rules {
+BOOST_SPIRIT_INSTANTIATE(declaration_type, iterator_type, context_type)
+}  // namespace rules
+
+namespace {
+// Past this many errors a file is most likely not a spec at all; more messages would only bury the first.
+constexpr std::size_t max_errors_per_file = 100;
+}  // namespace
+
+ast::File parse(const diag::SourceManager& sources, diag::FileId file, diag::Diagnostics& diags) {
+  const std::string& text = sources.file(file).text();
+  const char* const begin = text.data();
+  const char* const end = begin + text.size();
+
+  ast::File result;
+  result.file = file;
+  parse_state state;
+  state.base_ = begin;
+  state.file_ = file;
+
+  std::size_t errors = 0;
+  const char* it = begin;
+  while ((it = lex::skip_trivia(it, end)) != end) {
+    if (errors == max_errors_per_file) {
+      diags.error(state.span(it, lex::token_end(it, end)), codes::too_many_errors,
+                  "too many syntax errors; the rest of the file is not read");
+      break;
+    }
+    const char* const statement = it;
+    state.construct_.clear();
+    state.depth_ = 0;
+    try {
+      ast::Declaration declaration;
+      const auto parser = x3::with<state_tag>(state)[grammar::declaration()];
+      if (x3::phrase_parse(it, end, parser, prim::trivia, declaration)) {
+        result.declarations.push_back(std::move(declaration));
+        continue;
+      }
+      report_no_declaration(diags, state, statement, end);
+      it = recover(statement, statement, end);
+    } catch (const x3::expectation_failure<iterator_type>& failure) {
+      report_expectation(diags, state, failure.where(), end, failure.which());
+      it = recover(statement, failure.where(), end);
+    } catch (const nesting_too_deep& too_deep) {
+      report_too_deep(diags, state, too_deep.where, end);
+      it = recover(statement, too_deep.where, end);
+    }
+    ++errors;
+  }
+  return result;
+}
+
+}  // namespace iinv::grammar

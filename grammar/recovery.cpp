@@ -1,0 +1,120 @@
+#include "grammar/recovery.hpp"
+
+#include <string>
+
+#include "grammar/lexical.hpp"
+
+namespace iinv::grammar {
+
+namespace {
+
+std::string_view token_text(const char* p, const char* end) {
+  return {p, static_cast<std::size_t>(lex::token_end(p, end) - p)};
+}
+
+// The span of the token at (or after trivia from) `where`; empty at the end of the file.
+diag::Span token_span(const parse_state& state, const char* where, const char* end) {
+  const char* p = lex::skip_trivia(where, end);
+  return state.span(p, lex::token_end(p, end));
+}
+
+bool is_reserved_word_at(const char* p, const char* end) {
+  return p < end && lex::is_name_start(*p) && lex::is_keyword(token_text(p, end));
+}
+
+// X3 spells literals as `';'` and `"->"`; messages use single quotes for both.
+std::string readable(std::string_view which) {
+  if (which.size() >= 2 && which.front() == '"' && which.back() == '"') {
+    return "'" + std::string(which.substr(1, which.size() - 2)) + "'";
+  }
+  // A parser without a readable name would show a mangled type name: say something true instead.
+  if (which.find("boost") != std::string_view::npos || which.find("iinv") != std::string_view::npos) {
+    return "valid syntax";
+  }
+  return std::string(which);
+}
+
+// Roles that a reserved word can be mistaken for.
+bool names_a_name(std::string_view expected) {
+  for (std::string_view role : {"name", "label", "kind", "key", "value"}) {
+    if (expected.find(role) != std::string_view::npos) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+const char* recover(const char* begin, const char* error, const char* end) {
+  int depth = 0;
+  const char* p = begin;
+  // The brace depth at the error decides which `;` or `}` ends the statement.
+  for (p = lex::skip_trivia(p, end); p < error && p < end; p = lex::skip_trivia(p, end)) {
+    if (*p == '{') ++depth;
+    if (*p == '}' && depth > 0) --depth;
+    p = lex::token_end(p, end);
+  }
+  for (p = lex::skip_trivia(error < begin ? begin : error, end); p < end; p = lex::skip_trivia(p, end)) {
+    const char* next = lex::token_end(p, end);
+    if (p > begin && lex::is_name_start(*p) && lex::is_declaration_keyword(token_text(p, end))) return p;
+    if (*p == '{') {
+      ++depth;
+    } else if (*p == '}') {
+      if (depth <= 1) return next;
+      --depth;
+    } else if (*p == ';' && depth == 0) {
+      return next;
+    }
+    p = next;
+  }
+  return end;
+}
+
+void report_expectation(diag::Diagnostics& diags, const parse_state& state, const char* where,
+                        const char* end, std::string_view which) {
+  const char* token = lex::skip_trivia(where, end);
+  const diag::Span span = token_span(state, where, end);
+  if (which == unterminated_string) {
+    // Point at the opening quote, not at the whole rest of the line.
+    diags.error(state.span(token, token + 1), codes::unterminated_string, "unterminated string")
+        .help = "close the string with '\"' on the same line";
+    return;
+  }
+  if (which == number_too_large) {
+    diags.error(span, codes::number_too_large, "number too large");
+    return;
+  }
+  const std::string expected = readable(which);
+  std::string place;
+  if (!state.construct_.empty()) place = (which == "';'" ? " after " : " in ") + state.construct_;
+  if (is_reserved_word_at(token, end) && names_a_name(expected)) {
+    const std::string word(token_text(token, end));
+    diags.error(span, codes::reserved_word,
+                "`" + word + "` is a reserved word and cannot be used as " + expected + place)
+        .help = "reserved words (LANGUAGE.md §2) are never names; rename it, for example `" + word + "-1`";
+    return;
+  }
+  diags.error(span, codes::syntax, "expected " + expected + place + ", found " + lex::describe_token(token, end));
+}
+
+void report_no_declaration(diag::Diagnostics& diags, const parse_state& state, const char* where,
+                           const char* end) {
+  const char* token = lex::skip_trivia(where, end);
+  auto& d = diags.error(token_span(state, where, end), codes::syntax,
+                        "expected a declaration, found " + lex::describe_token(token, end));
+  const std::string_view word = token < end ? token_text(token, end) : std::string_view();
+  if (word == "agent" || word == "link" || word == "broadcast" || word == "couple" || word == "uses") {
+    d.help = "`" + std::string(word) + "` items go inside `protocol NAME { ... }`";
+  } else if (word == "}") {
+    d.help = "this '}' closes no block";
+  } else {
+    d.help = "a declaration starts with resource, robot, skill, protocol, part, scenario, claim or import";
+  }
+}
+
+void report_too_deep(diag::Diagnostics& diags, const parse_state& state, const char* where, const char* end) {
+  diags.error(token_span(state, where, end), codes::too_deep,
+              "program nested too deeply (more than " + std::to_string(max_nesting_depth) + " levels)")
+      .help = "split it into named skills";
+}
+
+}  // namespace iinv::grammar

@@ -1,0 +1,36 @@
+#pragma once
+/// Error recovery and syntax-error messages, kept apart from the X3 rules (plain functions on text).
+#include <string_view>
+
+#include "diag/diagnostics.hpp"
+#include "grammar/state.hpp"
+
+namespace iinv::grammar {
+
+/// Where parsing resumes after a syntax error in the statement starting at `begin` (error at `error`):
+/// after the next `;` outside braces, after the `}` that closes the statement's block, or before the next
+/// declaration keyword (a statement that lost its `;` or `}`). Always past `begin` when begin < end.
+const char* recover(const char* begin, const char* error, const char* end);
+
+/// Reports a failed expectation: `which` is what X3 expected (a rule name, a literal, a special marker).
+void report_expectation(diag::Diagnostics& diags, const parse_state& state, const char* where,
+                        const char* end, std::string_view which);
+
+/// Reports a statement that starts with no declaration keyword.
+void report_no_declaration(diag::Diagnostics& diags, const parse_state& state, const char* where,
+                           const char* end);
+
+/// Reports a program nested deeper than max_nesting_depth.
+void report_too_deep(diag::Diagnostics& diags, const parse_state& state, const char* where, const char* end);
+
+/// Error codes of the grammar (E00xx).
+namespace codes {
+inline constexpr const char* syntax = "E0001";
+inline constexpr const char* reserved_word = "E0002";
+inline constexpr const char* too_deep = "E0003";
+inline constexpr const char* unterminated_string = "E0004";
+inline constexpr const char* number_too_large = "E0005";
+inline constexpr const char* too_many_errors = "E0006";
+}  // namespace codes
+
+}  // namespace iinv::grammar
