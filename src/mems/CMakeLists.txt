@@ -5,6 +5,6 @@ if(NOT TARGET iinv_plot)
   add_subdirectory(../plot ${CMAKE_BINARY_DIR}/src/plot)
 endif()
 add_library(iinv_mems STATIC
-  polygon.cpp squeeze_field.cpp gripper.cpp equilibria.cpp planner.cpp)
+  polygon.cpp squeeze_field.cpp gripper.cpp equilibria.cpp planner.cpp actuator_array.cpp)
 target_include_directories(iinv_mems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(iinv_mems PUBLIC Eigen3::Eigen PRIVATE iinv_warnings)

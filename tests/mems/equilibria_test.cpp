@@ -33,10 +33,10 @@ double circular_distance(double a, double b, double period) {
   return std::min(gap, period - gap);
 }
 
-// The ratchet-shaped part: a 4 x 3.5 mm block with three 1 mm saw teeth on its top face (no symmetry), metres.
+// The ratchet-shaped part: a 4 x 3 mm block with three 1 mm saw teeth on its top face (no symmetry), metres.
 std::vector<Point> ratchet() {
-  return {{0, 0},          {4e-3, 0},   {4e-3, 3.5e-3}, {3e-3, 4.5e-3}, {3e-3, 3.5e-3},
-          {2e-3, 4.5e-3},  {2e-3, 3.5e-3}, {1e-3, 4.5e-3}, {1e-3, 3.5e-3}, {0, 4.5e-3}};
+  return {{0, 0},          {4e-3, 0},   {4e-3, 3e-3}, {3e-3, 4e-3}, {3e-3, 3e-3},
+          {2e-3, 4e-3},  {2e-3, 3e-3}, {1e-3, 4e-3}, {1e-3, 3e-3}, {0, 4e-3}};
 }
 
 void expect_plan_verified(const Polygon& part, Device device, std::size_t expected_length) {
