@@ -1,0 +1,60 @@
+#pragma once
+/// A skill's behaviour: started, then ticked once per control step until it succeeds or fails. A predicate
+/// skill is a behaviour whose tick answers the question: success = true, failure = false (stateful
+/// predicates such as blocked? keep their timers between ticks).
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/behaviours/agent_io.hpp"
+
+namespace iinv::sim {
+
+enum class Status { running, success, failure };
+
+class Behaviour {
+ public:
+  virtual ~Behaviour() = default;
+  virtual void start(AgentIo&) {}
+  virtual Status tick(AgentIo& io) = 0;
+};
+
+/// Makes a behaviour for a skill's label (`goto(corner)` gives "corner"; empty when none).
+using BehaviourFactory = std::function<std::unique_ptr<Behaviour>(const std::string& label)>;
+
+/// The behaviours known to the simulator, by the spec's skill name.
+class BehaviourRegistry {
+ public:
+  void add(const std::string& skill_name, BehaviourFactory factory) { factories_[skill_name] = std::move(factory); }
+  bool has(const std::string& skill_name) const { return factories_.count(skill_name) != 0; }
+  /// Throws std::out_of_range naming the skill when it has no behaviour.
+  std::unique_ptr<Behaviour> make(const std::string& skill_name, const std::string& label) const;
+  std::vector<std::string> names() const;
+
+ private:
+  std::map<std::string, BehaviourFactory> factories_;
+};
+
+/// Tunable constants of the standard behaviours (docs/simulator.md, "Behaviours").
+struct BehaviourSettings {
+  double push_speed = 0.2;           ///< [m/s] prim-push's commanded speed
+  double control_period = 0.2;       ///< [s] one prim-push / align step before the program moves on
+  double align_gain = 3.0;           ///< [1/s] heading rate per radian of contact angle
+  double blocked_speed_fraction = 0.2;  ///< blocked?: wheel speed below this fraction of the command ...
+  double blocked_time = 0.3;            ///< [s] ... for this long
+  double slip_speed = 0.005;         ///< [m/s] active-slip?: tangential contact speed threshold
+  double contact_break_time = 0.1;   ///< [s] end-of-face?: no contact for this long after contact
+  double search_speed = 0.15;        ///< [m/s] guarded-move, spin, graze
+  double spin_rate = 0.8;            ///< [rad/s] spin's turning rate while driving forward
+  double search_timeout = 20.0;      ///< [s] guarded-move / spin / graze give up (failure)
+  double goto_tolerance = 0.02;      ///< [m]
+  std::uint64_t token_bits = 1;      ///< bits of one token message
+};
+
+/// The registry of every standard skill of PAPER.md §2 (prim-push, align, push-track, steer, goto,
+/// guarded-move, spin, graze, active-slip?, blocked?, end-of-face?, pass-token, receive-token, wait).
+BehaviourRegistry standard_behaviours(const BehaviourSettings& settings = {});
+
+}  // namespace iinv::sim

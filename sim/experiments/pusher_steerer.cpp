@@ -1,0 +1,236 @@
+#include "sim/experiments/pusher_steerer.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <numbers>
+
+#include "sim/behaviours/behaviour.hpp"
+#include "sim/physics/planar_world.hpp"
+#include "sim/physics/random.hpp"
+#include "sim/program/program_runner.hpp"
+#include "sim/sensors/bumper.hpp"
+
+namespace iinv::sim {
+
+namespace {
+
+// The programs of LANGUAGE.md §1's pusher-steerer protocol, as the elaborator would produce them:
+// skills 0 prim-push, 1 align, 2 steer, 3 Pusher = prim-push | align (composite).
+struct PusherSteererPrograms {
+  std::vector<SkillView> skills;
+  calc::Program pusher_body;
+  calc::Program pusher;   // repeat Pusher
+  calc::Program steerer;  // repeat steer
+
+  PusherSteererPrograms() {
+    calc::Program prim_push{calc::Program::Op::skill, 0, {}, {}, {}};
+    calc::Program align{calc::Program::Op::skill, 1, {}, {}, {}};
+    calc::Program steer{calc::Program::Op::skill, 2, {}, {}, {}};
+    pusher_body = {calc::Program::Op::parallel, 0, {}, {prim_push, align}, {}};
+    calc::Program pusher_skill{calc::Program::Op::skill, 3, {}, {}, {}};
+    pusher = {calc::Program::Op::repeat, 0, {}, {pusher_skill}, {}};
+    steerer = {calc::Program::Op::repeat, 0, {}, {steer}, {}};
+    skills = {{"prim-push", false, nullptr}, {"align", false, nullptr}, {"steer", false, nullptr},
+              {"Pusher", true, &pusher_body}};
+  }
+  SkillLookup lookup() const {
+    return [this](calc::SkillId id) { return skills.at(id); };
+  }
+};
+
+struct Scene {
+  std::unique_ptr<PlanarWorld> world;
+  ObjectId box = 0;
+  RobotId pusher = 0, steerer = 0;
+  Channel channel;
+  std::unique_ptr<AgentIo> pusher_io, steerer_io;
+  std::unique_ptr<ProgramRunner> pusher_runner, steerer_runner;
+  Vec2 steerer_start;
+};
+
+// Box centred at the origin, travel along +x; the Pusher behind facing +x, the Steerer in front facing
+// the box (-x), so the box pushes it backwards along its heading.
+void build_scene(Scene& scene, const PusherSteererSettings& settings, const ArcBox& box_size,
+                 std::function<double(double)> curvature, int good_low, int good_high, std::uint64_t seed,
+                 const PusherSteererPrograms& programs, const BehaviourRegistry& registry) {
+  Random random(seed);
+  scene.world = std::make_unique<PlanarWorld>(settings.time_step);
+  BoxSpec box;
+  box.width = box_size.w;
+  box.length = box_size.l;
+  box.mass = box_size.mass;
+  box.floor_friction = random.uniform(settings.floor_friction_low, settings.floor_friction_high);
+  box.contact_friction = random.uniform(settings.contact_friction_low, settings.contact_friction_high);
+  scene.box = scene.world->add_box(box, {0, 0, 0});
+  RobotSpec pusher;
+  pusher.name = settings.flat_pusher ? "Camel" : "Lily";
+  pusher.bumper = settings.flat_pusher ? BumperShape::flat : BumperShape::semicircular;
+  const double pusher_reach = pusher.radius + (settings.flat_pusher ? pusher.flat_bumper_thickness / 2.0 + pusher.radius * 0.0 : 0.0);
+  const double pusher_x = -box.width / 2.0 - (settings.flat_pusher ? pusher.radius / 2.0 + pusher.flat_bumper_thickness : pusher_reach) - 0.002;
+  scene.pusher = scene.world->add_robot(
+      pusher, {settings.flat_pusher ? pusher_x - pusher.radius / 2.0 + 0.0 : pusher_x,
+               random.uniform(-settings.start_offset, settings.start_offset),
+               random.uniform(-settings.start_heading_noise, settings.start_heading_noise)});
+  RobotSpec steerer;
+  steerer.name = "Tommy";
+  const double steerer_x = box.width / 2.0 + steerer.radius + 0.002;
+  scene.steerer = scene.world->add_robot(
+      steerer, {steerer_x, 0.0, std::numbers::pi + random.uniform(-settings.start_heading_noise, settings.start_heading_noise)});
+  scene.steerer_start = {steerer_x, 0.0};
+
+  scene.pusher_io = std::make_unique<AgentIo>("pusher", *scene.world, scene.pusher, scene.channel, splitmix64(seed ^ 1));
+  scene.steerer_io = std::make_unique<AgentIo>("steerer", *scene.world, scene.steerer, scene.channel, splitmix64(seed ^ 2));
+  PathInfo path;
+  path.curvature = std::move(curvature);
+  path.length = 1e9;
+  path.nominal_speed = settings.push_speed;
+  path.good_mode_low = good_low;
+  path.good_mode_high = good_high;
+  scene.steerer_io->set_path(path);
+  const std::set<std::string> camel_mechanics{"align"};
+  scene.pusher_runner = std::make_unique<ProgramRunner>(programs.pusher, programs.lookup(), registry,
+                                                        settings.flat_pusher ? camel_mechanics : std::set<std::string>{});
+  scene.steerer_runner = std::make_unique<ProgramRunner>(programs.steerer, programs.lookup(), registry);
+}
+
+void step_scene(Scene& scene) {
+  scene.pusher_io->begin_tick();
+  scene.steerer_io->begin_tick();
+  scene.pusher_runner->tick(*scene.pusher_io);
+  scene.steerer_runner->tick(*scene.steerer_io);
+  scene.pusher_io->end_tick();
+  scene.steerer_io->end_tick();
+  scene.world->step();
+  scene.pusher_io->after_world_step();
+  scene.steerer_io->after_world_step();
+}
+
+// The referee (not a robot) watches both contacts: a robot that has not touched the box for its timeout
+// has lost it.
+class ControlReferee {
+ public:
+  explicit ControlReferee(const PusherSteererSettings& settings) : settings_(settings) {}
+  bool lost(Scene& scene) {
+    const double dt = scene.world->time_step();
+    steerer_free_ = touches(scene, scene.steerer) ? 0.0 : steerer_free_ + dt;
+    pusher_free_ = touches(scene, scene.pusher) ? 0.0 : pusher_free_ + dt;
+    const bool lost_it = steerer_free_ > settings_.steerer_contact_timeout || pusher_free_ > settings_.pusher_contact_timeout;
+    if (lost_it && std::getenv("IINV_SIM_DEBUG"))
+      std::fprintf(stderr, "lost: steerer free %.2f s, pusher free %.2f s\n", steerer_free_, pusher_free_);
+    return lost_it;
+  }
+
+ private:
+  static bool touches(Scene& scene, RobotId robot) {
+    const btRigidBody& body = scene.world->robot_body(robot);
+    const btDispatcher* dispatcher = scene.world->bullet().getDispatcher();
+    for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+      const btPersistentManifold* manifold = const_cast<btDispatcher*>(dispatcher)->getManifoldByIndexInternal(m);
+      if (manifold->getBody0() != &body && manifold->getBody1() != &body) continue;
+      const btCollisionObject* other = manifold->getBody0() == &body ? manifold->getBody1() : manifold->getBody0();
+      if (!scene.world->is_object(other)) continue;
+      for (int p = 0; p < manifold->getNumContacts(); ++p)
+        if (manifold->getContactPoint(p).getDistance() < 0.005) return true;
+    }
+    return false;
+  }
+  PusherSteererSettings settings_;
+  double steerer_free_ = 0.0, pusher_free_ = 0.0;
+};
+
+void record(const Scene& scene, const PusherSteererSettings& settings, std::vector<TrajectorySample>& out) {
+  if (!settings.record_trajectory) return;
+  const double t = scene.world->time();
+  if (!out.empty() && t - out.back().time < settings.record_interval - 1e-9) return;
+  out.push_back({t, scene.world->object_pose(scene.box), scene.world->robot_pose(scene.pusher),
+                 scene.world->robot_pose(scene.steerer)});
+}
+
+}  // namespace
+
+ArcResult run_arc_trial(const PusherSteererSettings& settings, const ArcBox& box, double radius, std::uint64_t seed) {
+  const PusherSteererPrograms programs;
+  BehaviourSettings behaviour_settings;
+  behaviour_settings.push_speed = settings.push_speed;
+  const BehaviourRegistry registry = standard_behaviours(behaviour_settings);
+  Scene scene;
+  build_scene(scene, settings, box, [radius](double) { return 1.0 / radius; }, 1, 15, seed, programs, registry);
+  // Counter-clockwise: the circle's centre is R to the left of the Steerer's start, whose motion is +x.
+  const Vec2 centre{scene.steerer_start.x, scene.steerer_start.y + radius};
+  ControlReferee referee(settings);
+  ArcResult result;
+  auto box_angle = [&] {
+    const Pose2 pose = scene.world->object_pose(scene.box);
+    return std::atan2(pose.y - centre.y, pose.x - centre.x);
+  };
+  double previous_angle = box_angle();
+  double swept = 0.0;
+  const double time_limit = 1.5 * (settings.cap_degrees / 360.0) * 2.0 * std::numbers::pi * radius / settings.push_speed;
+  while (scene.world->time() < time_limit) {
+    step_scene(scene);
+    record(scene, settings, result.trajectory);
+    const double angle = box_angle();
+    swept += wrap_angle(angle - previous_angle);
+    previous_angle = angle;
+    const Pose2 steerer_pose = scene.world->robot_pose(scene.steerer);
+    result.steerer_radius_error = std::max(
+        result.steerer_radius_error, std::abs(std::hypot(steerer_pose.x - centre.x, steerer_pose.y - centre.y) - radius));
+    if (degrees(swept) >= settings.cap_degrees) {
+      result.capped = true;
+      break;
+    }
+    if (referee.lost(scene)) break;
+  }
+  result.degrees = std::min(std::max(0.0, degrees(swept)), settings.cap_degrees);
+  result.simulated_time = scene.world->time();
+  return result;
+}
+
+SCurveResult run_scurve_trial(const PusherSteererSettings& settings, const ArcBox& box, double radius,
+                              int good_mode_low, int good_mode_high, std::uint64_t seed) {
+  const PusherSteererPrograms programs;
+  BehaviourSettings behaviour_settings;
+  behaviour_settings.push_speed = settings.push_speed;
+  const BehaviourRegistry registry = standard_behaviours(behaviour_settings);
+  const double semicircle = std::numbers::pi * radius;
+  Scene scene;
+  // Alternating counter-clockwise and clockwise semicircles of the Steerer's own arc length.
+  build_scene(scene, settings, box,
+              [radius, semicircle](double s) { return (static_cast<long>(s / semicircle) % 2 == 0 ? 1.0 : -1.0) / radius; },
+              good_mode_low, good_mode_high, seed, programs, registry);
+  ControlReferee referee(settings);
+  SCurveResult result;
+  const double goal_distance = std::min(4.0 * semicircle, 9.0);
+  Pose2 previous = scene.world->object_pose(scene.box);
+  double turned = 0.0, previous_direction = 0.0;
+  bool have_direction = false;
+  const double time_limit = 2.0 * goal_distance / settings.push_speed;
+  while (scene.world->time() < time_limit) {
+    step_scene(scene);
+    record(scene, settings, result.trajectory);
+    const Pose2 pose = scene.world->object_pose(scene.box);
+    const double step = std::hypot(pose.x - previous.x, pose.y - previous.y);
+    if (step > 1e-4) {
+      const double direction = std::atan2(pose.y - previous.y, pose.x - previous.x);
+      if (have_direction) turned += std::abs(wrap_angle(direction - previous_direction));
+      previous_direction = direction;
+      have_direction = true;
+      result.distance += step;
+      previous = pose;
+    }
+    if (result.distance >= goal_distance) {
+      result.completed = true;
+      break;
+    }
+    if (referee.lost(scene)) break;
+  }
+  result.achieved_radius = turned > 0.0 ? result.distance / turned : 0.0;
+  return result;
+}
+
+std::vector<ArcBox> paper_arc_boxes() { return {{0.51, 0.58, 3.0}, {0.35, 0.23, 2.0}, {0.33, 0.58, 4.0}}; }
+std::vector<double> paper_arc_radii() { return {1.0, 1.5, 2.0, 2.5}; }
+
+}  // namespace iinv::sim

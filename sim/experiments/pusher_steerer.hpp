@@ -1,0 +1,69 @@
+#pragma once
+/// Pusher/Steerer (PAPER.md §4): a box carried between a Pusher (Lily: prim-push | align; or Camel with a
+/// flat bumper: prim-push, align by mechanics) and a Steerer (steer along an a priori path, drive
+/// unpowered), both running their spec programs through ProgramRunner, with no messages between them.
+/// Experiments: arc endurance and the S-curve with contact-mode restriction.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/physics/body_specs.hpp"
+#include "sim/physics/planar_geometry.hpp"
+
+namespace iinv::sim {
+
+/// A box of the arc experiment: w between the faces the robots touch (along the travel), l the face length.
+struct ArcBox {
+  double w = 0.51;
+  double l = 0.58;
+  double mass = 3.0;
+};
+
+struct PusherSteererSettings {
+  double time_step = 0.002;                     ///< [s]
+  double push_speed = 0.2;                      ///< [m/s]
+  bool flat_pusher = false;                     ///< Camel instead of Lily as Pusher
+  double floor_friction_low = 0.30, floor_friction_high = 0.40;      ///< box-floor mu, uniform per run
+  double contact_friction_low = 0.6, contact_friction_high = 0.8;  ///< box-bumper (rubber) mu, uniform per run
+  double start_offset = 0.01;                   ///< [m] Pusher's lateral start offset, uniform +-
+  double start_heading_noise = 0.03;            ///< [rad] both robots' start headings, uniform +-
+  double cap_degrees = 1440.0;                  ///< stop counting here (four circles)
+  double steerer_contact_timeout = 0.5;         ///< [s] Steerer without the box this long: control lost
+  double pusher_contact_timeout = 2.0;          ///< [s] Pusher without the box this long: control lost
+  bool record_trajectory = false;
+  double record_interval = 0.1;                 ///< [s]
+};
+
+struct TrajectorySample {
+  double time = 0.0;
+  Pose2 box, pusher, steerer;
+};
+
+struct ArcResult {
+  double degrees = 0.0;       ///< arc the box centre swept about the circle's centre before control was lost
+  bool capped = false;        ///< reached cap_degrees
+  double simulated_time = 0.0;
+  double steerer_radius_error = 0.0;  ///< max |distance of the Steerer from the circle centre - R| [m]
+  std::vector<TrajectorySample> trajectory;
+};
+
+/// One arc-endurance run: counter-clockwise circle of `radius` [m].
+ArcResult run_arc_trial(const PusherSteererSettings& settings, const ArcBox& box, double radius, std::uint64_t seed);
+
+struct SCurveResult {
+  bool completed = false;        ///< four semicircles or 9 m before control was lost
+  double distance = 0.0;         ///< [m] travelled by the box centre
+  double achieved_radius = 0.0;  ///< [m] mean turning radius of the box centre's path (arc length / turn)
+  std::vector<TrajectorySample> trajectory;
+};
+
+/// One S-curve run: alternating semicircles of `radius`, following the arc only in modes [low, high].
+SCurveResult run_scurve_trial(const PusherSteererSettings& settings, const ArcBox& box, double radius,
+                              int good_mode_low, int good_mode_high, std::uint64_t seed);
+
+/// The paper's boxes: 51x58 cm 3 kg, 35x23 cm 2 kg, 33x58 cm 4 kg.
+std::vector<ArcBox> paper_arc_boxes();
+/// The paper's radii: 1000, 1500, 2000, 2500 mm.
+std::vector<double> paper_arc_radii();
+
+}  // namespace iinv::sim
