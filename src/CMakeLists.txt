@@ -7,7 +7,7 @@ target_link_libraries(iinv_diag PUBLIC fmt::fmt PRIVATE iinv_warnings)
 add_library(iinv_ast INTERFACE)
 target_link_libraries(iinv_ast INTERFACE iinv_diag)
 
-foreach(module calculus kernel prover elab report mems)
+foreach(module calculus kernel prover elab driver report plot mems)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

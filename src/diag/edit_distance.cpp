@@ -22,8 +22,9 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::optional<std::string> closest_name(std::string_view name, const std::vector<std::string>& candidates) {
-  // A third of the name's length, at least one edit: "motr" finds "motor", "c" finds nothing far.
-  const std::size_t limit = std::max<std::size_t>(1, name.size() / 3);
+  // A third of the name's length, at least one edit: "motr" finds "motor"; names of one or two letters
+  // get no guess, since every short name is one edit from another.
+  const std::size_t limit = name.size() <= 2 ? 0 : std::max<std::size_t>(1, name.size() / 3);
   std::optional<std::string> best;
   std::size_t best_distance = limit + 1;
   for (const std::string& c : candidates) {

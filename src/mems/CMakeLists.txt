@@ -5,6 +5,10 @@ if(NOT TARGET iinv_plot)
   add_subdirectory(../plot ${CMAKE_BINARY_DIR}/src/plot)
 endif()
 add_library(iinv_mems STATIC
-  polygon.cpp squeeze_field.cpp gripper.cpp equilibria.cpp planner.cpp actuator_array.cpp)
+  polygon.cpp squeeze_field.cpp gripper.cpp equilibria.cpp planner.cpp actuator_array.cpp sorting.cpp part_io.cpp)
 target_include_directories(iinv_mems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(iinv_mems PUBLIC Eigen3::Eigen PRIVATE iinv_warnings)
+target_link_libraries(iinv_mems PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json iinv_warnings)
+
+# The `iinv mems ...` subcommands: kept out of iinv_mems so the library needs neither CLI11 nor PLplot.
+add_library(iinv_mems_commands STATIC mems_commands.cpp)
+target_link_libraries(iinv_mems_commands PUBLIC iinv_mems CLI11::CLI11 PRIVATE iinv_plot nlohmann_json::nlohmann_json iinv_warnings)

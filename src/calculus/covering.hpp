@@ -1,0 +1,84 @@
+#pragma once
+/// The covering problem behind a reduction A <= B + R (LANGUAGE.md §5), with groups of identical agents,
+/// and the counting lower bound that both the prover's search and the kernel's tree check use.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "calculus/cover.hpp"
+#include "calculus/signature.hpp"
+
+namespace iinv::calc {
+
+enum Pool : int { on_body = 0, off_board = 1 };
+
+/// Agents of A with the same demand, served from the same pool; `count` agents in all.
+struct DemandGroup {
+  std::vector<std::string> agents;
+  std::uint64_t count = 0;
+  int pool = on_body;
+  Demand demand;
+  std::vector<Cover> covers;  // minimal covers over every resource (R may add any)
+};
+
+struct CoveringProblem {
+  std::vector<DemandGroup> groups;
+  std::array<ResourceCounts, 2> available;  // B's signature instances, on bodies and off-board
+  bool covers_capped = false;
+};
+
+/// What is being minimised: sum over resources of weight * max(0, additions - extra),
+/// weight = cost (least additions) or 1 (does a given R suffice? then extra = R).
+struct Measure {
+  ResourceCounts extra;
+  bool unit_weights = false;
+};
+
+/// How many agents of each group take each of its covers.
+using Assignment = std::vector<std::vector<std::uint64_t>>;
+
+/// The decided part of an assignment during search: intervals for a prefix of each group's covers.
+struct CountInterval {
+  std::uint64_t lo = 0;
+  std::uint64_t hi = 0;
+};
+using PartialAssignment = std::vector<std::vector<CountInterval>>;
+
+CoveringProblem make_covering_problem(const ResourceTable& resources, const SkillTable& skills, const Protocol& a,
+                                      const Signature& b);
+
+/// Instances used per pool by a complete assignment.
+std::array<ResourceCounts, 2> usage(const CoveringProblem& p, const Assignment& x);
+/// Instances that B lacks for a complete assignment (both pools together): the additions it needs.
+ResourceCounts additions_needed(const CoveringProblem& p, const Assignment& x);
+std::uint64_t measure_value(const ResourceTable& resources, const Measure& m, const ResourceCounts& additions);
+/// True when every group's counts are complete and add up.
+bool assignment_shape_ok(const CoveringProblem& p, const Assignment& x);
+
+/// Dense form of a problem and a measure, for fast bounds. Types are the resources any cover names.
+class DenseCovering {
+ public:
+  DenseCovering(const ResourceTable& resources, const CoveringProblem& problem, const Measure& measure);
+
+  /// A lower bound on the measure of every complete assignment that agrees with `partial`
+  /// (exact when `partial` fixes every count). See covering.cpp for the argument.
+  std::uint64_t lower_bound(const PartialAssignment& partial) const;
+  std::uint64_t value(const Assignment& x) const;
+  const CoveringProblem& problem() const { return problem_; }
+
+ private:
+  struct Entry {
+    std::size_t type;
+    std::int64_t count;
+  };
+  std::int64_t measure_of(const std::vector<std::array<std::int64_t, 2>>& used) const;
+
+  const CoveringProblem& problem_;
+  std::vector<std::array<std::int64_t, 2>> available_;
+  std::vector<std::int64_t> weight_;
+  std::vector<std::int64_t> extra_;
+  std::vector<std::vector<std::vector<Entry>>> covers_;  // group -> cover -> entries
+};
+
+}  // namespace iinv::calc

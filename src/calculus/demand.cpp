@@ -1,0 +1,147 @@
+#include "calculus/demand.hpp"
+
+#include <algorithm>
+
+namespace iinv::calc {
+
+Demand sequence_demand(const Demand& a, const Demand& b) {
+  Demand out = a;
+  for (const auto& [id, n] : b.units) out.units[id] = std::max(out.units[id], n);
+  out.mechanics.insert(b.mechanics.begin(), b.mechanics.end());
+  return out;
+}
+
+Demand parallel_demand(const ResourceTable& resources, const Demand& a, const Demand& b) {
+  Demand out = a;
+  for (const auto& [id, n] : b.units) {
+    std::uint64_t& slot = out.units[id];
+    slot = resources[id].exclusive ? slot + n : std::max(slot, n);
+  }
+  out.mechanics.insert(b.mechanics.begin(), b.mechanics.end());
+  return out;
+}
+
+namespace {
+
+class Evaluator {
+ public:
+  Evaluator(const ResourceTable& resources, const SkillTable& skills, const ResourceCounts& body,
+            std::vector<DemandStep>* trace)
+      : resources_(resources), skills_(skills), body_(body), trace_(trace) {}
+
+  Demand eval(const Program& p, int depth) {
+    switch (p.op) {
+      case Program::Op::skip: return {};
+      case Program::Op::skill: return named(p.skill, depth);
+      case Program::Op::sequence: {
+        Demand d;
+        for (const Program& c : p.children) d = sequence_demand(d, eval(c, depth + 1));
+        record(p, depth, "';' takes the pointwise max", d);
+        return d;
+      }
+      case Program::Op::parallel: {
+        Demand d;
+        for (const Program& c : p.children) d = parallel_demand(resources_, d, eval(c, depth + 1));
+        record(p, depth, "'|' adds exclusive resources, shares the rest", d);
+        return d;
+      }
+      case Program::Op::until: {
+        Demand d = parallel_demand(resources_, eval(p.children.at(0), depth + 1), condition(p.condition, depth + 1));
+        record(p, depth, "'a until c' is 'a | c'", d);
+        return d;
+      }
+      case Program::Op::repeat: {
+        Demand d = eval(p.children.at(0), depth + 1);
+        record(p, depth, "'repeat a' is a", d);
+        return d;
+      }
+      case Program::Op::if_then_else: {
+        Demand d = condition(p.condition, depth + 1);
+        for (const Program& c : p.children) d = sequence_demand(d, eval(c, depth + 1));
+        record(p, depth, "'if c then a else b' is the max of c, a, b", d);
+        return d;
+      }
+    }
+    return {};
+  }
+
+ private:
+  // The predicates of one condition are monitored together: they combine as with '|'.
+  Demand condition(const Condition& c, int depth) {
+    Demand d;
+    for (const auto& conj : c.any_of_all) {
+      for (const Predicate& pr : conj) d = parallel_demand(resources_, d, named(pr.skill, depth));
+    }
+    return d;
+  }
+
+  Demand named(SkillId id, int depth) {
+    // A body whose mechanics realize the skill performs it with nothing else.
+    for (const auto& [rid, n] : body_) {
+      const Resource& r = resources_[rid];
+      if (n > 0 && r.kind == Kind::mechanics && r.realizes == id) {
+        Demand d;
+        d.mechanics.insert(rid);
+        record_named(id, depth, "realized by mechanics " + r.name, d);
+        return d;
+      }
+    }
+    const Skill& s = skills_[id];
+    if (!s.composite) {
+      Demand d;
+      for (const auto& [rid, n] : s.uses) {
+        if (resources_[rid].kind == Kind::mechanics) d.mechanics.insert(rid);
+        else d.units[rid] = n;
+      }
+      record_named(id, depth, "primitive: its uses list", d);
+      return d;
+    }
+    Demand d = eval(s.body, depth + 1);
+    record_named(id, depth, "definition", d);
+    return d;
+  }
+
+  void record(const Program& p, int depth, const char* law, const Demand& d) {
+    if (trace_) trace_->push_back({depth, format_program(skills_, p), law, d});
+  }
+  void record_named(SkillId id, int depth, std::string law, const Demand& d) {
+    if (trace_) trace_->push_back({depth, skills_[id].name, std::move(law), d});
+  }
+
+  const ResourceTable& resources_;
+  const SkillTable& skills_;
+  const ResourceCounts& body_;
+  std::vector<DemandStep>* trace_;
+};
+
+}  // namespace
+
+Demand peak_demand(const ResourceTable& resources, const SkillTable& skills, const Program& program,
+                   const ResourceCounts& body, std::vector<DemandStep>* trace) {
+  Evaluator e(resources, skills, body, trace);
+  return e.eval(program, 0);
+}
+
+Demand skill_demand(const ResourceTable& resources, const SkillTable& skills, SkillId skill) {
+  Program p;
+  p.op = Program::Op::skill;
+  p.skill = skill;
+  return peak_demand(resources, skills, p, {});
+}
+
+std::string format_demand(const ResourceTable& resources, const Demand& d) {
+  std::string out = "{" + format_counts(resources, d.units) + "}";
+  if (!d.mechanics.empty()) {
+    out += " + mechanics {";
+    bool first = true;
+    for (ResourceId m : d.mechanics) {
+      if (!first) out += ", ";
+      out += resources[m].name;
+      first = false;
+    }
+    out += "}";
+  }
+  return out;
+}
+
+}  // namespace iinv::calc

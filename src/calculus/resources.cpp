@@ -1,0 +1,87 @@
+#include "calculus/resources.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace iinv::calc {
+
+namespace {
+constexpr const char* kind_names[] = {"sensor", "effector", "state", "computation",
+                                      "communication", "clock", "mechanics"};
+}
+
+const char* kind_name(Kind k) { return kind_names[static_cast<int>(k)]; }
+
+std::optional<Kind> kind_from_name(const std::string& name) {
+  for (int i = 0; i < 7; ++i) {
+    if (name == kind_names[i]) return static_cast<Kind>(i);
+  }
+  return std::nullopt;
+}
+
+ResourceId ResourceTable::add(Resource r) {
+  const auto id = static_cast<ResourceId>(resources_.size());
+  by_name_.emplace(r.name, id);
+  resources_.push_back(std::move(r));
+  return id;
+}
+
+void ResourceTable::close() {
+  const std::size_t n = resources_.size();
+  closure_.assign(n, std::vector<bool>(n, false));
+  // Depth-first search from every resource along `provides`; cycles are harmless (LANGUAGE.md §3).
+  for (std::size_t start = 0; start < n; ++start) {
+    std::vector<ResourceId> stack{static_cast<ResourceId>(start)};
+    while (!stack.empty()) {
+      const ResourceId r = stack.back();
+      stack.pop_back();
+      if (closure_[start][r]) continue;
+      closure_[start][r] = true;
+      for (ResourceId p : resources_[r].provides) stack.push_back(p);
+    }
+  }
+  servers_.assign(n, {});
+  for (std::size_t s = 0; s < n; ++s) {
+    for (std::size_t d = 0; d < n; ++d) {
+      if (closure_[s][d]) servers_[d].push_back(static_cast<ResourceId>(s));
+    }
+  }
+}
+
+std::optional<ResourceId> ResourceTable::find(const std::string& name) const {
+  auto it = by_name_.find(name);
+  if (it == by_name_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::uint64_t total_cost(const ResourceTable& table, const ResourceCounts& counts) {
+  std::uint64_t sum = 0;
+  for (const auto& [id, n] : counts) {
+    if (table[id].kind != Kind::mechanics) sum += table[id].cost * n;
+  }
+  return sum;
+}
+
+std::uint64_t total_count(const ResourceCounts& counts) {
+  std::uint64_t sum = 0;
+  for (const auto& [id, n] : counts) sum += n;
+  return sum;
+}
+
+std::string format_counts(const ResourceTable& table, const ResourceCounts& counts) {
+  std::vector<std::pair<std::string, std::uint64_t>> items;
+  for (const auto& [id, n] : counts) {
+    if (n > 0) items.emplace_back(table[id].name, n);
+  }
+  std::sort(items.begin(), items.end());
+  std::string out;
+  for (const auto& [name, n] : items) {
+    if (!out.empty()) out += ", ";
+    out += n == 1 ? name : fmt::format("{} x {}", n, name);
+  }
+  return out;
+}
+
+}  // namespace iinv::calc

@@ -1,0 +1,124 @@
+// `iinv check [FILES|DIRS...]`: every claim, with its verdict and (for failures or -v) its proof.
+#include <filesystem>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "cli/common.hpp"
+#include "elab/loader.hpp"
+#include "kernel/certificate_json.hpp"
+#include "report/json_report.hpp"
+#include "report/output.hpp"
+#include "report/proof_text.hpp"
+#include "report/style.hpp"
+
+namespace iinv::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CheckOptions {
+  std::vector<std::string> inputs;
+  std::vector<std::string> affected_by;
+};
+
+// A spec is affected by a change when it is one of the changed files or imports one, directly or not.
+std::vector<fs::path> affected(const std::vector<fs::path>& candidates, const std::vector<std::string>& changed) {
+  std::set<fs::path> targets;
+  for (const std::string& c : changed) {
+    std::error_code ec;
+    targets.insert(fs::weakly_canonical(c, ec));
+  }
+  std::vector<fs::path> out;
+  for (const fs::path& spec : candidates) {
+    diag::SourceManager sources;
+    diag::Diagnostics diags;
+    const elab::LoadedProgram loaded = elab::load_program(spec, sources, diags);
+    for (const fs::path& p : loaded.paths) {
+      if (targets.count(p)) {
+        out.push_back(spec);
+        break;
+      }
+    }
+  }
+  // Changed spec files that are not under the given directories are checked too.
+  for (const std::string& c : changed) {
+    if (fs::path(c).extension() != ".iinv" || !fs::exists(c)) continue;
+    std::error_code ec;
+    const fs::path canon = fs::weakly_canonical(c, ec);
+    bool present = false;
+    for (const fs::path& p : out) present = present || fs::weakly_canonical(p, ec) == canon;
+    if (!present) out.emplace_back(c);
+  }
+  return out;
+}
+
+void save_certificates(const CommonOptions& o, const std::vector<driver::CheckedProgram>& programs) {
+  for (const driver::CheckedProgram& p : programs) {
+    for (const driver::CheckedClaim& c : p.claims) {
+      if (!c.result.certificate) continue;
+      const diag::LineColumn lc = p.sources->file(c.source->span.file).line_column(c.source->span.begin);
+      const fs::path file = fs::path(o.cert_dir) / fmt::format("{}-{}.cert.json", p.root.stem().string(), lc.line);
+      const std::string err = report::write_atomically(file, kernel::to_json(*c.result.certificate).dump(1) + "\n");
+      if (!err.empty()) std::cerr << "iinv: " << err << "\n";
+    }
+  }
+}
+
+int run_check(const CheckOptions& co, const CommonOptions& o) {
+  std::vector<std::string> inputs = co.inputs.empty() ? spec_inputs(o) : co.inputs;
+  std::vector<fs::path> files = driver::expand_inputs(inputs.empty() ? std::vector<std::string>{"."} : inputs);
+  if (!co.affected_by.empty()) files = affected(files, co.affected_by);
+  std::vector<driver::CheckedProgram> programs;
+  const prover::ProverOptions popts = prover_options(o);
+  const report::Style style = o.output.empty() ? report::terminal_style(1) : report::Style{};
+  std::ostringstream text;
+  std::size_t as_written = 0, not_as_written = 0, unknown = 0;
+  for (const fs::path& f : files) {
+    programs.push_back(driver::load(f));
+    driver::CheckedProgram& p = programs.back();
+    print_diagnostics(p);
+    driver::decide_all(p, popts);
+    if (o.format != "text") continue;
+    for (const driver::CheckedClaim& c : p.claims) {
+      report::print_claim(text, p, c, style, o.verbose);
+      if (!c.result.kernel.accepted() || (c.result.verdict != prover::Verdict::unknown && !c.result.as_written)) ++not_as_written;
+      else if (c.result.verdict == prover::Verdict::unknown) ++unknown;
+      else ++as_written;
+    }
+  }
+  if (!o.cert_dir.empty()) save_certificates(o, programs);
+  const int code = driver::exit_code(programs);
+  std::string content;
+  if (o.format == "json") {
+    content = report::check_report_json(programs).dump(2) + "\n";
+  } else if (o.format == "sarif") {
+    content = report::sarif_report(programs).dump(2) + "\n";
+  } else {
+    std::size_t errors = 0;
+    for (const driver::CheckedProgram& p : programs) errors += p.diags.error_count();
+    text << fmt::format("{} file(s), {} claim(s): {} as written, {} not as written, {} unknown{}\n", files.size(),
+                        as_written + not_as_written + unknown, as_written, not_as_written, unknown,
+                        errors ? fmt::format("; {} input error(s)", errors) : "");
+    content = text.str();
+  }
+  if (!emit(o, content)) return 2;
+  return code;
+}
+
+}  // namespace
+
+Action register_check(CLI::App& app, CommonOptions& o) {
+  CLI::App* cmd = app.add_subcommand("check", "Check every claim of the given specs (files or directories)");
+  auto co = std::make_shared<CheckOptions>();
+  cmd->add_option("inputs", co->inputs, "Spec files or directories (default: *.iinv here)");
+  cmd->add_option("--affected-by", co->affected_by,
+                  "Check only the specs that are, or import (directly or not), one of these changed files");
+  add_common(*cmd, o, true);
+  return [co, &o] { return run_check(*co, o); };
+}
+
+}  // namespace iinv::cli

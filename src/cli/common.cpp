@@ -1,0 +1,78 @@
+#include "cli/common.hpp"
+
+#include <filesystem>
+#include <iostream>
+
+#include "report/output.hpp"
+#include "report/style.hpp"
+
+namespace iinv::cli {
+
+namespace fs = std::filesystem;
+
+void add_common(CLI::App& cmd, CommonOptions& o, bool with_files) {
+  if (with_files) cmd.add_option("-f,--file", o.spec_files, "Spec file to read (repeatable; default: *.iinv here)");
+  cmd.add_option("--format", o.format, "Output format")->check(CLI::IsMember({"text", "json", "sarif"}));
+  cmd.add_option("-o,--output", o.output, "Write the result to this file (atomically)");
+  cmd.add_option("--cert-dir", o.cert_dir, "Save every claim's certificate in this directory");
+  cmd.add_option("--budget", o.budget, "Search nodes per claim before a verdict is 'unknown (budget)'");
+  cmd.add_flag("-v,--verbose", o.verbose, "Print the proof of every claim, not only of those that fail");
+}
+
+std::vector<std::string> spec_inputs(const CommonOptions& o) {
+  if (!o.spec_files.empty()) return o.spec_files;
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(".", ec)) {
+    if (e.is_regular_file() && e.path().extension() == ".iinv") out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+const driver::CheckedProgram* LoadedSpecs::find(const std::string& name) const {
+  for (const driver::CheckedProgram& p : programs) {
+    if (p.model.protocol(name) || p.model.skills.find(name)) return &p;
+  }
+  return nullptr;
+}
+
+void print_diagnostics(const driver::CheckedProgram& p) {
+  diag::print_all(std::cerr, *p.sources, p.diags, report::terminal_style(2).colour);
+}
+
+LoadedSpecs load_specs(const CommonOptions& o) {
+  LoadedSpecs out;
+  const auto inputs = spec_inputs(o);
+  if (inputs.empty()) {
+    std::cerr << "iinv: no spec files: pass -f FILE.iinv, or run where *.iinv files are\n";
+    out.ok = false;
+  }
+  for (const std::string& in : inputs) {
+    out.programs.push_back(driver::load(in));
+    print_diagnostics(out.programs.back());
+    out.ok = out.ok && !out.programs.back().input_errors();
+  }
+  return out;
+}
+
+bool emit(const CommonOptions& o, const std::string& content) {
+  if (o.output.empty()) {
+    std::cout << content;
+    return true;
+  }
+  const std::string err = report::write_atomically(o.output, content);
+  if (!err.empty()) {
+    std::cerr << "iinv: " << err << "\n";
+    return false;
+  }
+  return true;
+}
+
+prover::ProverOptions prover_options(const CommonOptions& o) {
+  prover::ProverOptions p;
+  p.budget = o.budget;
+  return p;
+}
+
+}  // namespace iinv::cli

@@ -1,0 +1,30 @@
+#pragma once
+/// Helpers shared by the subcommands: loading specs, printing diagnostics, writing output.
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "driver/check.hpp"
+
+namespace iinv::cli {
+
+/// The spec files a name-taking command reads: every -f, or the `*.iinv` files of the current directory.
+std::vector<std::string> spec_inputs(const CommonOptions& o);
+
+/// Loads them as one model each and prints their diagnostics; false when any has errors.
+struct LoadedSpecs {
+  std::vector<driver::CheckedProgram> programs;
+  bool ok = true;
+  /// The program that declares `name` (a protocol or skill), if any.
+  const driver::CheckedProgram* find(const std::string& name) const;
+};
+LoadedSpecs load_specs(const CommonOptions& o);
+
+void print_diagnostics(const driver::CheckedProgram& p);
+
+/// Writes to -o (atomically) or stdout; returns false (after saying why) when the file cannot be written.
+bool emit(const CommonOptions& o, const std::string& content);
+
+prover::ProverOptions prover_options(const CommonOptions& o);
+
+}  // namespace iinv::cli

@@ -1,0 +1,7 @@
+#include "cli/extensions.hpp"
+
+namespace iinv::cli {
+
+void register_extensions(CLI::App&) {}
+
+}  // namespace iinv::cli

@@ -1,0 +1,91 @@
+#include "driver/check.hpp"
+
+#include <algorithm>
+
+#include "elab/elaborate.hpp"
+#include "elab/loader.hpp"
+
+namespace iinv::driver {
+
+namespace fs = std::filesystem;
+
+CheckedProgram load(const fs::path& root) {
+  CheckedProgram p;
+  p.root = root;
+  elab::LoadedProgram loaded = elab::load_program(root, *p.sources, p.diags);
+  p.model = elab::elaborate(loaded, p.diags);
+  p.diags.sort_and_unique();
+  return p;
+}
+
+CheckedProgram load_text(const std::string& name, const std::string& text) {
+  CheckedProgram p;
+  p.root = name;
+  elab::LoadedProgram loaded = elab::load_text(name, text, fs::current_path(), *p.sources, p.diags);
+  p.model = elab::elaborate(loaded, p.diags);
+  p.diags.sort_and_unique();
+  return p;
+}
+
+kernel::ClaimStatement statement_of(const elab::Claim& c) {
+  kernel::ClaimStatement s;
+  s.text = c.text;
+  s.negated = c.negated;
+  s.relation = c.relation == elab::ClaimRelation::reduces      ? kernel::Relation::reduces
+               : c.relation == elab::ClaimRelation::equivalent ? kernel::Relation::equivalent
+                                                               : kernel::Relation::reduced_by;
+  s.bits = c.bits;
+  s.lhs = c.lhs;
+  s.rhs = c.rhs;
+  s.additions = c.additions;
+  s.minimal = c.minimal;
+  return s;
+}
+
+void decide_all(CheckedProgram& program, const prover::ProverOptions& options) {
+  if (program.input_errors()) return;
+  const elab::Model& m = program.model;
+  for (const elab::Claim& c : m.claims) {
+    auto lhs = m.side(c.lhs);
+    auto rhs = m.side(c.rhs);
+    if (!lhs || !rhs) continue;  // reported by elab
+    program.claims.push_back({&c, prover::decide_claim(m.resources, m.skills, statement_of(c), std::move(*lhs),
+                                                       std::move(*rhs), options)});
+  }
+}
+
+int exit_code(const std::vector<CheckedProgram>& programs) {
+  bool errors = false, failed = false, unknown = false;
+  for (const CheckedProgram& p : programs) {
+    errors = errors || p.input_errors();
+    for (const CheckedClaim& c : p.claims) {
+      if (!c.result.kernel.accepted()) failed = true;
+      else if (c.result.verdict == prover::Verdict::unknown) unknown = true;
+      else if (!c.result.as_written) failed = true;
+    }
+  }
+  if (errors) return 2;
+  if (failed) return 1;
+  if (unknown) return 3;
+  return 0;
+}
+
+std::vector<fs::path> expand_inputs(const std::vector<std::string>& inputs) {
+  std::vector<fs::path> out;
+  for (const std::string& in : inputs) {
+    std::error_code ec;
+    if (fs::is_directory(in, ec)) {
+      std::vector<fs::path> found;
+      for (const auto& e : fs::recursive_directory_iterator(in, ec)) {
+        if (e.is_regular_file() && e.path().extension() == ".iinv") found.push_back(e.path());
+      }
+      std::sort(found.begin(), found.end());
+      out.insert(out.end(), found.begin(), found.end());
+    } else {
+      out.emplace_back(in);
+    }
+  }
+  return out;
+}
+
+}  // namespace iinv::driver

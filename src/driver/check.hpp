@@ -1,0 +1,45 @@
+#pragma once
+/// One spec program checked end to end: load, elaborate, decide every claim (kernel-checked).
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "diag/diagnostics.hpp"
+#include "elab/model.hpp"
+#include "prover/claims.hpp"
+
+namespace iinv::driver {
+
+struct CheckedClaim {
+  const elab::Claim* source = nullptr;
+  prover::ClaimResult result;
+};
+
+/// A program and what became of it. `sources` outlives every span in `diags` and `model`.
+struct CheckedProgram {
+  std::filesystem::path root;
+  std::unique_ptr<diag::SourceManager> sources = std::make_unique<diag::SourceManager>();
+  diag::Diagnostics diags;
+  elab::Model model;
+  std::vector<CheckedClaim> claims;
+  bool input_errors() const { return diags.has_errors(); }
+};
+
+/// Loads and elaborates a program; claims are not decided yet.
+CheckedProgram load(const std::filesystem::path& root);
+/// Loads and elaborates text held in memory (tests and fuzzing).
+CheckedProgram load_text(const std::string& name, const std::string& text);
+
+/// Converts an elaborated claim into the kernel's statement of it.
+kernel::ClaimStatement statement_of(const elab::Claim& c);
+
+/// Decides every claim of a loaded program (nothing when it has input errors).
+void decide_all(CheckedProgram& program, const prover::ProverOptions& options);
+
+/// The exit code of LANGUAGE.md §8 for a set of checked programs.
+int exit_code(const std::vector<CheckedProgram>& programs);
+
+/// `*.iinv` files under each directory (sorted), files as given.
+std::vector<std::filesystem::path> expand_inputs(const std::vector<std::string>& inputs);
+
+}  // namespace iinv::driver

@@ -1,0 +1,12 @@
+#pragma once
+/// Name resolution, the checks after parsing (LANGUAGE.md §3-4), and lowering to the calculus.
+#include "elab/loader.hpp"
+#include "elab/model.hpp"
+
+namespace iinv::elab {
+
+/// Runs the declared passes in order: collect names, resources, skills, robots, protocols, claims, parts.
+/// Every error goes to `diags`; the model holds what could be elaborated.
+Model elaborate(const LoadedProgram& program, diag::Diagnostics& diags);
+
+}  // namespace iinv::elab

@@ -1,0 +1,115 @@
+#include "elab/loader.hpp"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "grammar/parse.hpp"
+
+namespace iinv::elab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+class Loader {
+ public:
+  Loader(diag::SourceManager& sources, diag::Diagnostics& diags) : sources_(sources), diags_(diags) {}
+
+  void load_root(const fs::path& path) {
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(path, ec);
+    std::string text;
+    if (!read(path, text)) {
+      const diag::FileId id = sources_.add(path.string(), "");
+      diags_.error({id, 0, 0}, "E0100", "cannot read '" + path.string() + "'")
+          .help = "check that the file exists and is readable";
+      return;
+    }
+    visit(path.string(), canonical, std::move(text));
+  }
+
+  void load_memory(const std::string& name, std::string text, const fs::path& base) {
+    visit(name, base / name, std::move(text));
+  }
+
+  LoadedProgram result() { return std::move(out_); }
+
+ private:
+  static bool read(const fs::path& path, std::string& text) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) return false;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    text = buffer.str();
+    return true;
+  }
+
+  void visit(const std::string& display, const fs::path& canonical, std::string text) {
+    state_[canonical] = State::active;
+    chain_.push_back(canonical);
+    const diag::FileId id = sources_.add(display, std::move(text));
+    ast::File file = grammar::parse(sources_, id, diags_);
+    for (const ast::Declaration& d : file.declarations) {
+      const auto* imp = std::get_if<ast::Import>(&d);
+      if (!imp) continue;
+      follow(*imp, canonical.parent_path(), fs::path(display).parent_path());
+    }
+    chain_.pop_back();
+    state_[canonical] = State::done;
+    out_.files.push_back(std::move(file));
+    out_.paths.push_back(canonical);
+  }
+
+  void follow(const ast::Import& imp, const fs::path& dir, const fs::path& display_dir) {
+    const fs::path target = dir / imp.path;
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(target, ec);
+    auto it = state_.find(canonical);
+    if (it != state_.end() && it->second == State::done) return;  // read once
+    if (it != state_.end() && it->second == State::active) {
+      std::string chain;
+      bool on = false;
+      for (const fs::path& p : chain_) {
+        if (p == canonical) on = true;
+        if (on) chain += p.filename().string() + " -> ";
+      }
+      chain += canonical.filename().string();
+      diags_.error(imp.path_span, "E0102", "import cycle: " + chain).help = "remove one of the imports in the cycle";
+      return;
+    }
+    std::string text;
+    if (!read(target, text)) {
+      diags_.error(imp.path_span, "E0101", "cannot read imported file '" + imp.path + "'").help =
+          "import paths are relative to the importing file";
+      return;
+    }
+    visit((display_dir / imp.path).lexically_normal().string(), canonical, std::move(text));
+  }
+
+  enum class State { active, done };
+  diag::SourceManager& sources_;
+  diag::Diagnostics& diags_;
+  std::map<fs::path, State> state_;
+  std::vector<fs::path> chain_;
+  LoadedProgram out_;
+};
+
+}  // namespace
+
+LoadedProgram load_program(const fs::path& root, diag::SourceManager& sources, diag::Diagnostics& diags) {
+  Loader loader(sources, diags);
+  loader.load_root(root);
+  return loader.result();
+}
+
+LoadedProgram load_text(const std::string& name, std::string text, const fs::path& base,
+                        diag::SourceManager& sources, diag::Diagnostics& diags) {
+  Loader loader(sources, diags);
+  loader.load_memory(name, std::move(text), base);
+  return loader.result();
+}
+
+}  // namespace iinv::elab

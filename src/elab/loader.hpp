@@ -1,0 +1,23 @@
+#pragma once
+/// Reads a spec file and everything it imports, each file once; an import cycle is an error naming the chain.
+#include <filesystem>
+#include <vector>
+
+#include "ast/declarations.hpp"
+#include "diag/diagnostics.hpp"
+
+namespace iinv::elab {
+
+/// The parsed files of one program, imports first (a file precedes the files that import it).
+struct LoadedProgram {
+  std::vector<ast::File> files;
+  std::vector<std::filesystem::path> paths;  // canonical, one per file
+};
+
+LoadedProgram load_program(const std::filesystem::path& root, diag::SourceManager& sources, diag::Diagnostics& diags);
+
+/// Parses text given in memory (tests, fuzzing) as a program of one file; imports resolve against `base`.
+LoadedProgram load_text(const std::string& name, std::string text, const std::filesystem::path& base,
+                        diag::SourceManager& sources, diag::Diagnostics& diags);
+
+}  // namespace iinv::elab

@@ -1,0 +1,79 @@
+#pragma once
+/// A checked program: the calculus objects plus what the front end needs to point back at the source.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ast/declarations.hpp"
+#include "calculus/protocol.hpp"
+
+namespace iinv::elab {
+
+enum class ClaimRelation { reduces, equivalent, reduced_by };
+
+/// A resource claim (`<=`, `=`, `>=`) ready for the prover.
+struct Claim {
+  std::string text;  // as written, for reports
+  bool negated = false;
+  ClaimRelation relation = ClaimRelation::reduces;
+  std::optional<std::uint64_t> bits;
+  std::string lhs;
+  std::string rhs;
+  calc::ResourceCounts additions;
+  bool minimal = false;
+  diag::Span span;
+};
+
+/// `claim A ~ B by simulation S { overrides };`, for the simulator.
+struct SimulationClaim {
+  std::string text;
+  bool negated = false;
+  std::string lhs;
+  std::string rhs;
+  std::string scenario;
+  std::vector<ast::ScenarioEntry> overrides;
+  diag::Span span;
+};
+
+/// A planar part in metres, counter-clockwise as written.
+struct Part {
+  std::string name;
+  std::vector<std::pair<double, double>> polygon;
+  diag::Span span;
+};
+
+struct Scenario {
+  std::string name;
+  std::vector<ast::ScenarioEntry> entries;
+  diag::Span span;
+};
+
+struct Robot {
+  std::string name;
+  calc::ResourceCounts inventory;
+  diag::Span span;
+};
+
+/// Everything a program declares, elaborated.
+struct Model {
+  calc::ResourceTable resources;
+  calc::SkillTable skills;
+  std::map<std::string, Robot> robots;
+  std::vector<calc::Protocol> protocols;
+  std::map<std::string, std::size_t> protocol_index;
+  std::map<std::string, diag::Span> protocol_spans;
+  std::map<std::string, diag::Span> skill_spans;
+  std::vector<Claim> claims;
+  std::vector<SimulationClaim> simulation_claims;
+  std::vector<Part> parts;
+  std::vector<Scenario> scenarios;
+
+  const calc::Protocol* protocol(const std::string& name) const;
+  /// A protocol, or a bare skill as a one-agent protocol on a robot carrying exactly its demand.
+  std::optional<calc::Protocol> side(const std::string& name) const;
+  const Part* part(const std::string& name) const;
+  const Scenario* scenario(const std::string& name) const;
+};
+
+}  // namespace iinv::elab

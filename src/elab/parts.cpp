@@ -1,0 +1,35 @@
+// Pass 7: parts (polygons for the planners) and scenarios (kept as written; the simulator checks keys).
+#include <fmt/format.h>
+
+#include "elab/passes.hpp"
+
+namespace iinv::elab {
+
+void elaborate_parts_and_scenarios(Context& ctx) {
+  for_each_decl<ast::PartDecl>(ctx, [&](const ast::PartDecl& p) {
+    if (ctx.names.at(p.name.text).node != &p) return;
+    Part part{p.name.text, {}, p.name.span};
+    bool ok = true;
+    for (const ast::Point& pt : p.polygon) {
+      for (const ast::Quantity* q : {&pt.x, &pt.y}) {
+        if (!q->unit.empty() && q->unit != "mm" && q->unit != "cm" && q->unit != "m" && q->unit != "um") {
+          ctx.diags.error(q->span, "E0701", fmt::format("a polygon vertex is a length; '{}' is not a length unit", q->unit))
+              .help = "use um, mm, cm or m";
+          ok = false;
+        }
+      }
+      part.polygon.emplace_back(pt.x.value, pt.y.value);
+    }
+    if (part.polygon.size() < 3) {
+      ctx.diags.error(p.name.span, "E0702", fmt::format("part '{}' needs a polygon of at least 3 vertices", p.name.text));
+      ok = false;
+    }
+    if (ok) ctx.model.parts.push_back(std::move(part));
+  });
+  for_each_decl<ast::ScenarioDecl>(ctx, [&](const ast::ScenarioDecl& s) {
+    if (ctx.names.at(s.name.text).node != &s) return;
+    ctx.model.scenarios.push_back({s.name.text, s.entries, s.name.span});
+  });
+}
+
+}  // namespace iinv::elab

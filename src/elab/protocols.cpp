@@ -1,0 +1,244 @@
+// Pass 5: protocols — agents and their demands, off-board resources, channels, couplings, re-bindings.
+#include <algorithm>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "calculus/signature.hpp"
+#include "diag/edit_distance.hpp"
+#include "elab/passes.hpp"
+
+namespace iinv::elab {
+
+namespace {
+
+struct AgentInfo {
+  std::size_t index;
+  diag::Span span;
+};
+
+class ProtocolBuilder {
+ public:
+  ProtocolBuilder(Context& ctx, const ast::ProtocolDecl& decl) : ctx_(ctx), decl_(decl) {}
+
+  calc::Protocol build() {
+    protocol_.name = decl_.name.text;
+    for (const ast::ProtocolItem& item : decl_.items) {
+      if (const auto* a = std::get_if<ast::AgentItem>(&item)) add_agents(*a);
+    }
+    for (const ast::ProtocolItem& item : decl_.items) {
+      std::visit([&](const auto& i) { add_item(i); }, item);
+    }
+    return std::move(protocol_);
+  }
+
+ private:
+  void add_item(const ast::AgentItem&) {}
+
+  void add_agents(const ast::AgentItem& item) {
+    auto robot = ctx_.model.robots.find(item.robot.text);
+    if (robot == ctx_.model.robots.end()) unknown_name(ctx_, item.robot, DeclKind::robot, "E0511");
+    const calc::Program program = lower_program(ctx_, item.program);
+    for (const ast::AgentName& n : item.names) {
+      if (auto prev = agents_.find(n.name.text); prev != agents_.end()) {
+        diag::Diagnostic& d = ctx_.diags.error(n.name.span, "E0512",
+                                               fmt::format("agent '{}' is declared twice in protocol '{}'", n.name.text,
+                                                           decl_.name.text));
+        d.notes.push_back({prev->second.span, "first declared here"});
+        continue;
+      }
+      if (n.array_size && *n.array_size == 0) {
+        ctx_.diags.error(n.span, "E0513", "an array has at least one element");
+        continue;
+      }
+      calc::Agent agent;
+      agent.name = n.name.text;
+      agent.count = n.array_size.value_or(1);
+      agent.is_array = n.array_size.has_value();
+      agent.robot = item.robot.text;
+      if (robot != ctx_.model.robots.end()) agent.inventory = robot->second.inventory;
+      agent.program = program;
+      agents_.emplace(agent.name, AgentInfo{protocol_.agents.size(), n.name.span});
+      protocol_.agents.push_back(std::move(agent));
+      if (robot != ctx_.model.robots.end()) check_demand(protocol_.agents.back(), n.name.span);
+    }
+  }
+
+  void check_demand(const calc::Agent& agent, diag::Span span) {
+    const calc::ResourceTable& r = ctx_.model.resources;
+    const calc::Demand d = calc::peak_demand(r, ctx_.model.skills, agent.program, agent.inventory);
+    const calc::SignatureCover cover = calc::signature_cover(r, d, agent.inventory);
+    for (calc::ResourceId missing : cover.missing) {
+      const std::uint64_t need = d.units.at(missing);
+      const auto have_it = agent.inventory.find(missing);
+      const std::uint64_t have = have_it == agent.inventory.end() ? 0 : have_it->second;
+      std::string what = r[missing].exclusive && have > 0
+                             ? fmt::format("needs {} x {} at once but robot '{}' has {}", need, r[missing].name, agent.robot, have)
+                             : fmt::format("needs '{}' but robot '{}' has nothing that serves it", r[missing].name, agent.robot);
+      ctx_.diags.error(span, "E0514", fmt::format("agent '{}' {}", agent.name, what)).help =
+          fmt::format("add '{}' to robot '{}', or run a program that does not need it", r[missing].name, agent.robot);
+    }
+    if (cover.cover && !cover.tied.empty()) {
+      std::string others;
+      for (const calc::Cover& c : cover.tied) others += (others.empty() ? "" : "; ") + calc::format_counts(r, c);
+      ctx_.diags.warning(span, "W0515",
+                         fmt::format("agent '{}': covers tie on cost and count; the signature takes {{{}}} over {{{}}}",
+                                     agent.name, calc::format_counts(r, *cover.cover), others));
+    }
+  }
+
+  const AgentInfo* endpoint(const ast::Name& n) {
+    auto it = agents_.find(n.text);
+    if (it != agents_.end()) return &it->second;
+    diag::Diagnostic& d = ctx_.diags.error(n.span, "E0521",
+                                           fmt::format("unknown agent '{}' in protocol '{}'", n.text, decl_.name.text));
+    std::vector<std::string> names;
+    for (const auto& [name, info] : agents_) names.push_back(name);
+    if (auto s = diag::closest_name(n.text, names)) d.message += fmt::format("; did you mean '{}'?", *s);
+    d.help = "channels and couplings connect agents declared in the same protocol";
+    return nullptr;
+  }
+
+  std::uint64_t bits_of(const std::optional<std::uint64_t>& bits, diag::Span span) {
+    if (!bits) {
+      ctx_.diags.warning(span, "W0522", "channel without 'bits': it carries 0 bits").help =
+          "write `: LABEL bits N;` with the size of one message";
+    }
+    return bits.value_or(0);
+  }
+
+  void add_item(const ast::UsesItem& item) {
+    for (const ast::CountedName& u : item.resources) {
+      auto id = ctx_.model.resources.find(u.name.text);
+      if (!id) {
+        unknown_name(ctx_, u.name, DeclKind::resource, "E0516");
+        continue;
+      }
+      protocol_.offboard[*id] += u.count;
+    }
+  }
+
+  void add_item(const ast::LinkItem& item) {
+    const std::uint64_t bits = bits_of(item.bits, item.span);
+    for (const ast::LinkSegment& seg : item.segments) {
+      const AgentInfo* from = endpoint(seg.from);
+      for (const ast::Name& to_name : seg.to) {
+        const AgentInfo* to = endpoint(to_name);
+        if (!from || !to) continue;
+        const calc::Agent& a = protocol_.agents[from->index];
+        const calc::Agent& b = protocol_.agents[to->index];
+        if (a.is_array && b.is_array) {
+          ctx_.diags.error(to_name.span, "E0523",
+                           fmt::format("a link between two arrays ('{}' and '{}') is not supported in this version",
+                                       a.name, b.name))
+              .help = "link each array to an agent that relays, or use a broadcast";
+          continue;
+        }
+        // One channel per pair: an agent and an n-element array are n channels, each way.
+        const std::uint64_t n = a.is_array ? a.count : b.is_array ? b.count : 1;
+        calc::Channel ch{calc::Channel::Kind::link, bits, n * (seg.both_ways ? 2 : 1), item.label.text, a.name, {b.name}};
+        protocol_.channels.push_back(std::move(ch));
+      }
+    }
+  }
+
+  void add_item(const ast::BroadcastItem& item) {
+    const std::uint64_t bits = bits_of(item.bits, item.span);
+    const AgentInfo* from = endpoint(item.from);
+    std::vector<std::string> targets;
+    for (const ast::Name& t : item.to) {
+      if (endpoint(t)) targets.push_back(t.text);
+    }
+    if (!from) return;
+    protocol_.channels.push_back({calc::Channel::Kind::broadcast, bits, 1, item.label.text, item.from.text, targets});
+  }
+
+  void add_item(const ast::CoupleItem& item) {
+    calc::Coupling c;
+    for (const ast::Name& a : item.agents) {
+      if (endpoint(a)) c.agents.push_back(a.text);
+    }
+    c.object = item.object.text;
+    protocol_.couplings.push_back(std::move(c));
+  }
+
+  Context& ctx_;
+  const ast::ProtocolDecl& decl_;
+  calc::Protocol protocol_;
+  std::map<std::string, AgentInfo> agents_;
+};
+
+void add_protocol(Context& ctx, calc::Protocol p, diag::Span span) {
+  ctx.model.protocol_index[p.name] = ctx.model.protocols.size();
+  ctx.model.protocol_spans[p.name] = span;
+  ctx.model.protocols.push_back(std::move(p));
+}
+
+void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
+  const calc::Protocol* base = ctx.model.protocol(alias.base.text);
+  if (!base) {
+    unknown_name(ctx, alias.base, DeclKind::protocol, "E0531");
+    return;
+  }
+  calc::Protocol p = *base;
+  p.name = alias.name.text;
+  for (const auto& [agent_name, robot_name] : alias.rebinds) {
+    auto agent = std::find_if(p.agents.begin(), p.agents.end(), [&](const calc::Agent& a) { return a.name == agent_name.text; });
+    if (agent == p.agents.end()) {
+      ctx.diags.error(agent_name.span, "E0532",
+                      fmt::format("protocol '{}' has no agent '{}'", alias.base.text, agent_name.text));
+      continue;
+    }
+    auto robot = ctx.model.robots.find(robot_name.text);
+    if (robot == ctx.model.robots.end()) {
+      unknown_name(ctx, robot_name, DeclKind::robot, "E0533");
+      continue;
+    }
+    agent->robot = robot_name.text;
+    agent->inventory = robot->second.inventory;
+    const calc::Demand d = calc::peak_demand(ctx.model.resources, ctx.model.skills, agent->program, agent->inventory);
+    const calc::SignatureCover cover = calc::signature_cover(ctx.model.resources, d, agent->inventory);
+    for (calc::ResourceId missing : cover.missing) {
+      ctx.diags.error(robot_name.span, "E0514",
+                      fmt::format("agent '{}' on robot '{}' needs '{}', which the robot cannot serve", agent->name,
+                                  robot_name.text, ctx.model.resources[missing].name));
+    }
+  }
+  add_protocol(ctx, std::move(p), alias.name.span);
+}
+
+}  // namespace
+
+void elaborate_protocols(Context& ctx) {
+  for_each_decl<ast::ProtocolDecl>(ctx, [&](const ast::ProtocolDecl& d) {
+    if (ctx.names.at(d.name.text).node != &d) return;
+    add_protocol(ctx, ProtocolBuilder(ctx, d).build(), d.name.span);
+  });
+  // Re-bindings may refer to each other in any order: resolve until no progress.
+  std::vector<const ast::ProtocolAlias*> pending;
+  for_each_decl<ast::ProtocolAlias>(ctx, [&](const ast::ProtocolAlias& a) {
+    if (ctx.names.at(a.name.text).node == &a) pending.push_back(&a);
+  });
+  bool progress = true;
+  while (!pending.empty() && progress) {
+    progress = false;
+    for (auto it = pending.begin(); it != pending.end();) {
+      const bool base_known = ctx.model.protocol((*it)->base.text) != nullptr;
+      const bool base_is_pending = std::any_of(pending.begin(), pending.end(), [&](const ast::ProtocolAlias* o) {
+        return o->name.text == (*it)->base.text;
+      });
+      if (base_known || !base_is_pending) {
+        rebind(ctx, **it);
+        it = pending.erase(it);
+        progress = true;
+      } else {
+        ++it;
+      }
+    }
+  }
+  for (const ast::ProtocolAlias* a : pending) {
+    ctx.diags.error(a->base.span, "E0534", fmt::format("protocol '{}' is defined in terms of itself", a->name.text));
+  }
+}
+
+}  // namespace iinv::elab

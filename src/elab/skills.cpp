@@ -1,0 +1,109 @@
+// Pass 3: skills — primitive `uses`, composite bodies, labels, and cyclic definitions.
+#include <functional>
+
+#include <fmt/format.h>
+
+#include "elab/passes.hpp"
+
+namespace iinv::elab {
+
+namespace {
+
+void check_cycles(Context& ctx, const std::vector<const ast::SkillDecl*>& decls) {
+  const calc::SkillTable& skills = ctx.model.skills;
+  enum class Mark { none, active, done };
+  std::vector<Mark> mark(skills.size(), Mark::none);
+  std::vector<calc::SkillId> stack;
+  std::function<void(calc::SkillId)> visit;
+  std::function<void(const calc::Program&)> walk = [&](const calc::Program& p) {
+    if (p.op == calc::Program::Op::skill) visit(p.skill);
+    for (const auto& conj : p.condition.any_of_all) {
+      for (const calc::Predicate& pr : conj) visit(pr.skill);
+    }
+    for (const calc::Program& c : p.children) walk(c);
+  };
+  visit = [&](calc::SkillId id) {
+    if (mark[id] == Mark::done) return;
+    if (mark[id] == Mark::active) {
+      std::string chain;
+      bool on = false;
+      for (calc::SkillId s : stack) {
+        if (s == id) on = true;
+        if (on) chain += skills[s].name + " -> ";
+      }
+      chain += skills[id].name;
+      ctx.diags.error(decls[id]->name.span, "E0403", "cyclic skill definition: " + chain).help =
+          "a composite skill may not use itself, directly or through others";
+      // Break the cycle so later passes terminate.
+      ctx.model.skills.at(id).body = calc::Program{};
+      return;
+    }
+    mark[id] = Mark::active;
+    stack.push_back(id);
+    if (skills[id].composite) walk(skills[id].body);
+    stack.pop_back();
+    mark[id] = Mark::done;
+  };
+  for (calc::SkillId id = 0; id < skills.size(); ++id) visit(id);
+}
+
+}  // namespace
+
+void elaborate_skills(Context& ctx) {
+  std::vector<const ast::SkillDecl*> decls;
+  for_each_decl<ast::SkillDecl>(ctx, [&](const ast::SkillDecl& s) {
+    if (ctx.names.at(s.name.text).node != &s) return;
+    decls.push_back(&s);
+    calc::Skill skill;
+    skill.name = s.name.text;
+    skill.parameter = s.parameter ? s.parameter->text : "";
+    skill.composite = s.composite;
+    ctx.model.skill_spans[s.name.text] = s.name.span;
+    ctx.model.skills.add(std::move(skill));
+  });
+  const calc::ResourceTable& resources = ctx.model.resources;
+  for (std::size_t i = 0; i < decls.size(); ++i) {
+    const ast::SkillDecl& s = *decls[i];
+    calc::Skill& skill = ctx.model.skills.at(static_cast<calc::SkillId>(i));
+    if (s.composite) {
+      skill.body = lower_program(ctx, s.body);
+      continue;
+    }
+    for (const ast::CountedName& u : s.uses) {
+      auto id = resources.find(u.name.text);
+      if (!id) {
+        unknown_name(ctx, u.name, DeclKind::resource, "E0401");
+        continue;
+      }
+      if (u.count > 1 && !resources[*id].exclusive) {
+        ctx.diags.error(u.span, "E0402",
+                        fmt::format("'{}' is shared: one instance serves every use on its body, so '{} {}' means nothing",
+                                    u.name.text, u.count, u.name.text))
+            .help = fmt::format("declare distinct resources (e.g. 'front-{0}' and 'rear-{0}') or make '{0}' exclusive",
+                                u.name.text);
+        continue;
+      }
+      if (u.count == 0) {
+        ctx.diags.error(u.span, "E0404", "a skill uses at least one instance of a resource");
+        continue;
+      }
+      skill.uses[*id] += u.count;
+    }
+  }
+  // Now skills exist: resolve `realizes`, then close the `provides` relation.
+  for_each_decl<ast::ResourceDecl>(ctx, [&](const ast::ResourceDecl& r) {
+    if (r.realizes.empty() || ctx.names.at(r.name.text).node != &r) return;
+    auto rid = resources.find(r.name.text);
+    if (!rid || resources[*rid].kind != calc::Kind::mechanics) return;
+    auto sid = ctx.model.skills.find(r.realizes.front().text);
+    if (!sid) {
+      unknown_name(ctx, r.realizes.front(), DeclKind::skill, "E0308");
+      return;
+    }
+    ctx.model.resources.at(*rid).realizes = *sid;
+  });
+  ctx.model.resources.close();
+  check_cycles(ctx, decls);
+}
+
+}  // namespace iinv::elab

@@ -1,0 +1,70 @@
+#pragma once
+/// Certificates (LANGUAGE.md §7): a claim, both sides as elaborated, and the evidence for its verdict.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calculus/bound_tree.hpp"
+#include "calculus/channels.hpp"
+#include "calculus/protocol.hpp"
+
+namespace iinv::kernel {
+
+inline constexpr int certificate_version = 1;
+
+enum class Relation { reduces, equivalent, reduced_by };
+
+struct ClaimStatement {
+  std::string text;
+  bool negated = false;
+  Relation relation = Relation::reduces;
+  std::optional<std::uint64_t> bits;
+  std::string lhs;
+  std::string rhs;
+  calc::ResourceCounts additions;
+  bool minimal = false;
+};
+
+/// A proof that no assignment reaches below `threshold` under a measure.
+struct TreeEvidence {
+  calc::Measure measure;
+  std::uint64_t threshold = 0;
+  calc::BoundNode tree;
+};
+
+/// A demand group as the prover saw it; the kernel recomputes and compares.
+struct StatedGroup {
+  std::uint64_t count = 0;
+  calc::ResourceCounts demand;
+  std::vector<calc::Cover> covers;
+};
+
+/// Evidence for one direction `from <= to + extra`.
+struct DirectionEvidence {
+  std::string from;
+  std::string to;
+  calc::ResourceCounts extra;
+  std::vector<StatedGroup> groups;
+  std::optional<calc::Assignment> installation;   // holds: counts per group and cover
+  std::optional<TreeEvidence> infeasible;         // refuted: measure >= 1 with extra
+  std::vector<calc::ChannelAssignment> channel_matching;
+  std::uint64_t unmatched_bits = 0;
+  // For `minimal`: no cheaper addition works, and no smaller one does either.
+  std::optional<TreeEvidence> no_cheaper;
+  std::vector<TreeEvidence> no_smaller;           // zero-cost items of R: without each, infeasible
+  /// Refutes `minimal`: an installation whose additions cost less than R, or are strictly inside R.
+  std::optional<calc::Assignment> better;
+};
+
+struct Certificate {
+  ClaimStatement claim;
+  calc::ResourceTable resources;
+  calc::SkillTable skills;
+  std::vector<calc::Protocol> protocols;  // the sides by name
+  std::string verdict;                    // "holds" or "refuted"
+  std::vector<DirectionEvidence> directions;
+  const calc::Protocol* protocol(const std::string& name) const;
+};
+
+}  // namespace iinv::kernel

@@ -1,0 +1,21 @@
+#pragma once
+/// Certificates to and from JSON (schemas/certificate.schema.json). Reading never trusts its input.
+#include <string>
+#include <variant>
+
+#include <nlohmann/json.hpp>
+
+#include "kernel/certificate.hpp"
+
+namespace iinv::kernel {
+
+nlohmann::json to_json(const Certificate& cert);
+
+/// A certificate, or what is wrong with the JSON (a path and a reason).
+std::variant<Certificate, std::string> certificate_from_json(const nlohmann::json& j);
+
+/// Programs in certificates are JSON trees; these are shared with other JSON outputs.
+nlohmann::json program_to_json(const calc::SkillTable& skills, const calc::Program& p);
+nlohmann::json counts_to_json(const calc::ResourceTable& resources, const calc::ResourceCounts& counts);
+
+}  // namespace iinv::kernel

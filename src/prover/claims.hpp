@@ -1,0 +1,62 @@
+#pragma once
+/// Deciding claims: each direction searched, the evidence gathered as a certificate for the kernel.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calculus/signature.hpp"
+#include "kernel/certificate.hpp"
+#include "kernel/kernel.hpp"
+#include "prover/search.hpp"
+
+namespace iinv::prover {
+
+enum class Verdict { holds, refuted, unknown };
+const char* verdict_name(Verdict v);
+
+struct ProverOptions {
+  std::uint64_t budget = 2'000'000;       // search nodes per claim
+  std::size_t alternative_cap = 16;       // least additions listed
+};
+
+/// The search results of `from <= to + extra` (both kept alive by the owning ClaimResult).
+struct DirectionResult {
+  const calc::Protocol* from = nullptr;
+  const calc::Protocol* to = nullptr;
+  calc::ResourceCounts extra;
+  calc::Signature to_signature;
+  calc::CoveringProblem problem;
+  Feasibility feasibility;
+  Optimum least;                       // R* and its cost (nothing added, weights = cost)
+  calc::ChannelMatching channels;      // the matching that leaves the fewest bits: k*
+  bool channels_ok = false;
+  std::optional<bool> minimal_ok;      // when `minimal` was asked and R works
+  std::optional<calc::Assignment> better;
+  std::size_t minimal_tree_nodes = 0;
+  bool unknown = false;
+  std::string unknown_reason;
+};
+
+struct ClaimResult {
+  kernel::ClaimStatement claim;
+  Verdict verdict = Verdict::unknown;   // of the relation without `not`
+  bool as_written = false;              // holds, or refuted under `not`
+  std::unique_ptr<calc::Protocol> lhs;
+  std::unique_ptr<calc::Protocol> rhs;
+  std::vector<DirectionResult> directions;
+  std::optional<kernel::Certificate> certificate;
+  kernel::KernelResult kernel;          // the kernel's word on the certificate
+  std::uint64_t nodes = 0;              // search nodes spent
+};
+
+/// Decides one claim between two elaborated sides, builds its certificate and has the kernel check it.
+ClaimResult decide_claim(const calc::ResourceTable& resources, const calc::SkillTable& skills,
+                         const kernel::ClaimStatement& claim, calc::Protocol lhs, calc::Protocol rhs,
+                         const ProverOptions& options);
+
+/// R* and k* of `from <= to` with nothing given (for `iinv reduce`).
+DirectionResult least_reduction(const calc::ResourceTable& resources, const calc::SkillTable& skills,
+                                const calc::Protocol& from, const calc::Protocol& to, const ProverOptions& options);
+
+}  // namespace iinv::prover

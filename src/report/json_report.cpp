@@ -1,0 +1,134 @@
+#include "report/json_report.hpp"
+
+#include "kernel/certificate_json.hpp"
+#include "report/proof_text.hpp"
+
+#ifndef IINV_VERSION
+#define IINV_VERSION "0.0.0"
+#endif
+
+namespace iinv::report {
+
+using nlohmann::json;
+
+namespace {
+
+const char* severity(diag::Severity s) {
+  switch (s) {
+    case diag::Severity::error: return "error";
+    case diag::Severity::warning: return "warning";
+    case diag::Severity::note: return "note";
+  }
+  return "error";
+}
+
+json position(const diag::SourceManager& sources, diag::Span span) {
+  if (span.file >= sources.size()) return {{"file", ""}, {"line", 0}, {"column", 0}};
+  const diag::SourceFile& f = sources.file(span.file);
+  const diag::LineColumn b = f.line_column(span.begin);
+  const diag::LineColumn e = f.line_column(std::max(span.end, span.begin));
+  return {{"file", f.name()}, {"line", b.line}, {"column", b.column}, {"end_line", e.line}, {"end_column", e.column}};
+}
+
+std::string outcome(const prover::ClaimResult& r) {
+  if (!r.kernel.accepted()) return "kernel-rejected";
+  if (r.verdict == prover::Verdict::unknown) return "unknown";
+  return r.as_written ? "as-written" : "not-as-written";
+}
+
+}  // namespace
+
+json diagnostic_json(const diag::SourceManager& sources, const diag::Diagnostic& d) {
+  json j = {{"severity", severity(d.severity)}, {"code", d.code}, {"message", d.message},
+            {"location", position(sources, d.span)}};
+  if (d.help) j["help"] = *d.help;
+  return j;
+}
+
+json direction_json(const calc::ResourceTable& r, const prover::DirectionResult& d) {
+  json least = json::array();
+  for (const calc::ResourceCounts& c : d.least.least_additions) least.push_back(kernel::counts_to_json(r, c));
+  json j = {{"from", d.from->name},
+            {"to", d.to->name},
+            {"additions", kernel::counts_to_json(r, d.extra)},
+            {"served", d.feasibility.status == prover::Feasibility::Status::feasible},
+            {"least_additions", std::move(least)},
+            {"least_additions_capped", d.least.alternatives_capped},
+            {"least_cost", d.least.value},
+            {"least_added_bits", d.channels.unmatched_bits},
+            {"channels_ok", d.channels_ok},
+            {"unknown", d.unknown}};
+  if (d.minimal_ok) j["minimal"] = *d.minimal_ok;
+  if (d.feasibility.status == prover::Feasibility::Status::feasible) j["installation"] = d.feasibility.witness;
+  return j;
+}
+
+json check_report_json(const std::vector<driver::CheckedProgram>& programs) {
+  json files = json::array();
+  for (const driver::CheckedProgram& p : programs) {
+    json diags = json::array();
+    for (const diag::Diagnostic& d : p.diags.items()) diags.push_back(diagnostic_json(*p.sources, d));
+    json claims = json::array();
+    for (const driver::CheckedClaim& c : p.claims) {
+      json dirs = json::array();
+      for (const prover::DirectionResult& d : c.result.directions) dirs.push_back(direction_json(p.model.resources, d));
+      claims.push_back({{"claim", c.source->text},
+                        {"location", position(*p.sources, c.source->span)},
+                        {"verdict", c.result.verdict == prover::Verdict::holds     ? "holds"
+                                    : c.result.verdict == prover::Verdict::refuted ? "refuted"
+                                                                                   : "unknown"},
+                        {"outcome", outcome(c.result)},
+                        {"kernel", c.result.kernel.accepted() ? "accepted" : kernel::rejection_name(c.result.kernel.rejection)},
+                        {"search_nodes", c.result.nodes},
+                        {"directions", std::move(dirs)}});
+    }
+    files.push_back({{"file", p.root.string()}, {"diagnostics", std::move(diags)}, {"claims", std::move(claims)}});
+  }
+  return {{"format", "iinv-report"}, {"version", report_version}, {"tool", std::string("iinv ") + IINV_VERSION},
+          {"exit_code", driver::exit_code(programs)}, {"files", std::move(files)}};
+}
+
+json sarif_report(const std::vector<driver::CheckedProgram>& programs) {
+  json results = json::array();
+  auto region = [](const json& pos) {
+    return json{{"startLine", pos["line"]}, {"startColumn", pos["column"]}, {"endLine", pos["end_line"]},
+                {"endColumn", pos["end_column"]}};
+  };
+  auto location = [&](const json& pos) {
+    return json::array({{{"physicalLocation", {{"artifactLocation", {{"uri", pos["file"]}}}, {"region", region(pos)}}}}});
+  };
+  for (const driver::CheckedProgram& p : programs) {
+    for (const diag::Diagnostic& d : p.diags.items()) {
+      const json pos = position(*p.sources, d.span);
+      results.push_back({{"ruleId", d.code.empty() ? "iinv" : d.code},
+                         {"level", d.severity == diag::Severity::error ? "error" : "warning"},
+                         {"message", {{"text", d.message + (d.help ? " (" + *d.help + ")" : "")}}},
+                         {"locations", location(pos)}});
+    }
+    for (const driver::CheckedClaim& c : p.claims) {
+      const std::string o = outcome(c.result);
+      if (o == "as-written") continue;
+      std::string text = "claim " + c.source->text + ": ";
+      text += o == "unknown" ? "unknown (search budget ran out)"
+              : o == "kernel-rejected" ? "the kernel rejected the certificate"
+                                       : std::string("does not come out as written: the relation ") +
+                                             (c.result.verdict == prover::Verdict::holds ? "holds" : "is refuted");
+      for (const prover::DirectionResult& d : c.result.directions) {
+        text += "; " + d.from->name + " <= " + d.to->name + " needs R* = " + format_least(p.model.resources, d.least) +
+                ", k* = " + std::to_string(d.channels.unmatched_bits);
+      }
+      results.push_back({{"ruleId", o == "unknown" ? "claim-unknown" : "claim-fails"},
+                         {"level", o == "unknown" ? "warning" : "error"},
+                         {"message", {{"text", text}}},
+                         {"locations", location(position(*p.sources, c.source->span))}});
+    }
+  }
+  json rules = json::array({{{"id", "claim-fails"}, {"shortDescription", {{"text", "A claim does not come out as written"}}}},
+                            {{"id", "claim-unknown"}, {"shortDescription", {{"text", "A claim's search ran out of budget"}}}}});
+  return {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
+          {"version", "2.1.0"},
+          {"runs", json::array({{{"tool", {{"driver", {{"name", "iinv"}, {"version", IINV_VERSION}, {"rules", rules}}}}},
+                                 {"results", std::move(results)}}})}};
+}
+
+}  // namespace iinv::report

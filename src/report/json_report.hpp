@@ -1,0 +1,18 @@
+#pragma once
+/// Machine-readable results (schemas/report.schema.json) and SARIF 2.1.0 for CI annotations.
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "driver/check.hpp"
+
+namespace iinv::report {
+
+inline constexpr int report_version = 1;
+
+nlohmann::json direction_json(const calc::ResourceTable& resources, const prover::DirectionResult& d);
+nlohmann::json check_report_json(const std::vector<driver::CheckedProgram>& programs);
+nlohmann::json sarif_report(const std::vector<driver::CheckedProgram>& programs);
+nlohmann::json diagnostic_json(const diag::SourceManager& sources, const diag::Diagnostic& d);
+
+}  // namespace iinv::report

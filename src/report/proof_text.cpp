@@ -1,0 +1,214 @@
+#include "report/proof_text.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "calculus/demand.hpp"
+
+namespace iinv::report {
+
+namespace {
+
+std::string pad(int n) { return std::string(static_cast<std::size_t>(n), ' '); }
+
+std::string braces(const calc::ResourceTable& r, const calc::ResourceCounts& c) { return "{" + calc::format_counts(r, c) + "}"; }
+
+std::uint64_t get(const calc::ResourceCounts& c, calc::ResourceId id) {
+  auto it = c.find(id);
+  return it == c.end() ? 0 : it->second;
+}
+
+void print_unfolding(std::ostream& out, const calc::ResourceTable& r, const calc::SkillTable& skills,
+                     const calc::Protocol& from, int indent) {
+  out << pad(indent) << "demands of " << from.name << " (each agent on its own robot):\n";
+  for (const calc::Agent& a : from.agents) {
+    std::vector<calc::DemandStep> trace;
+    const calc::Demand d = calc::peak_demand(r, skills, a.program, a.inventory, &trace);
+    const std::string who = a.is_array ? fmt::format("{}[{}]", a.name, a.count) : a.name;
+    out << pad(indent + 2) << fmt::format("{} on {} runs {}: D = {}\n", who, a.robot,
+                                          calc::format_program(skills, a.program), calc::format_demand(r, d));
+    // The derivation, innermost first as computed; deepest steps are the primitives.
+    std::reverse(trace.begin(), trace.end());
+    std::size_t shown = 0;
+    for (const calc::DemandStep& s : trace) {
+      if (++shown > 24) {
+        out << pad(indent + 6) << fmt::format("... {} more steps\n", trace.size() - 24);
+        break;
+      }
+      out << pad(indent + 4 + 2 * std::min(s.depth, 8))
+          << fmt::format("D({}) = {}   by {}\n", s.expression, calc::format_demand(r, s.demand), s.law);
+    }
+  }
+  if (!from.offboard.empty()) out << pad(indent + 2) << "off-board: " << braces(r, from.offboard) << "\n";
+}
+
+void print_installation(std::ostream& out, const calc::ResourceTable& r, const prover::DirectionResult& d,
+                        const calc::Assignment& x, int indent) {
+  out << pad(indent) << "installation (instances moved between bodies freely; one instance on one agent):\n";
+  for (std::size_t g = 0; g < d.problem.groups.size(); ++g) {
+    const calc::DemandGroup& group = d.problem.groups[g];
+    std::string agents;
+    for (const std::string& a : group.agents) agents += (agents.empty() ? "" : ", ") + a;
+    for (std::size_t c = 0; c < group.covers.size(); ++c) {
+      if (x[g][c] == 0) continue;
+      out << pad(indent + 2)
+          << fmt::format("{} agent(s) of {} {}take {}\n", x[g][c], agents,
+                         group.pool == calc::off_board ? "(off-board pool) " : "", braces(r, group.covers[c]));
+    }
+  }
+  const auto used = calc::usage(d.problem, x);
+  out << pad(indent + 2) << fmt::format("{:<20} {:>8} {:>12} {:>10}\n", "resource", "needed", "from " + d.to->name, "added");
+  for (int pool : {calc::on_body, calc::off_board}) {
+    for (const auto& [id, n] : used[pool]) {
+      const std::uint64_t have = get(d.problem.available[pool], id);
+      const std::uint64_t from_b = std::min(n, have);
+      out << pad(indent + 2)
+          << fmt::format("{:<20} {:>8} {:>12} {:>10}\n", r[id].name + (pool == calc::off_board ? " (off-board)" : ""), n,
+                         from_b, n - from_b);
+    }
+  }
+  std::set<calc::ResourceId> mechanics;
+  for (const calc::DemandGroup& g : d.problem.groups) mechanics.insert(g.demand.mechanics.begin(), g.demand.mechanics.end());
+  if (!mechanics.empty()) {
+    std::string names;
+    for (calc::ResourceId m : mechanics) names += (names.empty() ? "" : ", ") + r[m].name;
+    out << pad(indent + 2) << "mechanics relied on (free): " << names << "\n";
+  }
+}
+
+void print_channels(std::ostream& out, const prover::DirectionResult& d, std::optional<std::uint64_t> bits, int indent) {
+  const auto& a = d.from->channels;
+  const auto& b = d.to->channels;
+  std::uint64_t total = 0;
+  for (const calc::Channel& c : a) total += c.multiplicity;
+  out << pad(indent) << fmt::format("channels: {} of {}'s {} channel(s) carried by {}'s\n", total - [&] {
+    std::uint64_t left = 0;
+    for (const calc::Channel& c : a) left += c.multiplicity;
+    for (const auto& m : d.channels.assignments) left -= m.count;
+    return left;
+  }(), d.from->name, total, d.to->name);
+  for (const calc::ChannelAssignment& m : d.channels.assignments) {
+    const calc::Channel& ca = a[m.a];
+    const calc::Channel& cb = b[m.b];
+    out << pad(indent + 2)
+        << fmt::format("{} x {} {} -> {} ({} bits) on {} {} ({} bits)\n", m.count,
+                       ca.kind == calc::Channel::Kind::link ? "link" : "broadcast", ca.from, fmt::join(ca.to, ", "),
+                       ca.bits, cb.label.empty() ? "channel" : cb.label, cb.from, cb.bits);
+  }
+  out << pad(indent + 2)
+      << fmt::format("added communication: {} bits{}\n", d.channels.unmatched_bits,
+                     bits ? fmt::format(" (allowed {})", *bits) : std::string(" (any allowed)"));
+}
+
+// Why nothing less works: the counting bound at the root when the tree is one leaf, else the search size.
+void print_refutation(std::ostream& out, const calc::ResourceTable& r, const prover::DirectionResult& d, int indent) {
+  const calc::BoundNode& tree = d.feasibility.tree;
+  if (tree.leaf) {
+    out << pad(indent) << "counting bound:";
+    calc::ResourceCounts common_use[2];
+    for (const calc::DemandGroup& g : d.problem.groups) {
+      calc::ResourceCounts common = g.covers.front();
+      for (const calc::Cover& c : g.covers) {
+        for (auto it = common.begin(); it != common.end();) {
+          const std::uint64_t m = std::min(it->second, get(c, it->first));
+          if (m == 0) it = common.erase(it);
+          else { it->second = m; ++it; }
+        }
+      }
+      for (const auto& [id, n] : common) common_use[g.pool][id] += n * g.count;
+    }
+    bool any = false;
+    for (int pool : {calc::on_body, calc::off_board}) {
+      for (const auto& [id, n] : common_use[pool]) {
+        const std::uint64_t have = get(d.problem.available[pool], id) + get(d.extra, id);
+        if (n > have) {
+          out << fmt::format("\n{}{} needs {} x {} at once{}, {} and the additions have {}", pad(indent + 2),
+                             d.from->name, n, r[id].name, pool == calc::off_board ? " off-board" : "", d.to->name, have);
+          any = true;
+        }
+      }
+    }
+    if (!any) out << " the demands' common part already exceeds what is there";
+    out << "\n";
+  } else {
+    out << pad(indent) << fmt::format("exhaustive case split over which covers the agents take: {} cases, none served\n",
+                                      calc::tree_size(tree));
+  }
+}
+
+}  // namespace
+
+std::string format_least(const calc::ResourceTable& r, const prover::Optimum& least) {
+  std::string out;
+  for (const calc::ResourceCounts& c : least.least_additions) out += (out.empty() ? "" : " | ") + braces(r, c);
+  if (out.empty()) out = "{}";
+  if (least.alternatives_capped) out += " | ... (list capped)";
+  return out + fmt::format(" (cost {})", least.value);
+}
+
+void print_direction(std::ostream& out, const calc::ResourceTable& r, const calc::SkillTable& skills,
+                     const prover::DirectionResult& d, std::optional<std::uint64_t> bits, bool minimal,
+                     const Style& style, int indent) {
+  using S = prover::Feasibility::Status;
+  const bool served = d.feasibility.status == S::feasible;
+  const std::string rel = bits ? fmt::format("<={}", *bits) : "<=";
+  const std::string head = fmt::format("{} {} {}{}", d.from->name, rel, d.to->name,
+                                       d.extra.empty() ? "" : " + " + calc::format_counts(r, d.extra));
+  std::string verdict = d.unknown ? style.warn("unknown (budget: " + d.unknown_reason + ")")
+                        : served && d.channels_ok && (!minimal || d.minimal_ok.value_or(false)) ? style.good("holds")
+                                                                                                 : style.bad("fails");
+  out << pad(indent) << head << ": " << verdict << "\n";
+  out << pad(indent + 2)
+      << fmt::format("least additions R* = {}, least added communication k* = {} bits\n", format_least(r, d.least),
+                     d.channels.unmatched_bits);
+  print_unfolding(out, r, skills, *d.from, indent + 2);
+  out << pad(indent + 2) << fmt::format("{}'s signature: {}", d.to->name, braces(r, d.problem.available[calc::on_body]));
+  if (!d.problem.available[calc::off_board].empty()) out << ", off-board " << braces(r, d.problem.available[calc::off_board]);
+  out << "\n";
+  if (served) {
+    print_installation(out, r, d, d.feasibility.witness, indent + 2);
+  } else if (d.feasibility.status == S::infeasible) {
+    out << pad(indent + 2) << "not served with " << (d.extra.empty() ? "nothing added" : braces(r, d.extra)) << ":\n";
+    print_refutation(out, r, d, indent + 4);
+  }
+  print_channels(out, d, bits, indent + 2);
+  if (minimal && served) {
+    if (d.minimal_ok.value_or(false)) {
+      out << pad(indent + 2)
+          << fmt::format("minimal: no addition cheaper than cost {} serves {} ({} cases checked), none inside R works\n",
+                         calc::total_cost(r, d.extra), d.from->name, d.minimal_tree_nodes);
+    } else if (d.better) {
+      const auto better = calc::additions_needed(d.problem, *d.better);
+      out << pad(indent + 2)
+          << fmt::format("not minimal: {} (cost {}) serves too\n", braces(r, better), calc::total_cost(r, better));
+    }
+  }
+}
+
+void print_claim(std::ostream& out, const driver::CheckedProgram& program, const driver::CheckedClaim& claim,
+                 const Style& style, bool verbose) {
+  const prover::ClaimResult& r = claim.result;
+  const std::string where = diag::location(*program.sources, claim.source->span);
+  std::string outcome;
+  if (!r.kernel.accepted()) {
+    outcome = style.bad(fmt::format("kernel rejected the certificate ({}: {})", kernel::rejection_name(r.kernel.rejection),
+                                    r.kernel.detail));
+  } else if (r.verdict == prover::Verdict::unknown) {
+    outcome = style.warn("unknown (budget)");
+  } else {
+    outcome = (r.verdict == prover::Verdict::holds ? "holds" : "refuted") +
+              std::string(r.as_written ? ", as written" : ", NOT as written");
+    outcome = r.as_written ? style.good(outcome) : style.bad(outcome);
+  }
+  out << style.bold(where) << "  claim " << claim.source->text << "\n  " << outcome;
+  if (r.certificate && r.kernel.accepted()) out << style.dim("  [certificate checked by the kernel]");
+  out << "\n";
+  if (!verbose && r.as_written) return;
+  for (const prover::DirectionResult& d : r.directions) {
+    const bool minimal = r.claim.minimal && &d == &r.directions.front();
+    print_direction(out, program.model.resources, program.model.skills, d, r.claim.bits, minimal, style, 4);
+  }
+}
+
+}  // namespace iinv::report
