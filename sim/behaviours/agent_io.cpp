@@ -95,6 +95,7 @@ void AgentIo::end_tick() {
     world_.wheels(robot_).drive_off();
     commanded_speed_ = 0.0;
   }
+  drive_in_effect_ = drive_commanded_;
   if (!steer_commanded_) world_.wheels(robot_).steer_off();
 }
 

@@ -63,8 +63,9 @@ class AgentIo {
   void drive(double speed);
   void steer(double rate);
   void hold_heading();
+  /// The drive command in effect during the last world step (a predicate ticks before this tick's commands).
   double commanded_speed() const { return commanded_speed_; }
-  bool drive_commanded() const { return drive_commanded_; }
+  bool drive_in_effect() const { return drive_in_effect_; }
 
   // A priori state and off-board models.
   void set_path(PathInfo path) { path_ = std::move(path); }
@@ -101,6 +102,7 @@ class AgentIo {
   std::set<std::string> used_;
   double commanded_speed_ = 0.0;
   bool drive_commanded_ = false;
+  bool drive_in_effect_ = false;
   bool steer_commanded_ = false;
   std::optional<BumperReading> bumper_cache_;
 };

@@ -15,7 +15,7 @@ class Blocked : public Behaviour {
  public:
   explicit Blocked(const BehaviourSettings& settings) : settings_(settings) {}
   Status tick(AgentIo& io) override {
-    const bool stalled = io.drive_commanded() && std::abs(io.commanded_speed()) > 0.0 &&
+    const bool stalled = io.drive_in_effect() && std::abs(io.commanded_speed()) > 0.0 &&
                          std::abs(io.wheel_speed()) < settings_.blocked_speed_fraction * std::abs(io.commanded_speed());
     stalled_time_ = stalled ? stalled_time_ + io.time_step() : 0.0;
     return answer(stalled_time_ >= settings_.blocked_time);
