@@ -178,9 +178,12 @@ void run_plan(const CommonOptions& options, const MemsPartLookup& lookup, int ce
 void run_simulate(const CommonOptions& options, const MemsPartLookup& lookup, int cells, std::uint64_t seed, int trials) {
   const auto parts = load_parts(options, lookup);
   const auto& [name, part] = parts.front();
-  const Plan plan = plan_orientation(part, Device::squeeze_field, options.slack > 0 ? std::optional(options.slack) : std::nullopt);
-  if (!plan.exists) fail(1, name + ": " + plan.reason);
   const ArrayGeometry array = array_with_cells(cells);
+  // Agreement within a tolerance tied to the cell size (two pitches over the part's radius); the plan's slack
+  // defaults to the same, so that each squeeze is robust to the array's discretisation.
+  const double tolerance = 2.0 * std::max(array.cell_width, array.cell_height) / part.radius();
+  const Plan plan = plan_orientation(part, Device::squeeze_field, options.slack > 0 ? options.slack : tolerance);
+  if (!plan.exists) fail(1, name + ": " + plan.reason);
   if (2 * part.radius() > std::min(array.columns * array.cell_width, array.rows * array.cell_height))
     fail(2, name + ": the part does not fit on an array of " + std::to_string(cells) + " cells");
   std::mt19937_64 generator(seed);
@@ -201,8 +204,6 @@ void run_simulate(const CommonOptions& options, const MemsPartLookup& lookup, in
     runs.push_back({{"start_rad", poses.front().angle}, {"final_rad", final_angle}});
     snapshots.push_back(poses);
   }
-  // Agreement within a tolerance tied to the cell size: one pitch over the part's radius.
-  const double tolerance = std::max(array.cell_width, array.cell_height) / part.radius();
   double spread = 0.0;
   for (double f : finals) {
     const double gap = std::fmod(std::abs(f - finals.front()), plan.period);
