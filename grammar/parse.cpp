@@ -12,11 +12,6 @@ namespace rules {
 BOOST_SPIRIT_INSTANTIATE(declaration_type, iterator_type, context_type)
 }  // namespace rules
 
-namespace {
-// Past this many errors a file is most likely not a spec at all; more messages would only bury the first.
-constexpr std::size_t max_errors_per_file = 100;
-}  // namespace
-
 ast::File parse(const diag::SourceManager& sources, diag::FileId file, diag::Diagnostics& diags) {
   const std::string& text = sources.file(file).text();
   const char* const begin = text.data();
@@ -27,11 +22,12 @@ ast::File parse(const diag::SourceManager& sources, diag::FileId file, diag::Dia
   parse_state state;
   state.base_ = begin;
   state.file_ = file;
+  state.diags_ = &diags;
+  state.stack_base_ = reinterpret_cast<std::uintptr_t>(__builtin_frame_address(0));
 
-  std::size_t errors = 0;
   const char* it = begin;
   while ((it = lex::skip_trivia(it, end)) != end) {
-    if (errors == max_errors_per_file) {
+    if (state.errors_ >= max_errors_per_file) {
       diags.error(state.span(it, lex::token_end(it, end)), codes::too_many_errors,
                   "too many syntax errors; the rest of the file is not read");
       break;
@@ -55,7 +51,7 @@ ast::File parse(const diag::SourceManager& sources, diag::FileId file, diag::Dia
       report_too_deep(diags, state, too_deep.where, end);
       it = recover(statement, too_deep.where, end);
     }
-    ++errors;
+    ++state.errors_;
   }
   return result;
 }

@@ -10,6 +10,7 @@
 
 #include "ast/names.hpp"
 #include "grammar/lexical.hpp"
+#include "grammar/recovery.hpp"
 #include "grammar/state.hpp"
 
 namespace iinv::grammar::prim {
@@ -236,7 +237,7 @@ struct nested_directive : x3::unary_parser<Subject, nested_directive<Subject>> {
   template <typename It, typename Context, typename RContext, typename Attribute>
   bool parse(It& first, const It& last, const Context& context, RContext& rcontext, Attribute& attr) const {
     parse_state& st = state(context);
-    if (st.depth_ >= max_nesting_depth) {
+    if (st.too_deep(reinterpret_cast<std::uintptr_t>(__builtin_frame_address(0)))) {
       x3::skip_over(first, last, context);
       throw nesting_too_deep{first};
     }
@@ -256,6 +257,45 @@ struct nested_gen {
   constexpr nested_directive<typename x3::extension::as_parser<Subject>::value_type> operator[](
       const Subject& subject) const {
     return nested_directive<typename x3::extension::as_parser<Subject>::value_type>(x3::as_parser(subject));
+  }
+};
+
+/// `recovering[item]` for the items of a block: a syntax error inside one item is reported, the item is
+/// skipped (recover_item) and the block goes on, so one bad `agent` line keeps the rest of its protocol.
+template <typename Subject>
+struct recovering_directive : x3::unary_parser<Subject, recovering_directive<Subject>> {
+  using base_type = x3::unary_parser<Subject, recovering_directive<Subject>>;
+  static const bool is_pass_through_unary = true;
+  static const bool handles_container = Subject::handles_container;
+  constexpr explicit recovering_directive(const Subject& inner) : base_type(inner) {}
+  template <typename It, typename Context, typename RContext, typename Attribute>
+  bool parse(It& first, const It& last, const Context& context, RContext& rcontext, Attribute& attr) const {
+    x3::skip_over(first, last, context);
+    const It start = first;
+    parse_state& st = state(context);
+    if (st.diags_ == nullptr || st.errors_ + 1 >= max_errors_per_file) {
+      return this->subject.parse(first, last, context, rcontext, attr);
+    }
+    try {
+      return this->subject.parse(first, last, context, rcontext, attr);
+    } catch (const x3::expectation_failure<It>& failure) {
+      report_expectation(*st.diags_, st, failure.where(), last, failure.which());
+      first = recover_item(start, failure.where(), last);
+    } catch (const nesting_too_deep& too_deep) {
+      report_too_deep(*st.diags_, st, too_deep.where, last);
+      first = recover_item(start, too_deep.where, last);
+    }
+    st.construct_.clear();
+    ++st.errors_;
+    return first != start;  // no progress would loop the enclosing `*`; let the block report instead
+  }
+};
+
+struct recovering_gen {
+  template <typename Subject>
+  constexpr recovering_directive<typename x3::extension::as_parser<Subject>::value_type> operator[](
+      const Subject& subject) const {
+    return recovering_directive<typename x3::extension::as_parser<Subject>::value_type>(x3::as_parser(subject));
   }
 };
 
@@ -287,6 +327,7 @@ inline constexpr string_parser string{};
 inline constexpr span_gen span_of{};
 inline constexpr nested_gen nested{};
 inline constexpr annotated_gen annotated{};
+inline constexpr recovering_gen recovering{};
 constexpr keyword_parser kw(std::string_view word) { return keyword_parser(word); }
 constexpr keyword_name_parser kw_name(std::string_view word) { return keyword_name_parser(word); }
 

@@ -42,23 +42,29 @@ bool names_a_name(std::string_view expected) {
   return false;
 }
 
-}  // namespace
-
-const char* recover(const char* begin, const char* error, const char* end) {
+// The brace depth at `error`, counted from `begin`, decides which `;` or `}` ends the statement.
+int depth_at(const char* begin, const char* error, const char* end) {
   int depth = 0;
-  const char* p = begin;
-  // The brace depth at the error decides which `;` or `}` ends the statement.
-  for (p = lex::skip_trivia(p, end); p < error && p < end; p = lex::skip_trivia(p, end)) {
+  for (const char* p = lex::skip_trivia(begin, end); p < error && p < end; p = lex::skip_trivia(p, end)) {
     if (*p == '{') ++depth;
     if (*p == '}' && depth > 0) --depth;
     p = lex::token_end(p, end);
   }
-  for (p = lex::skip_trivia(error < begin ? begin : error, end); p < end; p = lex::skip_trivia(p, end)) {
+  return depth;
+}
+
+// Skips from `error` to the end of what started at `begin`. `in_block`: the `}` that closes the enclosing
+// block is left for the block to consume.
+const char* skip_to_end(const char* begin, const char* error, const char* end, bool in_block) {
+  int depth = depth_at(begin, error, end);
+  for (const char* p = lex::skip_trivia(error < begin ? begin : error, end); p < end;
+       p = lex::skip_trivia(p, end)) {
     const char* next = lex::token_end(p, end);
     if (p > begin && lex::is_name_start(*p) && lex::is_declaration_keyword(token_text(p, end))) return p;
     if (*p == '{') {
       ++depth;
     } else if (*p == '}') {
+      if (in_block && depth == 0) return p;
       if (depth <= 1) return next;
       --depth;
     } else if (*p == ';' && depth == 0) {
@@ -67,6 +73,16 @@ const char* recover(const char* begin, const char* error, const char* end) {
     p = next;
   }
   return end;
+}
+
+}  // namespace
+
+const char* recover(const char* begin, const char* error, const char* end) {
+  return skip_to_end(begin, error, end, false);
+}
+
+const char* recover_item(const char* begin, const char* error, const char* end) {
+  return skip_to_end(begin, error, end, true);
 }
 
 void report_expectation(diag::Diagnostics& diags, const parse_state& state, const char* where,
@@ -113,7 +129,7 @@ void report_no_declaration(diag::Diagnostics& diags, const parse_state& state, c
 
 void report_too_deep(diag::Diagnostics& diags, const parse_state& state, const char* where, const char* end) {
   diags.error(token_span(state, where, end), codes::too_deep,
-              "program nested too deeply (more than " + std::to_string(max_nesting_depth) + " levels)")
+              "program nested too deeply (the limit is " + std::to_string(max_nesting_depth) + " levels)")
       .help = "split it into named skills";
 }
 

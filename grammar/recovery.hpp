@@ -12,6 +12,10 @@ namespace iinv::grammar {
 /// declaration keyword (a statement that lost its `;` or `}`). Always past `begin` when begin < end.
 const char* recover(const char* begin, const char* error, const char* end);
 
+/// Where parsing resumes after a syntax error in a block item (a protocol item, a scenario entry) that
+/// starts at `begin`: after its `;`, or before the `}` that closes the block or a declaration keyword.
+const char* recover_item(const char* begin, const char* error, const char* end);
+
 /// Reports a failed expectation: `which` is what X3 expected (a rule name, a literal, a special marker).
 void report_expectation(diag::Diagnostics& diags, const parse_state& state, const char* where,
                         const char* end, std::string_view which);

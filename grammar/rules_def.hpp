@@ -19,6 +19,7 @@ using prim::kw;
 using prim::annotated;
 using prim::named;
 using prim::nested;
+using prim::recovering;
 using prim::span_of;
 using x3::lit;
 
@@ -133,7 +134,7 @@ const x3::rule<condition_term_class, ast::ConditionTerm> condition_term = "a pre
 // What may follow a `;` inside a program; anything else (a statement keyword, `}`) ends the statement.
 const auto program_start = lit('(') | kw("repeat") | kw("if") | kw("skip") | prim::name;
 
-const auto expr_def = annotated[par[set_val] >> *(lit(';') >> &program_start > par[extend_nary<ast::ExprKind::sequence>{}])];
+const auto expr_def = annotated[par[set_val] >> *((lit(';') >> &program_start) > par[extend_nary<ast::ExprKind::sequence>{}])];
 const auto par_def = annotated[post[set_val] >> *(lit('|') > post[extend_nary<ast::ExprKind::parallel>{}])];
 const auto post_def = annotated[pre[set_val] >> -(kw("until") > condition[wrap_until])];
 const auto pre_def = annotated[(kw("repeat") > nested[pre][make_repeat]) |
@@ -235,7 +236,7 @@ const auto uses_item_def = annotated[kw("uses") > counted_list[assign(&ast::Uses
 const auto set_both_ways = [](auto& ctx) { x3::_val(ctx).both_ways = true; };
 const auto arrow = named(lit("<->")[set_both_ways] | lit("->"), "'->' or '<->'");
 const auto link_first_segment_def = annotated[agent_name[assign(&ast::LinkSegment::from)] > arrow > agent_name[append(&ast::LinkSegment::to)]];
-const auto link_segment_def = annotated[agent_name[assign(&ast::LinkSegment::from)] >> arrow > agent_name[append(&ast::LinkSegment::to)]];
+const auto link_segment_def = annotated[(agent_name[assign(&ast::LinkSegment::from)] >> arrow) > agent_name[append(&ast::LinkSegment::to)]];
 // `link a -> b, c`: a bare name after a comma is one more target of the segment before it.
 const auto add_link_target = [](auto& ctx) {
   ast::LinkSegment& segment = x3::_val(ctx).segments.back();
@@ -265,7 +266,7 @@ const auto set_base = [](auto& ctx) {
 const auto push_rebind = [](auto& ctx) {
   x3::_val(ctx).alias_form.rebinds.push_back(std::move(x3::_attr(ctx)));
 };
-const auto protocol_block = lit('{') > *protocol_item[push_item] >
+const auto protocol_block = lit('{') > *recovering[protocol_item[push_item]] >
                             named(lit('}'), "a protocol item (agent, uses, link, broadcast, couple) or '}'");
 const auto protocol_alias = lit('=') > protocol_name[set_base] > kw("with") > rebind[push_rebind] >
                             *(',' > rebind[push_rebind]) > ';';
@@ -302,7 +303,7 @@ const auto scenario_entry_def = annotated[key_name[assign(&ast::ScenarioEntry::k
                                 *scenario_value[append(&ast::ScenarioEntry::values)] > ';'];
 const auto scenario_end = named(lit('}'), "a scenario entry `KEY VALUE;` or '}'");
 const auto scenario_decl_def = annotated[kw("scenario") > scenario_name[assign(&ast::ScenarioDecl::name)] > '{' >
-                               *scenario_entry[append(&ast::ScenarioDecl::entries)] > scenario_end];
+                               *recovering[scenario_entry[append(&ast::ScenarioDecl::entries)]] > scenario_end];
 
 // Claims (§6).
 template <ast::Relation R>
@@ -332,13 +333,13 @@ const auto relation_operator = span_of[lit("<=")][set_relation<ast::Relation::re
                                span_of[lit(">=")][set_relation<ast::Relation::reduced_by>] |
                                span_of[lit('=')][set_relation<ast::Relation::equivalent>];
 // Additions and `minimal` are accepted after any relation; elab reports them on `=` and `>=`.
-const auto reduction_tail = relation_operator >> -prim::count[set_claim_bits] >
+const auto reduction_tail = (relation_operator >> -prim::count[set_claim_bits]) >
                             side_name[assign(&ast::ClaimDecl::rhs)] >
                             -(span_of[lit('+')][begin_additions] > counted_list[set_additions]) >
                             -span_of[kw("minimal")][set_minimal];
 const auto simulation_tail = span_of[lit('~')][set_simulation] > side_name[assign(&ast::ClaimDecl::rhs)] >
                              kw("by") > kw("simulation") > scenario_name[assign(&ast::ClaimDecl::scenario)] >
-                             -(lit('{') > *scenario_entry[append(&ast::ClaimDecl::overrides)] > scenario_end);
+                             -(lit('{') > *recovering[scenario_entry[append(&ast::ClaimDecl::overrides)]] > scenario_end);
 const auto set_claim_negated = [](auto& ctx) { x3::_val(ctx).negated = true; };
 const auto claim_decl_def = annotated[kw("claim") > -kw("not")[set_claim_negated] > side_name[assign(&ast::ClaimDecl::lhs)] >
                             named(reduction_tail | simulation_tail, "a relation ('<=', '=', '>=' or '~')") > ';'];

@@ -16,7 +16,7 @@ TEST(Errors, SeveralErrorsInOneFileAreAllReported) {
       "skill repeat uses b;\n"                // 3: reserved word, col 7
       "robot R has b\n"                       // 4: lost its `;`, seen at `claim` on line 5
       "claim x <= y;\n"                       // 5: fine, recovery stops before `claim`
-      "protocol p { agent r : R runs ; }\n"   // 6: no program, col 31
+      "protocol p { agent r : R runs ; }\n"   // 6: no program, col 31; `p` is kept, without the item
       "skill ok uses b;\n");                  // 7: fine
   EXPECT_EQ(p->messages(),
             "1:14: expected a resource kind in the resource declaration, found `;` [E0001]\n"
@@ -24,10 +24,11 @@ TEST(Errors, SeveralErrorsInOneFileAreAllReported) {
             "[E0002]\n"
             "5:1: expected ';' after the robot declaration, found the reserved word `claim` [E0001]\n"
             "6:31: expected a program in the agent item, found `;` [E0001]\n");
-  ASSERT_EQ(p->file.declarations.size(), 3u);
+  ASSERT_EQ(p->file.declarations.size(), 4u);
   EXPECT_EQ(p->get<ast::ResourceDecl>(0).name.text, "b");
   EXPECT_EQ(p->get<ast::ClaimDecl>(1).lhs.text, "x");
-  EXPECT_EQ(p->get<ast::SkillDecl>(2).name.text, "ok");
+  EXPECT_TRUE(p->get<ast::ProtocolDecl>(2).items.empty());
+  EXPECT_EQ(p->get<ast::SkillDecl>(3).name.text, "ok");
 }
 
 TEST(Errors, MissingSemicolonNamesTheStatement) {
@@ -38,22 +39,40 @@ TEST(Errors, MissingSemicolonNamesTheStatement) {
   EXPECT_EQ(p->get<ast::ResourceDecl>(0).name.text, "b");
 }
 
-TEST(Errors, RecoveryInsideABlockSkipsToItsClosingBrace) {
+TEST(Errors, RecoveryInsideABlockSkipsOneItem) {
   auto p = parse_text(
       "protocol p {\n"
       "  agent r : R runs a;\n"
       "  link r => s : x;\n"  // 3:10
-      "  agent s : R runs b;\n"
+      "  agent s : R runs (b;\n"  // 4:22
+      "  couple r, s through box;\n"
       "}\n"
       "skill c uses d;\n"
-      "scenario s { a 1; b 2 ..; }\n"  // 7:25
+      "scenario s { a 1; b 2 ..; c \"x\"; }\n"  // 8:25
       "skill e uses f;\n");
   EXPECT_EQ(p->messages(),
             "3:10: expected '->' or '<->' in the link, found `=` [E0001]\n"
-            "7:25: expected a number in the scenario entry, found `;` [E0001]\n");
-  ASSERT_EQ(p->file.declarations.size(), 2u);
+            "4:22: expected ')' in the agent item, found `;` [E0001]\n"
+            "8:25: expected a number in the scenario entry, found `;` [E0001]\n");
+  ASSERT_EQ(p->file.declarations.size(), 4u);
+  const auto& proto = p->get<ast::ProtocolDecl>(0);
+  ASSERT_EQ(proto.items.size(), 2u);  // the good agent and the couple
+  EXPECT_TRUE(std::holds_alternative<ast::CoupleItem>(proto.items[1]));
+  EXPECT_EQ(p->text(proto.span).substr(0, 12), "protocol p {");
+  EXPECT_EQ(p->get<ast::SkillDecl>(1).name.text, "c");
+  const auto& scenario = p->get<ast::ScenarioDecl>(2);
+  ASSERT_EQ(scenario.entries.size(), 2u);
+  EXPECT_EQ(scenario.entries[1].key.text, "c");
+  EXPECT_EQ(p->get<ast::SkillDecl>(3).name.text, "e");
+}
+
+TEST(Errors, BlockThatLostItsClosingBrace) {
+  auto p = parse_text("protocol p {\n  agent r : R runs a;\nskill c uses d;\n");
+  EXPECT_EQ(p->messages(),
+            "3:1: expected a protocol item (agent, uses, link, broadcast, couple) or '}' in the protocol "
+            "declaration, found the reserved word `skill` [E0001]\n");
+  ASSERT_EQ(p->file.declarations.size(), 1u);
   EXPECT_EQ(p->get<ast::SkillDecl>(0).name.text, "c");
-  EXPECT_EQ(p->get<ast::SkillDecl>(1).name.text, "e");
 }
 
 TEST(Errors, MessagesForCommonMistakes) {

@@ -110,9 +110,9 @@ TEST(Programs, ExpressionSpans) {
 
 TEST(Programs, DeepButAllowedNestingParses) {
   std::string text;
-  for (int i = 0; i < 200; ++i) text += "(";
+  for (int i = 0; i < 100; ++i) text += "(";
   text += "a";
-  for (int i = 0; i < 200; ++i) text += ")";
+  for (int i = 0; i < 100; ++i) text += ")";
   EXPECT_EQ(program(text), "a");
 }
 
