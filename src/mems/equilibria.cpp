@@ -91,7 +91,7 @@ OrientationModel orientation_model(const Polygon& part, Device device) {
 }
 
 std::vector<Equilibrium> find_equilibria(const OrientationModel& model, std::size_t samples) {
-  if (samples == 0) samples = std::max<std::size_t>(2048, 16 * model.vertex_count);
+  if (samples == 0) samples = std::max<std::size_t>(2048, 8 * model.vertex_count);
   const double step = pi / static_cast<double>(samples);
   std::vector<double> slopes(samples + 1);
   for (std::size_t i = 0; i < samples; ++i) slopes[i] = model.slope(step * static_cast<double>(i));
@@ -129,6 +129,11 @@ std::vector<Equilibrium> find_equilibria(const OrientationModel& model, std::siz
     const double sign = slope_low > 0.0 ? 1.0 : -1.0;
     const bool dipping = sign * slope_low < sign * before || sign * slope_high < sign * after;
     if (!dipping) continue;
+    // Only a dip whose parabola through three samples comes within reach of zero can hide two roots; the margin of
+    // 4x the parabola's depth keeps kinks and sharp curvature in (they bend faster than a parabola predicts).
+    const double a = sign * before, b = sign * slope_low, c = sign * slope_high, d = sign * after;
+    const double depth = std::max(std::max(0.0, a - b), std::max(0.0, d - c)) + std::abs(b - c);
+    if (std::min(b, c) > 4.0 * depth) continue;
     const double at = extremum(model.slope, sign, low, high);
     const double value = model.slope(at);
     if (sign * value < -negligible) {

@@ -41,7 +41,7 @@ struct Equilibrium {
   double potential = 0.0;
 };
 
-/// All equilibria on [0, pi), sorted by angle. `samples` = 0 picks max(2048, 16 * vertices).
+/// All equilibria on [0, pi), sorted by angle. `samples` = 0 picks max(2048, 8 * vertices).
 std::vector<Equilibrium> find_equilibria(const OrientationModel& model, std::size_t samples = 0);
 
 /// The smallest period T = pi / k (k >= 1) under which the potential and the equilibria repeat.
