@@ -1,0 +1,176 @@
+#include "sim/sim_commands.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "sim/experiments/pusher_steerer.hpp"
+#include "sim/physics/random.hpp"
+#include "sim/runner/trial_pool.hpp"
+#include "sim/stats/equivalence.hpp"
+
+namespace iinv::sim {
+
+namespace {
+
+struct CommonOptions {
+  std::string output;
+  unsigned threads = 1;
+  std::string shard = "0/1";
+  std::uint64_t seed = 1;
+  int runs = 5;
+  bool flat_pusher = false;
+  double scurve_radius = 1.5;
+};
+
+Shard parse_shard(const std::string& text) {
+  Shard shard;
+  if (std::sscanf(text.c_str(), "%lu/%lu", &shard.index, &shard.count) != 2 || shard.count == 0 ||
+      shard.index >= shard.count)
+    throw CLI::ValidationError("--shard", "expected k/N with 0 <= k < N, got '" + text + "'");
+  return shard;
+}
+
+void write_json(const nlohmann::json& json, const std::string& path) {
+  if (path.empty()) {
+    std::cout << json.dump(2) << "\n";
+    return;
+  }
+  std::ofstream out(path);
+  if (!out) {
+    std::cerr << "error: cannot write " << path << "\n";
+    throw CLI::RuntimeError(2);
+  }
+  out << json.dump(2) << "\n";
+}
+
+// A progress line on a terminal only (trials done, rate, time left).
+std::function<void(std::uint64_t)> progress(std::uint64_t total) {
+  if (!isatty(STDERR_FILENO)) return {};
+  auto start = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+  auto lock = std::make_shared<std::mutex>();
+  return [start, lock, total](std::uint64_t done) {
+    std::lock_guard guard(*lock);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - *start).count();
+    const double rate = done / std::max(elapsed, 1e-9);
+    std::fprintf(stderr, "\r%lu/%lu trials, %.2f/s, %.0f s left   ", done, total, rate, (total - done) / rate);
+    if (done == total) std::fprintf(stderr, "\n");
+  };
+}
+
+void add_common(CLI::App* command, CommonOptions& options) {
+  command->add_option("-o,--output", options.output, "JSON results file");
+  command->add_option("-j,--jobs", options.threads, "threads")->check(CLI::Range(1U, 256U));
+  command->add_option("--shard", options.shard, "run shard k/N of the trials");
+  command->add_option("--seed", options.seed, "base seed");
+  command->add_option("--runs", options.runs, "runs per case")->check(CLI::Range(1, 100000));
+  command->add_flag("--flat-pusher", options.flat_pusher, "Camel (flat bumper) as Pusher instead of Lily");
+}
+
+nlohmann::json arc_campaign(const CommonOptions& options) {
+  PusherSteererSettings settings;
+  settings.flat_pusher = options.flat_pusher;
+  const auto boxes = paper_arc_boxes();
+  const auto radii = paper_arc_radii();
+  const std::uint64_t per_case = static_cast<std::uint64_t>(options.runs);
+  const std::uint64_t total = boxes.size() * radii.size() * per_case;
+  const auto results = run_trials<ArcResult>(
+      total, options.threads, parse_shard(options.shard),
+      [&](std::uint64_t trial) {
+        const std::uint64_t case_index = trial / per_case;
+        return run_arc_trial(settings, boxes[case_index / radii.size()], radii[case_index % radii.size()],
+                             trial_seed(options.seed, trial));
+      },
+      progress(total));
+  nlohmann::json json{{"format", "iinv-sim-arc"}, {"version", 1}, {"seed", options.seed},
+                      {"runs", options.runs}, {"pusher", options.flat_pusher ? "Camel" : "Lily"},
+                      {"trial_count", total}, {"trials", nlohmann::json::array()}};
+  for (const auto& [trial, result] : results) {
+    const std::uint64_t case_index = trial / per_case;
+    const ArcBox& box = boxes[case_index / radii.size()];
+    json["trials"].push_back({{"trial", trial}, {"box_w_m", box.w}, {"box_l_m", box.l}, {"box_mass_kg", box.mass},
+                              {"radius_m", radii[case_index % radii.size()]}, {"degrees", result.degrees},
+                              {"capped", result.capped}, {"simulated_s", result.simulated_time}});
+  }
+  return json;
+}
+
+}  // namespace
+
+void register_sim_commands(CLI::App& sim_app) {
+  sim_app.require_subcommand(1);
+  auto options = std::make_shared<CommonOptions>();
+
+  auto* arc = sim_app.add_subcommand("arc", "Pusher/Steerer arc endurance: 3 boxes x 4 radii, degrees before control is lost");
+  add_common(arc, *options);
+  arc->callback([options] { write_json(arc_campaign(*options), options->output); });
+
+  auto* scurve = sim_app.add_subcommand("scurve", "S-curve with contact-mode restriction (modes 3-13, 4-12, 5-11)");
+  add_common(scurve, *options);
+  scurve->add_option("--radius", options->scurve_radius, "semicircle radius [m]");
+  scurve->callback([options] {
+    PusherSteererSettings settings;
+    settings.flat_pusher = options->flat_pusher;
+    const int ranges[3][2] = {{3, 13}, {4, 12}, {5, 11}};
+    const std::uint64_t total = 3 * static_cast<std::uint64_t>(options->runs);
+    const double radius = options->scurve_radius;
+    const auto results = run_trials<SCurveResult>(
+        total, options->threads, parse_shard(options->shard),
+        [&](std::uint64_t trial) {
+          const auto& range = ranges[trial / static_cast<std::uint64_t>(options->runs)];
+          return run_scurve_trial(settings, paper_arc_boxes()[0], radius, range[0], range[1],
+                                  trial_seed(options->seed, trial));
+        },
+        progress(total));
+    nlohmann::json json{{"format", "iinv-sim-scurve"}, {"version", 1}, {"radius_m", radius}, {"trials", nlohmann::json::array()}};
+    for (const auto& [trial, result] : results) {
+      const auto& range = ranges[trial / static_cast<std::uint64_t>(options->runs)];
+      json["trials"].push_back({{"trial", trial}, {"modes", std::to_string(range[0]) + "-" + std::to_string(range[1])},
+                                {"completed", result.completed}, {"distance_m", result.distance},
+                                {"achieved_radius_m", result.achieved_radius}});
+    }
+    write_json(json, options->output);
+  });
+
+  auto* merge = sim_app.add_subcommand("merge", "merge the JSON results of shards into the single-run result");
+  auto inputs = std::make_shared<std::vector<std::string>>();
+  merge->add_option("inputs", *inputs, "shard result files")->required();
+  merge->add_option("-o,--output", options->output, "JSON results file");
+  merge->callback([options, inputs] {
+    nlohmann::json merged;
+    std::vector<nlohmann::json> trials;
+    for (const auto& path : *inputs) {
+      std::ifstream in(path);
+      nlohmann::json part;
+      try {
+        in >> part;
+      } catch (const std::exception& error) {
+        std::cerr << path << ": error: not a results file: " << error.what() << "\n";
+        throw CLI::RuntimeError(2);
+      }
+      if (merged.is_null()) merged = part;
+      for (const auto& trial : part.at("trials")) trials.push_back(trial);
+    }
+    std::sort(trials.begin(), trials.end(), [](const auto& a, const auto& b) { return a.at("trial") < b.at("trial"); });
+    merged["trials"] = trials;
+    write_json(merged, options->output);
+  });
+
+  // run and equiv need protocols from specs (the elaborator, src/elab); until it lands they say so.
+  for (const char* name : {"run", "equiv"}) {
+    auto* command = sim_app.add_subcommand(name, std::string(name) == "run" ? "run a protocol's scenario" : "equivalence of two protocols by simulation");
+    command->allow_extras();
+    command->callback([name] {
+      std::cerr << "error: iinv sim " << name << " needs elaborated specs (src/elab), which this build does not have yet\n";
+      throw CLI::RuntimeError(2);
+    });
+  }
+}
+
+}  // namespace iinv::sim
