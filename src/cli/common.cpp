@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "diag/edit_distance.hpp"
 #include "report/output.hpp"
 #include "report/style.hpp"
 
@@ -73,6 +74,29 @@ prover::ProverOptions prover_options(const CommonOptions& o) {
   prover::ProverOptions p;
   p.budget = o.budget;
   return p;
+}
+
+driver::CheckedProgram load_merged(const CommonOptions& o, const std::string& extra) {
+  std::string text;
+  for (const std::string& f : spec_inputs(o)) {
+    std::error_code ec;
+    text += "import \"" + fs::absolute(f, ec).string() + "\";\n";
+  }
+  text += extra;
+  driver::CheckedProgram p = driver::load_text("<command line>", text);
+  print_diagnostics(p);
+  return p;
+}
+
+std::optional<calc::Protocol> side_or_error(const driver::CheckedProgram& p, const std::string& name) {
+  if (auto side = p.model.side(name)) return side;
+  std::vector<std::string> names;
+  for (const calc::Protocol& pr : p.model.protocols) names.push_back(pr.name);
+  for (const calc::Skill& s : p.model.skills.all()) names.push_back(s.name);
+  std::cerr << "iinv: error: unknown protocol or skill '" << name << "'";
+  if (auto guess = diag::closest_name(name, names)) std::cerr << "; did you mean '" << *guess << "'?";
+  std::cerr << "\n  (names come from the -f files, or the *.iinv files of the current directory)\n";
+  return std::nullopt;
 }
 
 }  // namespace iinv::cli

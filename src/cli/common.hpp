@@ -27,4 +27,10 @@ bool emit(const CommonOptions& o, const std::string& content);
 
 prover::ProverOptions prover_options(const CommonOptions& o);
 
+/// All spec inputs as one program (a synthetic file importing each), plus `extra` text after the imports.
+driver::CheckedProgram load_merged(const CommonOptions& o, const std::string& extra = "");
+
+/// The side named `name` (protocol or skill) of a merged program, or an error printed with a suggestion.
+std::optional<calc::Protocol> side_or_error(const driver::CheckedProgram& p, const std::string& name);
+
 }  // namespace iinv::cli

@@ -61,6 +61,7 @@ void print_installation(std::ostream& out, const calc::ResourceTable& r, const p
   out << pad(indent + 2) << fmt::format("{:<20} {:>8} {:>12} {:>10}\n", "resource", "needed", "from " + d.to->name, "added");
   for (int pool : {calc::on_body, calc::off_board}) {
     for (const auto& [id, n] : used[pool]) {
+      if (n == 0) continue;
       const std::uint64_t have = get(d.problem.available[pool], id);
       const std::uint64_t from_b = std::min(n, have);
       out << pad(indent + 2)
@@ -176,7 +177,7 @@ void print_direction(std::ostream& out, const calc::ResourceTable& r, const calc
   if (minimal && served) {
     if (d.minimal_ok.value_or(false)) {
       out << pad(indent + 2)
-          << fmt::format("minimal: no addition cheaper than cost {} serves {} ({} cases checked), none inside R works\n",
+          << fmt::format("minimal: no addition cheaper than cost {} serves {} (case split of {} node(s)), and nothing inside R does\n",
                          calc::total_cost(r, d.extra), d.from->name, d.minimal_tree_nodes);
     } else if (d.better) {
       const auto better = calc::additions_needed(d.problem, *d.better);
