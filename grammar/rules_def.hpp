@@ -284,9 +284,16 @@ const auto set_number = [](auto& ctx) {
   x3::_val(ctx).kind = ast::ScenarioValue::Kind::number;
   x3::_val(ctx).low = std::move(x3::_attr(ctx));
 };
+// `1 .. 5 cm` reads as both ends in cm (as people write ranges); a unit on the low end is kept as written.
 const auto set_high = [](auto& ctx) {
-  x3::_val(ctx).kind = ast::ScenarioValue::Kind::range;
-  x3::_val(ctx).high = std::move(x3::_attr(ctx));
+  ast::ScenarioValue& value = x3::_val(ctx);
+  value.kind = ast::ScenarioValue::Kind::range;
+  value.high = std::move(x3::_attr(ctx));
+  double factor = 1;
+  if (value.low.unit.empty() && lex::unit_factor(value.high.unit, factor)) {
+    value.low.unit = value.high.unit;
+    value.low.value = value.low.written * factor;
+  }
 };
 const auto set_string = [](auto& ctx) {
   x3::_val(ctx).kind = ast::ScenarioValue::Kind::string;

@@ -255,12 +255,13 @@ TEST(Declarations, UnitsAreConvertedToSi) {
       "  force 10 uN;\n"
       "  mix -1.5e3 mm 2 kg 250 g 20ms 3 s 4 N 7 um 1 rad 2 m 9;\n"
       "  speed 0.1 .. 0.5 m;\n"
+      "  gap -5 .. 0 cm 1 mm .. 2 cm;\n"
       "  mode fast;\n"
       "  log \"out.csv\";\n"
       "}\n");
   ASSERT_EQ(p->messages(), "");
   const auto& s = p->get<ast::ScenarioDecl>(0);
-  ASSERT_EQ(s.entries.size(), 7u);
+  ASSERT_EQ(s.entries.size(), 8u);
   EXPECT_DOUBLE_EQ(s.entries[0].values[0].low.value, 0.58);
   EXPECT_EQ(s.entries[0].values[0].low.written, 58);
   EXPECT_EQ(s.entries[0].values[0].low.unit, "cm");
@@ -283,13 +284,19 @@ TEST(Declarations, UnitsAreConvertedToSi) {
   const auto& range = s.entries[4].values[0];
   EXPECT_EQ(range.kind, ast::ScenarioValue::Kind::range);
   EXPECT_DOUBLE_EQ(range.low.value, 0.1);
-  EXPECT_EQ(range.low.unit, "");  // the unit is written once, after the high end
+  EXPECT_EQ(range.low.unit, "m");  // a unit written once, after the high end, applies to both ends
   EXPECT_DOUBLE_EQ(range.high.value, 0.5);
   EXPECT_EQ(p->text(range.span), "0.1 .. 0.5 m");
-  EXPECT_EQ(s.entries[5].values[0].kind, ast::ScenarioValue::Kind::name);
-  EXPECT_EQ(s.entries[5].values[0].name.text, "fast");
-  EXPECT_EQ(s.entries[6].values[0].kind, ast::ScenarioValue::Kind::string);
-  EXPECT_EQ(s.entries[6].values[0].name.text, "out.csv");
+  const auto& gap = s.entries[5].values;
+  ASSERT_EQ(gap.size(), 2u);
+  EXPECT_DOUBLE_EQ(gap[0].low.value, -0.05);
+  EXPECT_DOUBLE_EQ(gap[0].high.value, 0);
+  EXPECT_DOUBLE_EQ(gap[1].low.value, 0.001);  // its own unit wins
+  EXPECT_DOUBLE_EQ(gap[1].high.value, 0.02);
+  EXPECT_EQ(s.entries[6].values[0].kind, ast::ScenarioValue::Kind::name);
+  EXPECT_EQ(s.entries[6].values[0].name.text, "fast");
+  EXPECT_EQ(s.entries[7].values[0].kind, ast::ScenarioValue::Kind::string);
+  EXPECT_EQ(s.entries[7].values[0].name.text, "out.csv");
 }
 
 TEST(Declarations, RangeWithoutSpaces) {
