@@ -7,6 +7,7 @@
 #include <boost/spirit/home/x3.hpp>
 
 #include "grammar/actions.hpp"
+#include "grammar/directives.hpp"
 #include "grammar/primitives.hpp"
 #include "grammar/rules.hpp"
 
