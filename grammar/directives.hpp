@@ -116,8 +116,7 @@ struct recovering_directive : x3::unary_parser<Subject, recovering_directive<Sub
     try {
       return this->subject.parse(first, last, context, rcontext, attr);
     } catch (const x3::expectation_failure<It>& failure) {
-      report_expectation(*st.diags_, st, failure.where(), last, failure.which());
-      first = recover_item(start, failure.where(), last);
+      first = recover_item(start, report_expectation(*st.diags_, st, failure.where(), last, failure.which()), last);
     } catch (const nesting_too_deep& too_deep) {
       report_too_deep(*st.diags_, st, too_deep.where, last);
       first = recover_item(start, too_deep.where, last);

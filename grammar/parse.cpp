@@ -45,8 +45,7 @@ ast::File parse(const diag::SourceManager& sources, diag::FileId file, diag::Dia
       report_no_declaration(diags, state, statement, end);
       it = recover(statement, statement, end);
     } catch (const x3::expectation_failure<iterator_type>& failure) {
-      report_expectation(diags, state, failure.where(), end, failure.which());
-      it = recover(statement, failure.where(), end);
+      it = recover(statement, report_expectation(diags, state, failure.where(), end, failure.which()), end);
     } catch (const nesting_too_deep& too_deep) {
       report_too_deep(diags, state, too_deep.where, end);
       it = recover(statement, too_deep.where, end);

@@ -85,19 +85,19 @@ const char* recover_item(const char* begin, const char* error, const char* end) 
   return skip_to_end(begin, error, end, true);
 }
 
-void report_expectation(diag::Diagnostics& diags, const parse_state& state, const char* where,
-                        const char* end, std::string_view which) {
+const char* report_expectation(diag::Diagnostics& diags, const parse_state& state, const char* where,
+                               const char* end, std::string_view which) {
   const char* token = lex::skip_trivia(where, end);
   const diag::Span span = token_span(state, where, end);
   if (which == unterminated_string) {
     // Point at the opening quote, not at the whole rest of the line.
     diags.error(state.span(token, token + 1), codes::unterminated_string, "unterminated string")
         .help = "close the string with '\"' on the same line";
-    return;
+    return where;
   }
   if (which == number_too_large) {
     diags.error(span, codes::number_too_large, "number too large");
-    return;
+    return where;
   }
   const std::string expected = readable(which);
   std::string place;
@@ -107,9 +107,10 @@ void report_expectation(diag::Diagnostics& diags, const parse_state& state, cons
     diags.error(span, codes::reserved_word,
                 "`" + word + "` is a reserved word and cannot be used as " + expected + place)
         .help = "reserved words (LANGUAGE.md §2) are never names; rename it, for example `" + word + "-1`";
-    return;
+    return lex::token_end(token, end);
   }
   diags.error(span, codes::syntax, "expected " + expected + place + ", found " + lex::describe_token(token, end));
+  return where;
 }
 
 void report_no_declaration(diag::Diagnostics& diags, const parse_state& state, const char* where,

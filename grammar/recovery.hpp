@@ -17,7 +17,9 @@ const char* recover(const char* begin, const char* error, const char* end);
 const char* recover_item(const char* begin, const char* error, const char* end);
 
 /// Reports a failed expectation: `which` is what X3 expected (a rule name, a literal, a special marker).
-void report_expectation(diag::Diagnostics& diags, const parse_state& state, const char* where,
+/// Returns where recovery should start: `where`, or past a reserved word misused as a name (so that
+/// `claim a <= skill;` is one error, not a second one for a `skill` statement).
+const char* report_expectation(diag::Diagnostics& diags, const parse_state& state, const char* where,
                         const char* end, std::string_view which);
 
 /// Reports a statement that starts with no declaration keyword.

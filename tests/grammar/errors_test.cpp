@@ -96,6 +96,17 @@ TEST(Errors, MessagesForCommonMistakes) {
             "1:22: expected a resource name in the robot declaration, found `;` [E0001]\n");
 }
 
+TEST(Errors, DeclarationKeywordUsedAsANameIsOneError) {
+  auto p = parse_text("claim a <= skill;\nprotocol q { couple a, b through part; }\nskill c uses d;");
+  EXPECT_EQ(p->messages(),
+            "1:12: `skill` is a reserved word and cannot be used as a skill or protocol name in the claim "
+            "[E0002]\n"
+            "2:34: `part` is a reserved word and cannot be used as an object name in the couple item [E0002]\n");
+  ASSERT_EQ(p->file.declarations.size(), 2u);
+  EXPECT_TRUE(p->get<ast::ProtocolDecl>(0).items.empty());
+  EXPECT_EQ(p->get<ast::SkillDecl>(1).name.text, "c");
+}
+
 TEST(Errors, StatementThatStartsWithNoKeyword) {
   auto p = parse_text("agent r : R runs a;\nfoo bar;\n}\nskill a uses b;");
   EXPECT_EQ(p->messages(),
