@@ -4,6 +4,11 @@ add_library(iinv_cli STATIC common.cpp check_command.cpp prove_command.cpp descr
 target_include_directories(iinv_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(iinv_cli PUBLIC iinv_report CLI11::CLI11 PRIVATE iinv_mems_commands iinv_warnings)
 
+if(TARGET iinv_sim)
+  target_link_libraries(iinv_cli PRIVATE iinv_sim)
+  target_compile_definitions(iinv_cli PRIVATE IINV_HAVE_SIM=1)
+endif()
+
 add_executable(iinv main.cpp)
 target_compile_definitions(iinv PRIVATE IINV_VERSION="${PROJECT_VERSION}")
 target_link_libraries(iinv PRIVATE iinv_cli iinv_warnings)

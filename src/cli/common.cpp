@@ -12,7 +12,7 @@ namespace iinv::cli {
 namespace fs = std::filesystem;
 
 void add_common(CLI::App& cmd, CommonOptions& o, bool with_files) {
-  if (with_files) cmd.add_option("-f,--file", o.spec_files, "Spec file to read (repeatable; default: *.iinv here)");
+  if (with_files) cmd.add_option("-f,--file", o.spec_files, "Spec file to read (repeatable; default: *.iinv here)")->allow_extra_args(false);
   cmd.add_option("--format", o.format, "Output format")->check(CLI::IsMember({"text", "json", "sarif"}));
   cmd.add_option("-o,--output", o.output, "Write the result to this file (atomically)");
   cmd.add_option("--cert-dir", o.cert_dir, "Save every claim's certificate in this directory");
