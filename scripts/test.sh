@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The README's second command (and CI's): install what is missing, build, run the whole test suite:
+# the ci preset's tests (warnings are errors), the sanitizer preset's tests, and a bounded run of every
+# fuzz target. Set IINV_SKIP_ASAN=1 or IINV_SKIP_FUZZ=1 to leave a stage out locally.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+jobs=${IINV_JOBS:-2}
+
+echo "== ci preset: build and test"
+cmake --preset ci >/dev/null
+cmake --build --preset ci -j "$jobs"
+ctest --preset ci
+
+if [ "${IINV_SKIP_ASAN:-0}" != 1 ]; then
+  echo "== asan preset: build and test"
+  cmake --preset asan >/dev/null
+  cmake --build --preset asan -j "$jobs"
+  ctest --preset asan
+fi
+
+if [ "${IINV_SKIP_FUZZ:-0}" != 1 ]; then
+  echo "== fuzz preset: bounded runs"
+  cmake --preset fuzz >/dev/null
+  cmake --build --preset fuzz -j "$jobs"
+  bash scripts/run-fuzzers.sh out/fuzz "${IINV_FUZZ_SECONDS:-60}"
+fi
+echo "all stages passed"
