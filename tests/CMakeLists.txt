@@ -14,7 +14,9 @@ endfunction()
 
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+  get_filename_component(dir_name ${dir} NAME)
+  # Fuzz targets need clang and their own preset; the top level adds them (IINV_BUILD_FUZZ).
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT dir_name STREQUAL "fuzz")
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -1,0 +1,22 @@
+# Include in .gitlab-ci.yml: check the specs a merge request touches. The SARIF report is kept as an
+# artifact (and shown by GitLab's SARIF-aware integrations); the job log prints each failing claim with
+# its file:line and proof.
+iinv-check-specs:
+  image: debian:bookworm
+  rules:
+    - changes: ['**/*.iinv']
+  before_script:
+    - apt-get update && apt-get install -y git
+    - git clone --depth 1 "$IINV_REPO" /opt/iinv-src
+    - bash /opt/iinv-src/scripts/install-deps.sh
+    - cmake -S /opt/iinv-src -B /opt/iinv-build -DCMAKE_BUILD_TYPE=Release -DIINV_BUILD_TESTS=OFF -DIINV_BUILD_BENCH=OFF -DIINV_BUILD_SIM=OFF
+    - cmake --build /opt/iinv-build --target iinv -j2
+  script:
+    - base=${CI_MERGE_REQUEST_DIFF_BASE_SHA:-$CI_COMMIT_BEFORE_SHA}
+    - mapfile -t changed < <(git diff --name-only "$base" HEAD -- '*.iinv')
+    - if [ ${#changed[@]} -eq 0 ]; then echo "no spec changed"; exit 0; fi
+    - /opt/iinv-build/src/cli/iinv check --affected-by "${changed[@]}" -- . --format sarif -o iinv.sarif || true
+    - /opt/iinv-build/src/cli/iinv check --affected-by "${changed[@]}" -- .
+  artifacts:
+    when: always
+    paths: [iinv.sarif]
