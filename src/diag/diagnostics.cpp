@@ -65,6 +65,7 @@ const char* severity_colour(Severity s) {
 void print_snippet(std::ostream& out, const SourceManager& sources, Span span, bool colour) {
   if (span.file >= sources.size()) return;
   const SourceFile& f = sources.file(span.file);
+  if (f.text().empty()) return;  // nothing to show (a file that could not be read)
   const LineColumn lc = f.line_column(span.begin);
   const std::string_view text = f.line_text(lc.line);
   const LineColumn end = f.line_column(span.end > span.begin ? span.end : span.begin + 1);

@@ -94,8 +94,11 @@ json sarif_report(const std::vector<driver::CheckedProgram>& programs) {
     return json{{"startLine", pos["line"]}, {"startColumn", pos["column"]}, {"endLine", pos["end_line"]},
                 {"endColumn", pos["end_column"]}};
   };
+  // Code-scanning services resolve URIs against the repository root: drop a leading "./".
+  auto uri = [](std::string file) { return file.rfind("./", 0) == 0 ? file.substr(2) : file; };
   auto location = [&](const json& pos) {
-    return json::array({{{"physicalLocation", {{"artifactLocation", {{"uri", pos["file"]}}}, {"region", region(pos)}}}}});
+    return json::array({{{"physicalLocation",
+                          {{"artifactLocation", {{"uri", uri(pos["file"].get<std::string>())}}}, {"region", region(pos)}}}}});
   };
   for (const driver::CheckedProgram& p : programs) {
     for (const diag::Diagnostic& d : p.diags.items()) {
