@@ -98,11 +98,15 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
   } else if (o.format == "sarif") {
     content = report::sarif_report(programs).dump(2) + "\n";
   } else {
-    std::size_t errors = 0;
-    for (const driver::CheckedProgram& p : programs) errors += p.diags.error_count();
-    text << fmt::format("{} file(s), {} claim(s): {} as written, {} not as written, {} unknown{}\n", files.size(),
+    std::size_t errors = 0, simulation = 0;
+    for (const driver::CheckedProgram& p : programs) {
+      errors += p.diags.error_count();
+      simulation += p.model.simulation_claims.size();
+    }
+    text << fmt::format("{} file(s), {} claim(s): {} as written, {} not as written, {} unknown{}{}\n", files.size(),
                         as_written + not_as_written + unknown, as_written, not_as_written, unknown,
-                        errors ? fmt::format("; {} input error(s)", errors) : "");
+                        errors ? fmt::format("; {} input error(s)", errors) : "",
+                        simulation ? fmt::format("; {} simulation claim(s) left to `iinv sim`", simulation) : "");
     content = text.str();
   }
   if (!emit(o, content)) return 2;
