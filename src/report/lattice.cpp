@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <graphviz/gvc.h>
 
-#include "report/proof_text.hpp"
 
 namespace iinv::report {
 
@@ -14,6 +13,31 @@ bool reduces_with_nothing(const prover::DirectionResult& d) {
     if (c.empty() && d.least.value == 0) return true;
   }
   return false;
+}
+
+// Graphviz labels: wrap at item boundaries so long additions stay readable.
+std::string wrap_label(const std::string& s, std::size_t width = 34) {
+  std::string out, line;
+  std::size_t start = 0;
+  while (start < s.size()) {
+    std::size_t comma = s.find(", ", start);
+    const std::string item = s.substr(start, comma == std::string::npos ? std::string::npos : comma + 2 - start);
+    if (!line.empty() && line.size() + item.size() > width) {
+      out += line + "\n";
+      line.clear();
+    }
+    line += item;
+    start = comma == std::string::npos ? s.size() : comma + 2;
+  }
+  return out + line;
+}
+
+// The first least addition, and how many others tie with it.
+std::string short_least(const calc::ResourceTable& r, const prover::Optimum& least) {
+  std::string first = least.least_additions.empty() ? "{}" : "{" + calc::format_counts(r, least.least_additions.front()) + "}";
+  const std::size_t others = least.least_additions.size() > 0 ? least.least_additions.size() - 1 : 0;
+  if (others > 0) first += fmt::format(" or {} other{}", others, others > 1 ? "s" : "");
+  return fmt::format("+{} (cost {})", first, least.value);
 }
 
 std::string quote(const std::string& s) {
@@ -43,7 +67,7 @@ Lattice build_lattice(const calc::ResourceTable& r, const calc::SkillTable& skil
       l.unknown = l.unknown || d.unknown || !d.least.complete;
       le[i][j] = reduces_with_nothing(d);
       bits[i][j] = d.channels.unmatched_bits;
-      additions[i][j] = format_least(r, d.least);
+      additions[i][j] = short_least(r, d.least);
     }
   }
   // Equivalence classes of the preorder, in input order.
@@ -69,7 +93,7 @@ Lattice build_lattice(const calc::ResourceTable& r, const calc::SkillTable& skil
         if (with_additions && a != b && !below(b, a)) {
           const std::size_t i = representative[a], j = representative[b];
           l.edges.push_back({a, b, bits[i][j], true,
-                             additions[i][j] + (bits[i][j] ? fmt::format(", k* = {}", bits[i][j]) : "")});
+                             wrap_label(additions[i][j] + (bits[i][j] ? fmt::format(", k* = {}", bits[i][j]) : ""))});
         }
         continue;
       }
@@ -98,7 +122,9 @@ std::string lattice_dot(const Lattice& l) {
     out += fmt::format("  c{} [label={}];\n", i, quote(label));
   }
   for (const Lattice::Edge& e : l.edges) {
-    out += fmt::format("  c{} -> c{} [{}{}];\n", e.below, e.above, e.dashed ? "style=dashed, color=gray40, " : "",
+    // Dashed edges annotate; only the order's own edges decide the layout.
+    out += fmt::format("  c{} -> c{} [{}{}];\n", e.below, e.above,
+                       e.dashed ? "style=dashed, color=gray50, fontcolor=gray35, constraint=false, " : "penwidth=1.5, ",
                        "label=" + quote(e.label));
   }
   return out + "}\n";
