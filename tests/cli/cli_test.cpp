@@ -1,0 +1,213 @@
+// The command line as a user meets it (LANGUAGE.md §8): the exit codes 0/1/2/3, --help/--version, the
+// JSON and SARIF formats, saved certificates and `verify`, atomic -o, and --affected-by.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;  // stdout only; stderr goes to err_file
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A fresh directory per test, removed afterwards.
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device rd;
+    dir_ = fs::temp_directory_path() / ("iinv-cli-" + std::to_string(rd()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+    return p;
+  }
+
+  RunResult iinv(const std::string& args) {
+    const fs::path err_file = dir_ / ".stderr";
+    const std::string command = "cd '" + dir_.string() + "' && '" IINV_BINARY "' " + args + " 2>'" + err_file.string() + "'";
+    RunResult r;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return r;
+    char buffer[4096];
+    std::size_t n;
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+    const int status = pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.err = slurp(err_file);
+    return r;
+  }
+
+  fs::path dir_;
+};
+
+// A spec whose claims all come out as written: cost by hand in LANGUAGE.md §1's style.
+constexpr const char* good = R"(resource motor : effector;
+resource eye : sensor;
+robot Full has motor, eye;
+robot Blind has motor;
+skill push uses motor;
+skill look uses eye;
+protocol seer { agent a : Full runs push | look; }
+protocol blind { agent b : Blind runs push; }
+claim blind <=0 seer;
+claim not seer <=0 blind;
+claim seer <=0 blind + eye minimal;
+)";
+
+// Line 3 holds a claim that does not come out as written.
+constexpr const char* failing_tail = "claim seer <=0 blind;\n";
+
+TEST_F(Cli, ExitZeroWhenEveryClaimComesOutAsWritten) {
+  write("good.iinv", good);
+  EXPECT_EQ(iinv("check good.iinv").exit_code, 0);
+}
+
+TEST_F(Cli, ExitOneWhenAClaimDoesNot) {
+  write("bad.iinv", std::string(good) + failing_tail);
+  EXPECT_EQ(iinv("check bad.iinv").exit_code, 1);
+}
+
+TEST_F(Cli, ExitTwoOnInputErrors) {
+  write("broken.iinv", "resource motor : efector;\n");
+  const RunResult r = iinv("check broken.iinv");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("broken.iinv:1:"), std::string::npos) << r.err;
+  EXPECT_EQ(iinv("check --no-such-option").exit_code, 2);
+  EXPECT_EQ(iinv("check missing-file.iinv").exit_code, 2);
+}
+
+TEST_F(Cli, ExitThreeWhenTheBudgetRunsOut) {
+  write("good.iinv", good);
+  EXPECT_EQ(iinv("check good.iinv --budget 1").exit_code, 3);
+  // A failing claim outranks an unknown one.
+  write("bad.iinv", std::string(good) + failing_tail);
+  EXPECT_NE(iinv("check bad.iinv --budget 1").exit_code, 0);
+}
+
+TEST_F(Cli, HelpAndVersion) {
+  const RunResult help = iinv("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* command : {"check", "prove", "reduce", "signature", "table", "lattice", "verify"}) {
+    EXPECT_NE(help.out.find(command), std::string::npos) << command;
+  }
+  const RunResult version = iinv("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out.rfind("iinv ", 0), 0u) << version.out;
+  EXPECT_EQ(iinv("check --help").exit_code, 0);
+}
+
+TEST_F(Cli, JsonReportParsesAndIsVersioned) {
+  write("bad.iinv", std::string(good) + failing_tail);
+  const RunResult r = iinv("check bad.iinv --format json");
+  EXPECT_EQ(r.exit_code, 1);
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["format"], "iinv-report");
+  EXPECT_TRUE(j["version"].is_number_integer());
+  EXPECT_EQ(j["exit_code"], 1);
+  ASSERT_EQ(j["files"].size(), 1u);
+  EXPECT_EQ(j["files"][0]["claims"].size(), 4u);
+  EXPECT_EQ(j["files"][0]["claims"][3]["outcome"], "not-as-written");
+  EXPECT_EQ(j["files"][0]["claims"][3]["location"]["line"], 12);
+}
+
+TEST_F(Cli, SarifPointsAtTheFailingClaimsLine) {
+  write("bad.iinv", std::string(good) + failing_tail);
+  const RunResult r = iinv("check bad.iinv --format sarif");
+  EXPECT_EQ(r.exit_code, 1);
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["version"], "2.1.0");
+  ASSERT_EQ(j["runs"].size(), 1u);
+  EXPECT_EQ(j["runs"][0]["tool"]["driver"]["name"], "iinv");
+  const json& results = j["runs"][0]["results"];
+  ASSERT_EQ(results.size(), 1u);  // only the failing claim
+  EXPECT_EQ(results[0]["level"], "error");
+  const json& location = results[0]["locations"][0]["physicalLocation"];
+  EXPECT_EQ(location["region"]["startLine"], 12);  // the line of `claim seer <=0 blind;`
+  EXPECT_NE(location["artifactLocation"]["uri"].get<std::string>().find("bad.iinv"), std::string::npos);
+}
+
+TEST_F(Cli, VerifyAcceptsASavedCertificateAndRejectsAnEditedOne) {
+  write("good.iinv", good);
+  ASSERT_EQ(iinv("check good.iinv --cert-dir certs").exit_code, 0);
+  std::vector<fs::path> certs;
+  for (const auto& e : fs::directory_iterator(dir_ / "certs")) certs.push_back(e.path());
+  ASSERT_EQ(certs.size(), 3u);  // one per claim
+  std::sort(certs.begin(), certs.end());
+  for (const fs::path& c : certs) EXPECT_EQ(iinv("verify '" + c.string() + "'").exit_code, 0) << c;
+  // Edit one on disk: the refutation of `seer <=0 blind` (claim 2) gets a leaf bound it does not have.
+  const fs::path target = dir_ / "certs" / "good-10.cert.json";
+  ASSERT_TRUE(fs::exists(target));
+  json cert = json::parse(slurp(target));
+  json* node = &cert["directions"][0]["infeasible"]["tree"];
+  while (!node->contains("bound")) node = &(*node)["children"][0]["node"];
+  (*node)["bound"] = 1000;
+  std::ofstream(target) << cert.dump();
+  const RunResult rejected = iinv("verify '" + target.string() + "'");
+  EXPECT_EQ(rejected.exit_code, 1);
+  EXPECT_NE(rejected.out.find("REJECTED"), std::string::npos) << rejected.out;
+  // Not JSON at all: an input error.
+  write("junk.json", "{ not json");
+  EXPECT_EQ(iinv("verify junk.json").exit_code, 2);
+}
+
+TEST_F(Cli, OutputIsWrittenWholeOrNotAtAll) {
+  write("good.iinv", good);
+  ASSERT_EQ(iinv("check good.iinv --format json -o report.json").exit_code, 0);
+  EXPECT_EQ(json::parse(slurp(dir_ / "report.json"))["format"], "iinv-report");
+  // A destination that cannot be written (its parent is a regular file): exit 2 and nothing left behind.
+  write("blocker", "x");
+  const RunResult r = iinv("check good.iinv -o blocker/report.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "blocker" / "report.json"));
+  // Replacing an existing file leaves no temporary beside it and no mix of old and new content.
+  write("report.txt", std::string(100000, 'x'));
+  ASSERT_EQ(iinv("check good.iinv -o report.txt").exit_code, 0);
+  EXPECT_EQ(slurp(dir_ / "report.txt").find('x' + std::string(10, 'x')), std::string::npos);
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  }
+}
+
+TEST_F(Cli, AffectedByChecksExactlyTheImporters) {
+  write("specs/lib.iinv", "resource motor : effector;\nrobot R has motor;\nskill push uses motor;\n");
+  write("specs/mid.iinv", "import \"lib.iinv\";\nprotocol mid { agent a : R runs push; }\n");
+  write("specs/top.iinv", "import \"mid.iinv\";\nprotocol top { agent t : R runs push; }\nclaim top =0 mid;\n");
+  write("specs/other.iinv", "resource eye : sensor;\nrobot E has eye;\nskill look uses eye;\nclaim look =0 look;\n");
+  const RunResult r = iinv("check --affected-by specs/lib.iinv specs --format json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  std::set<std::string> checked;
+  for (const json& f : j["files"]) checked.insert(fs::path(f["file"].get<std::string>()).filename().string());
+  EXPECT_EQ(checked, (std::set<std::string>{"lib.iinv", "mid.iinv", "top.iinv"}));
+  // A change to a file nobody imports checks that file alone.
+  const json only_other = json::parse(iinv("check --affected-by specs/other.iinv specs --format json").out);
+  ASSERT_EQ(only_other["files"].size(), 1u);
+  EXPECT_EQ(fs::path(only_other["files"][0]["file"].get<std::string>()).filename(), "other.iinv");
+}
+
+}  // namespace
