@@ -151,21 +151,88 @@ std::uint64_t DenseCovering::value(const Assignment& x) const {
   return static_cast<std::uint64_t>(measure_of(used));
 }
 
-// The bound. Let U be the usage of the decided counts at their low ends, plus, for each group, its
-// fewest possible undecided agents (count minus the decided highs) times what all its undecided covers
-// have in common. The measure is nondecreasing in usage and its one-unit increments only grow as usage
-// grows (each type's term is a convex nondecreasing function of its two pool usages), so every complete
-// assignment costs at least measure(U) plus, for every undecided agent, the cheapest increment at U of the
-// rest of some undecided cover. When every count is fixed the bound is the exact measure.
+// The least the `agents` agents of one class add to measure(used), each taking one of `class_covers`
+// beyond `common`. For a type with free room F at `used` (B's spare instances in this pool plus unspent
+// extra), m agents of one cover that need u units each cost at least w * max(0, m * u - F); with F = 0 this
+// is w * m * u. Each cover's cost is so a convex piecewise-linear function of its m, and the least sum
+// with the m adding up to `agents` takes the cheapest slopes first. Giving every cover (and every class)
+// the whole room F only lowers the result, since w * max(0, x + y - F) >= w * max(0, x - F) + w * max(0, y - F).
+// The room is rounded up to whole agents (ceil(F / u)), which again only lowers it.
+std::int64_t DenseCovering::class_increment(const std::vector<std::array<std::int64_t, 2>>& used, int pool,
+                                            const std::vector<std::vector<Entry>>& group_covers,
+                                            const std::vector<std::size_t>& class_covers,
+                                            const std::vector<std::int64_t>& common, std::int64_t agents) const {
+  struct Segment {
+    std::int64_t slope;
+    std::int64_t length;  // agents; -1 for no limit
+  };
+  std::vector<Segment> segments;
+  std::vector<std::pair<std::int64_t, std::int64_t>> breaks;  // (agents at which room runs out, added slope)
+  for (std::size_t c : class_covers) {
+    std::int64_t slope = 0;
+    breaks.clear();
+    for (const Entry& e : group_covers[c]) {
+      const std::int64_t units = e.count - common[e.type];
+      if (units <= 0) continue;
+      const std::size_t t = e.type;
+      const std::int64_t missing = std::max<std::int64_t>(0, used[t][0] - available_[t][0]) +
+                                   std::max<std::int64_t>(0, used[t][1] - available_[t][1]);
+      const std::int64_t room = std::max<std::int64_t>(0, available_[t][pool] - used[t][pool]) +
+                                std::max<std::int64_t>(0, extra_[t] - missing);
+      if (room == 0) slope += weight_[t] * units;
+      else breaks.emplace_back((room + units - 1) / units, weight_[t] * units);
+    }
+    std::sort(breaks.begin(), breaks.end());
+    std::int64_t at = 0;
+    for (const auto& [agents_at, added] : breaks) {
+      if (agents_at > at) segments.push_back({slope, agents_at - at});
+      at = std::max(at, agents_at);
+      slope += added;
+    }
+    segments.push_back({slope, -1});
+  }
+  std::sort(segments.begin(), segments.end(), [](const Segment& a, const Segment& b) { return a.slope < b.slope; });
+  std::int64_t left = agents, total = 0;
+  for (const Segment& s : segments) {
+    if (left == 0) break;
+    const std::int64_t take = s.length < 0 ? left : std::min(left, s.length);
+    total += s.slope * take;
+    left -= take;
+  }
+  return total;
+}
+
+// The bound. Let U be the usage of the decided counts at their low ends, plus what the agents not yet
+// placed must use at the least. Of a group's agents beyond the low ends, at least (count minus the
+// decided highs) take an undecided cover, and the rest take an open decided cover or an undecided one; so
+// every completion has at least that many agents in each of these two classes, and each agent of a class
+// uses at least what all the class's covers have in common. The measure is nondecreasing in usage and its
+// one-unit increments only grow as usage grows (each type's term is a convex nondecreasing function of its
+// two pool usages), so every complete assignment costs at least measure(U) plus, for every such agent, the
+// cheapest increment at U of the rest of some cover of its class. When every count is fixed the bound is
+// the exact measure.
 std::uint64_t DenseCovering::lower_bound(const PartialAssignment& partial) const {
   std::vector<std::array<std::int64_t, 2>> used(available_.size(), {0, 0});
   struct Pending {
     std::size_t group;
     std::int64_t agents;
-    std::size_t first_cover;
+    std::vector<std::size_t> class_covers;
     std::vector<std::int64_t> common;
   };
   std::vector<Pending> pending;
+  std::vector<std::int64_t> count_in(available_.size(), 0);
+  // Adds `agents` agents that each take one of `class_covers`: their common part now, the rest as pending.
+  auto add_class = [&](std::size_t g, int pool, std::int64_t agents, std::vector<std::size_t> class_covers) {
+    if (agents <= 0 || class_covers.empty()) return;
+    std::vector<std::int64_t> common(available_.size(), std::numeric_limits<std::int64_t>::max());
+    for (std::size_t c : class_covers) {
+      std::fill(count_in.begin(), count_in.end(), 0);
+      for (const Entry& e : covers_[g][c]) count_in[e.type] = e.count;
+      for (std::size_t t = 0; t < common.size(); ++t) common[t] = std::min(common[t], count_in[t]);
+    }
+    for (std::size_t t = 0; t < common.size(); ++t) used[t][pool] += common[t] * agents;
+    pending.push_back({g, agents, std::move(class_covers), std::move(common)});
+  };
   for (std::size_t g = 0; g < covers_.size(); ++g) {
     const auto& decided = g < partial.size() ? partial[g] : std::vector<CountInterval>{};
     const auto& group_covers = covers_[g];
@@ -173,48 +240,34 @@ std::uint64_t DenseCovering::lower_bound(const PartialAssignment& partial) const
     const auto n = static_cast<std::int64_t>(problem_.groups[g].count);
     std::int64_t sum_lo = 0, sum_hi = 0;
     bool all_exact = true;
-    for (std::size_t c = 0; c < decided.size(); ++c) {
+    std::vector<std::size_t> open_covers;
+    for (std::size_t c = 0; c < decided.size() && c < group_covers.size(); ++c) {
       sum_lo += static_cast<std::int64_t>(decided[c].lo);
       sum_hi += static_cast<std::int64_t>(decided[c].hi);
-      all_exact = all_exact && decided[c].lo == decided[c].hi;
+      if (decided[c].lo != decided[c].hi) {
+        all_exact = false;
+        open_covers.push_back(c);
+      }
       for (const Entry& e : group_covers[c]) used[e.type][pool] += e.count * static_cast<std::int64_t>(decided[c].lo);
     }
-    std::size_t first_undecided = decided.size();
-    std::int64_t rest = std::max<std::int64_t>(0, n - sum_hi);
+    const std::size_t first_undecided = decided.size();
     if (all_exact && first_undecided + 1 == group_covers.size()) {
       // The last cover takes exactly what is left.
       for (const Entry& e : group_covers.back()) used[e.type][pool] += e.count * std::max<std::int64_t>(0, n - sum_lo);
       continue;
     }
-    if (first_undecided >= group_covers.size() || rest == 0) continue;
-    std::vector<std::int64_t> common(available_.size(), std::numeric_limits<std::int64_t>::max());
-    std::vector<std::int64_t> count_in(available_.size(), 0);
-    for (std::size_t c = first_undecided; c < group_covers.size(); ++c) {
-      std::fill(count_in.begin(), count_in.end(), 0);
-      for (const Entry& e : group_covers[c]) count_in[e.type] = e.count;
-      for (std::size_t t = 0; t < common.size(); ++t) common[t] = std::min(common[t], count_in[t]);
-    }
-    for (std::size_t t = 0; t < common.size(); ++t) used[t][pool] += common[t] * rest;
-    pending.push_back({g, rest, first_undecided, std::move(common)});
+    std::vector<std::size_t> undecided;
+    for (std::size_t c = first_undecided; c < group_covers.size(); ++c) undecided.push_back(c);
+    const std::int64_t must_take_undecided = undecided.empty() ? 0 : std::max<std::int64_t>(0, n - sum_hi);
+    std::vector<std::size_t> open_or_undecided = open_covers;
+    open_or_undecided.insert(open_or_undecided.end(), undecided.begin(), undecided.end());
+    const std::int64_t others = std::max<std::int64_t>(0, n - sum_lo) - must_take_undecided;
+    add_class(g, pool, must_take_undecided, std::move(undecided));
+    add_class(g, pool, others, std::move(open_or_undecided));
   }
   std::int64_t bound = measure_of(used);
-  for (const Pending& p : pending) {
-    const int pool = problem_.groups[p.group].pool;
-    std::int64_t cheapest = std::numeric_limits<std::int64_t>::max();
-    for (std::size_t c = p.first_cover; c < covers_[p.group].size(); ++c) {
-      std::int64_t increment = 0;
-      for (const Entry& e : covers_[p.group][c]) {
-        const std::int64_t units = e.count - p.common[e.type];
-        if (units <= 0) continue;
-        const std::size_t t = e.type;
-        const std::int64_t missing = std::max<std::int64_t>(0, used[t][0] - available_[t][0]) +
-                                     std::max<std::int64_t>(0, used[t][1] - available_[t][1]);
-        if (used[t][pool] >= available_[t][pool] && missing >= extra_[t]) increment += weight_[t] * units;
-      }
-      cheapest = std::min(cheapest, increment);
-    }
-    bound += cheapest * p.agents;
-  }
+  for (const Pending& p : pending) bound += class_increment(used, problem_.groups[p.group].pool, covers_[p.group],
+                                                            p.class_covers, p.common, p.agents);
   return static_cast<std::uint64_t>(bound);
 }
 

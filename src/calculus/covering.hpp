@@ -73,6 +73,10 @@ class DenseCovering {
     std::int64_t count;
   };
   std::int64_t measure_of(const std::vector<std::array<std::int64_t, 2>>& used) const;
+  std::int64_t class_increment(const std::vector<std::array<std::int64_t, 2>>& used, int pool,
+                               const std::vector<std::vector<Entry>>& group_covers,
+                               const std::vector<std::size_t>& class_covers, const std::vector<std::int64_t>& common,
+                               std::int64_t agents) const;
 
   const CoveringProblem& problem_;
   std::vector<std::array<std::int64_t, 2>> available_;

@@ -11,21 +11,23 @@ namespace {
 
 using nlohmann::json;
 
-// Two agents each sense `s`; `p` and `q` each provide `s`. B (`one`) offers a single `p`, so two agents
-// need one addition: the second agent takes `q` or `s` (or another `p`). Group covers are sorted by
-// resource id (s=0, p=1, q=2): {s}, {p}, {q}.
+// Agent a senses `s`; agent b senses `s` while it rolls (a wheel). `p` and `q` each provide `s`. B (`one`)
+// offers a single `p` and a wheel, so A needs one addition: one of the two takes `q` or `s` (or another
+// `p`). Groups: a {s}, b {s, wheel}. Covers are sorted by resource id (s=0, p=1, q=2, wheel=3):
+// a: {s}, {p}, {q};  b: {s, wheel}, {p, wheel}, {q, wheel}.
+// Counting alone sees the one free `p` from each group separately, so the refutation needs a split.
 constexpr const char* two_sensing_agents = R"(
 resource s : sensor;
 resource p : sensor provides s;
 resource q : sensor provides s;
 resource wheel : effector;
-robot Rs has s, wheel;
+robot Rs has s, 2 wheel;
 robot Rp has p, wheel;
 skill sense uses s;
 skill roll uses wheel;
-protocol two { agent a, b : Rs runs sense; link a -> b : ping bits 3; }
-protocol one { agent c : Rp runs sense; link c -> c : ping bits 4; }
-protocol rolling { agent a : Rs runs roll | sense; }
+protocol two { agent a : Rs runs sense; agent b : Rs runs sense | roll; link a -> b : ping bits 3; }
+protocol one { agent c : Rp runs sense | roll; link c -> c : ping bits 4; }
+protocol rolling { agent a : Rs runs roll | roll | sense; }
 claim not two <= one;
 claim two <= one + q;
 claim two <= one + q minimal;
@@ -74,36 +76,36 @@ TEST_F(KernelTest, AcceptsWhatTheProverEmits) {
 }
 
 TEST_F(KernelTest, TheRefutationNeedsASplitBecauseTheRootBoundIsZero) {
-  // At the root no cover is forced (one `p` is free), so counting alone gives 0: the tree must split.
+  // At the root each group may take the one free `p`, so counting alone gives 0: the tree must split.
   const json cert = certificate(0);
   const json& tree = cert["directions"][0]["infeasible"]["tree"];
   EXPECT_TRUE(tree.contains("children"));
 }
 
 TEST_F(KernelTest, DemandLeftUnserved) {
-  // Both agents on cover {s}: B has no `s` and R adds only `q`, so two units of demand have no instance.
+  // Agent a on cover {s}: B has no `s` and R adds only `q`, so a's demand has no instance.
   json cert = certificate(1);
-  cert["directions"][0]["installation"] = json::array({json::array({2, 0, 0})});
+  cert["directions"][0]["installation"] = json::array({json::array({1, 0, 0}), json::array({0, 1, 0})});
   EXPECT_EQ(check_json(cert).rejection, Rejection::demand_unserved);
 }
 
 TEST_F(KernelTest, InstanceUsedTwice) {
   // Both agents on {p}: B's one `p` would sit on two agents at once.
   json cert = certificate(1);
-  cert["directions"][0]["installation"] = json::array({json::array({0, 2, 0})});
+  cert["directions"][0]["installation"] = json::array({json::array({0, 1, 0}), json::array({0, 1, 0})});
   EXPECT_EQ(check_json(cert).rejection, Rejection::demand_unserved);
   // Both on {q}: R adds a single `q`.
-  cert["directions"][0]["installation"] = json::array({json::array({0, 0, 2})});
+  cert["directions"][0]["installation"] = json::array({json::array({0, 0, 1}), json::array({0, 0, 1})});
   EXPECT_EQ(check_json(cert).rejection, Rejection::demand_unserved);
 }
 
 TEST_F(KernelTest, WrongCount) {
-  // Three agents placed where the group has two.
+  // Two agents placed where group a has one.
   json cert = certificate(1);
-  cert["directions"][0]["installation"] = json::array({json::array({0, 1, 2})});
+  cert["directions"][0]["installation"] = json::array({json::array({0, 1, 1}), json::array({0, 0, 1})});
   EXPECT_EQ(check_json(cert).rejection, Rejection::installation_invalid);
   // A group missing a cover's count.
-  cert["directions"][0]["installation"] = json::array({json::array({1, 1})});
+  cert["directions"][0]["installation"] = json::array({json::array({0, 1}), json::array({0, 0, 1})});
   EXPECT_EQ(check_json(cert).rejection, Rejection::installation_invalid);
   // A stated group count that is not the recomputed one.
   cert = certificate(1);
@@ -197,8 +199,8 @@ TEST_F(KernelTest, VerdictFlippedOrEvidenceRemoved) {
 }
 
 TEST_F(KernelTest, AnExclusiveDemandCountedByTheRootBound) {
-  // `rolling` needs a wheel; B (`one`) has none in its signature (c's program never rolls), so counting at
-  // the root already gives 1: a one-leaf tree.
+  // `rolling` needs two wheels at once; B (`one`) has one, so counting at the root already gives 1:
+  // a one-leaf tree.
   const json cert = certificate(3);
   const json& tree = cert["directions"][0]["infeasible"]["tree"];
   EXPECT_EQ(tree, (json{{"bound", 1}}));
