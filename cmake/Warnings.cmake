@@ -1,8 +1,9 @@
-# Warnings as an INTERFACE target every project target links privately.
+# Warnings as an INTERFACE target every project target links privately. Not -Wnull-dereference: at -O2
+# GCC 12 reports it inside Bullet's inlined vector code (btVector3.h), which is not ours to change.
 add_library(iinv_warnings INTERFACE)
 target_compile_options(iinv_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
-  -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wimplicit-fallthrough
+  -Wcast-align -Woverloaded-virtual -Wimplicit-fallthrough
   $<$<BOOL:${IINV_WARNINGS_AS_ERRORS}>:-Werror>)
 # Results must repeat bit for bit across builds: no fused multiply-add contraction.
 add_compile_options(-ffp-contract=off)
