@@ -86,4 +86,24 @@ inline BruteResult brute_least(const calc::ResourceTable& resources, const calc:
   return out;
 }
 
+/// Calls `f` with every complete assignment (counts per group and cover) of a problem.
+inline void for_each_assignment(const calc::CoveringProblem& p, const std::function<void(const calc::Assignment&)>& f) {
+  calc::Assignment x(p.groups.size());
+  std::function<void(std::size_t, std::size_t, std::uint64_t)> go = [&](std::size_t g, std::size_t c, std::uint64_t left) {
+    if (g == p.groups.size()) return f(x);
+    const std::size_t n = p.groups[g].covers.size();
+    if (c == 0) x[g].assign(n, 0);
+    if (n == 0) return;  // a demand nothing covers: no assignment at all
+    if (c + 1 == n) {
+      x[g][c] = left;
+      return go(g + 1, 0, g + 1 < p.groups.size() ? p.groups[g + 1].count : 0);
+    }
+    for (std::uint64_t v = 0; v <= left; ++v) {
+      x[g][c] = v;
+      go(g, c + 1, left - v);
+    }
+  };
+  go(0, 0, p.groups.empty() ? 0 : p.groups[0].count);
+}
+
 }  // namespace iinv::testing
