@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "gripper.hpp"
+#include "bisector_sweep.hpp"
 #include "squeeze_field.hpp"
 
 namespace iinv::mems {
@@ -90,30 +91,38 @@ OrientationModel orientation_model(const Polygon& part, Device device) {
   return device == Device::gripper ? gripper_model(part) : squeeze_field_model(part);
 }
 
-std::vector<Equilibrium> find_equilibria(const OrientationModel& model, std::size_t samples) {
-  if (samples == 0) samples = std::max<std::size_t>(2048, 8 * model.vertex_count);
-  const double step = pi / static_cast<double>(samples);
-  std::vector<double> slopes(samples + 1);
-  for (std::size_t i = 0; i < samples; ++i) slopes[i] = model.slope(step * static_cast<double>(i));
-  slopes[samples] = slopes[0];  // the potential has period pi
-  // Slopes below this are treated as zero when deciding whether a dip hides two roots.
+namespace {
+
+// The slope sampled at theta[0] = 0 < ... < theta[count] = pi (slope[count] repeats slope[0]: period pi), with a
+// function that evaluates the slope inside interval i = [theta[i], theta[i + 1]] for refinement.
+struct SlopeSamples {
+  std::vector<double> theta;
+  std::vector<double> slope;
+  std::function<double(std::size_t, double)> slope_in;
+};
+
+// Every sign change refined by bisection to 1e-13 rad; exact zeros classified by their neighbours; dips of |slope|
+// toward zero without a sign change searched (golden section) for a hidden pair of roots.
+std::vector<Equilibrium> roots_from_samples(const SlopeSamples& samples, const std::function<double(double)>& potential) {
+  const std::size_t count = samples.theta.size() - 1;
+  const auto& slopes = samples.slope;
   double largest = 0.0;
   for (double value : slopes) largest = std::max(largest, std::abs(value));
+  // Slopes below this are treated as zero when deciding whether a dip hides two roots.
   const double negligible = 1e-12 * largest;
-
   std::vector<std::pair<double, bool>> roots;  // angle, stable
-  auto add_root = [&](double low, double high, double slope_low) {
-    const double root = refine_root(model.slope, low, high, slope_low);
-    double angle = wrap_to_pi(root);
-    if (angle > pi - 1e-11) angle = 0.0;  // the same angle as 0 on the circle of line directions
-    roots.emplace_back(angle, slope_low < 0.0);  // slope - then + : a minimum
-  };
-  for (std::size_t i = 0; i < samples; ++i) {
-    const double low = step * static_cast<double>(i), high = low + step;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::function<double(double)> slope = [&, i](double theta) { return samples.slope_in(i, theta); };
+    auto add_root = [&](double low, double high, double slope_low) {
+      double angle = wrap_to_pi(refine_root(slope, low, high, slope_low));
+      if (angle > pi - 1e-11) angle = 0.0;  // the same angle as 0 on the circle of line directions
+      roots.emplace_back(angle, slope_low < 0.0);  // slope - then + : a minimum
+    };
+    const double low = samples.theta[i], high = samples.theta[i + 1];
     const double slope_low = slopes[i], slope_high = slopes[i + 1];
     if (slope_low == 0.0) {
       // Classify an exact zero by its neighbours.
-      const double before = slopes[(i + samples - 1) % samples], after = slope_high;
+      const double before = slopes[(i + count - 1) % count], after = slope_high;
       if (before < 0.0 && after > 0.0) roots.emplace_back(low, true);
       if (before > 0.0 && after < 0.0) roots.emplace_back(low, false);
       continue;
@@ -123,9 +132,10 @@ std::vector<Equilibrium> find_equilibria(const OrientationModel& model, std::siz
       add_root(low, high, slope_low);
       continue;
     }
-    // No sign change: a dip of |slope| toward zero around this cell may hide two roots.
-    const double before = slopes[(i + samples - 1) % samples];
-    const double after = slopes[(i + 2) % samples];
+    if (high <= low) continue;
+    // No sign change: a dip of |slope| toward zero around this interval may hide two roots.
+    const double before = slopes[(i + count - 1) % count];
+    const double after = slopes[(i + 2) % count];
     const double sign = slope_low > 0.0 ? 1.0 : -1.0;
     const bool dipping = sign * slope_low < sign * before || sign * slope_high < sign * after;
     if (!dipping) continue;
@@ -134,8 +144,8 @@ std::vector<Equilibrium> find_equilibria(const OrientationModel& model, std::siz
     const double a = sign * before, b = sign * slope_low, c = sign * slope_high, d = sign * after;
     const double depth = std::max(std::max(0.0, a - b), std::max(0.0, d - c)) + std::abs(b - c);
     if (std::min(b, c) > 4.0 * depth) continue;
-    const double at = extremum(model.slope, sign, low, high);
-    const double value = model.slope(at);
+    const double at = extremum(slope, sign, low, high);
+    const double value = slope(at);
     if (sign * value < -negligible) {
       add_root(low, at, slope_low);
       add_root(at, high, value);
@@ -145,11 +155,45 @@ std::vector<Equilibrium> find_equilibria(const OrientationModel& model, std::siz
   std::vector<Equilibrium> equilibria;
   for (const auto& [angle, stable] : roots) {
     if (!equilibria.empty() && std::abs(angle - equilibria.back().angle) < 1e-11) continue;
-    equilibria.push_back({angle, stable, model.potential(angle)});
+    equilibria.push_back({angle, stable, potential(angle)});
   }
   if (equilibria.size() >= 2 && equilibria.front().angle + pi - equilibria.back().angle < 1e-11)
     equilibria.pop_back();
   return equilibria;
+}
+
+}  // namespace
+
+std::vector<Equilibrium> find_equilibria(const OrientationModel& model, std::size_t samples) {
+  if (samples == 0) samples = std::max<std::size_t>(2048, 8 * model.vertex_count);
+  const double step = pi / static_cast<double>(samples);
+  SlopeSamples sampled;
+  for (std::size_t i = 0; i < samples; ++i) {
+    sampled.theta.push_back(step * static_cast<double>(i));
+    sampled.slope.push_back(model.slope(sampled.theta.back()));
+  }
+  sampled.theta.push_back(pi);
+  sampled.slope.push_back(sampled.slope.front());  // the potential has period pi
+  sampled.slope_in = [&model](std::size_t, double theta) { return model.slope(theta); };
+  return roots_from_samples(sampled, model.potential);
+}
+
+std::vector<Equilibrium> find_squeeze_equilibria(const Polygon& part) {
+  const BisectorSweep sweep = sweep_bisector(part);
+  if (!sweep.complete) return find_equilibria(squeeze_field_model(part));
+  SlopeSamples sampled;
+  for (const auto& sample : sweep.samples) {
+    sampled.theta.push_back(sample.theta);
+    sampled.slope.push_back(sample.moment);
+  }
+  // Interval i lies inside the piece of its right-hand sample (bisector_sweep.hpp); the general sweep of
+  // squeeze_state is the fallback should the closed form not converge.
+  sampled.slope_in = [&sweep, &part](std::size_t i, double theta) {
+    const auto& right = sweep.samples[i + 1];
+    const BisectorPiece::Value value = sweep.pieces[right.piece].evaluate(theta, sweep.samples[i].offset);
+    return value.converged ? value.moment : squeeze_state(part, theta).moment;
+  };
+  return roots_from_samples(sampled, [&part](double theta) { return squeeze_state(part, theta).potential; });
 }
 
 double symmetry_period(const OrientationModel& model, const std::vector<Equilibrium>& equilibria) {
@@ -255,7 +299,8 @@ long SqueezeFunction::basin_of(double theta) const {
 DeviceAnalysis analyse(const Polygon& part, Device device) {
   DeviceAnalysis analysis;
   analysis.model = orientation_model(part, device);
-  analysis.equilibria = find_equilibria(analysis.model);
+  analysis.equilibria =
+      device == Device::squeeze_field ? find_squeeze_equilibria(part) : find_equilibria(analysis.model);
   analysis.period = symmetry_period(analysis.model, analysis.equilibria);
   analysis.squeeze_function = SqueezeFunction::build(analysis.equilibria, analysis.period, analysis.error);
   return analysis;

@@ -1,7 +1,9 @@
 #pragma once
-/// Equilibria of a device acting on a part, found robustly: the slope dU/dtheta is sampled densely, every
-/// sign change is refined by bisection to 1e-13 rad, and between samples where |slope| dips without a sign
-/// change the extremum is located (golden section) to catch pairs of roots closer than the sampling step.
+/// Equilibria of a device acting on a part. For the squeeze field the slope dU/dtheta is sampled piece by piece
+/// between the breakpoints where the bisecting line passes a vertex (bisector_sweep.hpp), with closed forms inside
+/// each piece; for the gripper (and as a second method) it is sampled densely. Either way every sign change is refined
+/// by bisection to 1e-13 rad, and where |slope| dips between samples without a sign change the extremum is located
+/// (golden section) to catch pairs of roots closer than the sampling step.
 /// Also the symmetry period and the squeeze function (which stable angle each start angle ends in).
 
 #include <functional>
@@ -41,8 +43,13 @@ struct Equilibrium {
   double potential = 0.0;
 };
 
-/// All equilibria on [0, pi), sorted by angle. `samples` = 0 picks max(2048, 8 * vertices).
+/// All equilibria on [0, pi), sorted by angle, by dense sampling of the slope. `samples` = 0 picks
+/// max(2048, 8 * vertices). The gripper's method, and the squeeze field's second method.
 std::vector<Equilibrium> find_equilibria(const OrientationModel& model, std::size_t samples = 0);
+
+/// All equilibria of the squeeze field on `part` on [0, pi), sorted by angle, piece by piece between breakpoints
+/// (about 4n + 3 * pieces closed-form samples and 4n O(n) side checks instead of 8n O(n log n) sweeps).
+std::vector<Equilibrium> find_squeeze_equilibria(const Polygon& part);
 
 /// The smallest period T = pi / k (k >= 1) under which the potential and the equilibria repeat.
 double symmetry_period(const OrientationModel& model, const std::vector<Equilibrium>& equilibria);
