@@ -1,0 +1,16 @@
+# The JSON that iinv emits (reports and certificates) validated against schemas/ with python3-jsonschema.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(TARGET iinv AND Python3_FOUND)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import jsonschema" RESULT_VARIABLE no_jsonschema OUTPUT_QUIET ERROR_QUIET)
+  if(no_jsonschema EQUAL 0)
+    file(GLOB schema_inputs ${CMAKE_SOURCE_DIR}/../shared/conformance/calculus/*.iinv ${CMAKE_SOURCE_DIR}/specs/*.iinv)
+    # One input with errors, so diagnostics in the report are validated too.
+    list(APPEND schema_inputs ${CMAKE_SOURCE_DIR}/../shared/conformance/errors/several_errors.iinv)
+    add_test(NAME json_schemas
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate.py $<TARGET_FILE:iinv>
+              ${CMAKE_SOURCE_DIR}/schemas ${schema_inputs})
+    set_tests_properties(json_schemas PROPERTIES TIMEOUT 300)
+  else()
+    message(STATUS "python3-jsonschema not found: the json_schemas test is not registered")
+  endif()
+endif()
