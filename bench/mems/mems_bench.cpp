@@ -1,12 +1,17 @@
-// Planning time for 10, 100, 1000-vertex polygons, and array steps/s with 11,000 actuators: scanline against the
-// every-cell-against-every-edge baseline in the same run. Compare the reported times as ratios, not absolutes.
+// Planning time for 10, 100, 1000-vertex polygons (piecewise equilibria against the dense-sampling baseline), and
+// array steps/s with 11,000 actuators: scanline against the every-cell-against-every-edge baseline. Both baselines
+// run in the same process and the ratios are printed at the end; compare ratios, not absolutes.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
 #include <numbers>
 #include <random>
 
 #include "mems/actuator_array.hpp"
+#include "mems/equilibria.hpp"
 #include "mems/planner.hpp"
 
 using namespace iinv::mems;
@@ -31,6 +36,20 @@ void BM_PlanSqueezeField(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(plan_orientation(part, Device::squeeze_field));
 }
 BENCHMARK(BM_PlanSqueezeField)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// The previous method, kept as the second method: 8n (at least 2048) O(n log n) samples of the moment.
+void BM_EquilibriaDenseBaseline(benchmark::State& state) {
+  const Polygon part = random_star(static_cast<int>(state.range(0)), 11);
+  const OrientationModel model = squeeze_field_model(part);
+  for (auto _ : state) benchmark::DoNotOptimize(find_equilibria(model));
+}
+BENCHMARK(BM_EquilibriaDenseBaseline)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+void BM_EquilibriaPiecewise(benchmark::State& state) {
+  const Polygon part = random_star(static_cast<int>(state.range(0)), 11);
+  for (auto _ : state) benchmark::DoNotOptimize(find_squeeze_equilibria(part));
+}
+BENCHMARK(BM_EquilibriaPiecewise)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 void BM_PlanGripper(benchmark::State& state) {
   const Polygon part = random_star(static_cast<int>(state.range(0)), 11);
@@ -58,6 +77,36 @@ void BM_ArrayStepNaive(benchmark::State& state) { array_steps(state, true); }
 BENCHMARK(BM_ArrayStepScanline);
 BENCHMARK(BM_ArrayStepNaive);
 
+// Keeps every run's wall time per iteration so that main can print the ratios of this same run.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs)
+      if (run.iterations > 0) seconds_[run.benchmark_name()] = run.real_accumulated_time / static_cast<double>(run.iterations);
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void print_ratio(const std::string& what, const std::string& baseline, const std::string& method) const {
+    const auto b = seconds_.find(baseline), m = seconds_.find(method);
+    if (b == seconds_.end() || m == seconds_.end() || m->second <= 0.0) return;
+    std::printf("%-44s %10.3f ms / %10.3f ms = %7.1fx\n", what.c_str(), 1e3 * b->second, 1e3 * m->second,
+                b->second / m->second);
+  }
+
+ private:
+  std::map<std::string, double> seconds_;
+};
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::printf("\nratios (baseline / method, wall time per iteration, this run):\n");
+  for (const char* size : {"10", "100", "1000"})
+    reporter.print_ratio(std::string("equilibria dense / piecewise, n = ") + size,
+                         std::string("BM_EquilibriaDenseBaseline/") + size, std::string("BM_EquilibriaPiecewise/") + size);
+  reporter.print_ratio("array step naive / scanline, 11,000 cells", "BM_ArrayStepNaive", "BM_ArrayStepScanline");
+  benchmark::Shutdown();
+  return 0;
+}
