@@ -1,0 +1,24 @@
+#pragma once
+/// Generated inputs for bench/core: a large spec text, and covering problems with `provides` chains.
+#include <cstdint>
+#include <string>
+
+#include "calculus/covering.hpp"
+
+namespace iinv::bench {
+
+/// A spec of about `target_bytes` bytes: many resources, robots, skills, protocols and claims.
+std::string large_spec(std::size_t target_bytes);
+
+/// A covering problem (A's demand groups against B's pools) and the resources it names.
+struct CoveringInstance {
+  calc::ResourceTable resources;
+  calc::CoveringProblem problem;
+  std::size_t agents = 0;
+};
+
+/// `agents` agents in groups of `group_size` (the last may be smaller) over `kinds` shared kinds chained by
+/// `provides`, plus a few effectors; B offers a random part of what A needs. Same seed, same instance.
+CoveringInstance covering_instance(std::uint64_t seed, std::size_t agents, std::size_t kinds, std::size_t group_size);
+
+}  // namespace iinv::bench

@@ -1,0 +1,83 @@
+// Parse+check throughput on a large generated spec (target: at least 10 MB of spec text a second), and
+// reduction time for an array of 1 against one of 11,000 elements (target: ratio under 2).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include "driver/check.hpp"
+#include "instances.hpp"
+
+namespace iinv::bench {
+namespace {
+
+void parse_and_check(benchmark::State& state) {
+  const std::string text = large_spec(static_cast<std::size_t>(state.range(0)));
+  std::size_t claims = 0;
+  for (auto _ : state) {
+    driver::CheckedProgram p = driver::load_text("large.iinv", text);
+    if (p.input_errors()) {
+      state.SkipWithError("the generated spec has input errors");
+      return;
+    }
+    driver::decide_all(p, prover::ProverOptions{});
+    claims = p.claims.size();
+    for (const driver::CheckedClaim& c : p.claims) {
+      if (!c.result.as_written || !c.result.kernel.accepted()) {
+        state.SkipWithError(("claim not as written: " + c.source->text).c_str());
+        return;
+      }
+    }
+    benchmark::DoNotOptimize(p);
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+  state.counters["claims"] = static_cast<double>(claims);
+  state.counters["MB_per_s_target"] = 10;
+}
+BENCHMARK(parse_and_check)->Arg(1 << 20)->Arg(4 << 20)->Unit(benchmark::kMillisecond);
+
+constexpr const char* array_spec = R"(
+resource contact : sensor;
+resource orientation : sensor;
+resource bumper : sensor cost 3 provides contact, orientation;
+resource ring : sensor cost 2 provides bumper;
+resource motor : effector cost 5;
+robot Big has ring, motor;
+robot Small has contact, orientation, motor;
+skill feel uses contact;
+skill push uses motor;
+protocol one { agent cell[1] : Small runs feel | push; }
+protocol many { agent cell[11000] : Small runs feel | push; }
+protocol host { agent h : Big runs feel | push; }
+claim one <= host;
+claim not many <= host;
+)";
+
+double seconds_to_decide(const driver::CheckedProgram& p, std::size_t claim) {
+  const elab::Claim& c = p.model.claims.at(claim);
+  const auto start = std::chrono::steady_clock::now();
+  const prover::ClaimResult r = prover::decide_claim(p.model.resources, p.model.skills, driver::statement_of(c),
+                                                     *p.model.side(c.lhs), *p.model.side(c.rhs), prover::ProverOptions{});
+  const prover::DirectionResult least = prover::least_reduction(p.model.resources, p.model.skills, *p.model.side(c.lhs),
+                                                                *p.model.side(c.rhs), prover::ProverOptions{});
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!r.as_written || !r.kernel.accepted() || !least.least.complete) std::abort();
+  return s;
+}
+
+// One element and 11,000 elements, each decided (certificate and kernel included) with R* and k*.
+void array_of_1_vs_11000(benchmark::State& state) {
+  const driver::CheckedProgram p = driver::load_text("array.iinv", array_spec);
+  double one = 0, many = 0;
+  for (auto _ : state) {
+    one += seconds_to_decide(p, 0);
+    many += seconds_to_decide(p, 1);
+  }
+  state.counters["ratio_11000_to_1"] = many / one;
+  state.counters["ratio_target_below"] = 2;
+}
+BENCHMARK(array_of_1_vs_11000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace iinv::bench
+
+BENCHMARK_MAIN();
