@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "sim/commands/spec_commands.hpp"
 #include "sim/experiments/pusher_steerer.hpp"
 #include "sim/physics/random.hpp"
 #include "sim/runner/trial_pool.hpp"
@@ -162,15 +163,7 @@ void register_sim_commands(CLI::App& sim_app) {
     write_json(merged, options->output);
   });
 
-  // run and equiv need protocols from specs (the elaborator, src/elab); until it lands they say so.
-  for (const char* name : {"run", "equiv"}) {
-    auto* command = sim_app.add_subcommand(name, std::string(name) == "run" ? "run a protocol's scenario" : "equivalence of two protocols by simulation");
-    command->allow_extras();
-    command->callback([name] {
-      std::cerr << "error: iinv sim " << name << " needs elaborated specs (src/elab), which this build does not have yet\n";
-      throw CLI::RuntimeError(2);
-    });
-  }
+  register_spec_commands(sim_app);
 }
 
 }  // namespace iinv::sim

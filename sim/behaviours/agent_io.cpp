@@ -1,5 +1,8 @@
 #include "sim/behaviours/agent_io.hpp"
 
+#include <cmath>
+#include <limits>
+
 namespace iinv::sim {
 
 AgentIo::AgentIo(std::string agent_name, PlanarWorld& world, RobotId robot, Channel& channel,
@@ -9,28 +12,33 @@ AgentIo::AgentIo(std::string agent_name, PlanarWorld& world, RobotId robot, Chan
       robot_(robot),
       channel_(channel),
       random_(seed),
-      odometry_(world, robot, world.robot_pose(robot), odometry_spec),
+      odometry_(std::in_place, world, robot, world.robot_pose(robot), odometry_spec),
       sonar_spec_(sonar_spec) {}
+
+AgentIo::AgentIo(std::string agent_name, PlanarWorld& world, Channel& channel, std::uint64_t seed)
+    : name_(std::move(agent_name)), world_(world), channel_(channel), random_(seed) {}
 
 BumperReading AgentIo::bumper() {
   used_.insert(used::bumper);
-  if (!bumper_cache_) bumper_cache_ = read_bumper(world_, robot_);
+  if (!robot_) return {};
+  if (!bumper_cache_) bumper_cache_ = read_bumper(world_, *robot_);
   return *bumper_cache_;
 }
 
 double AgentIo::sonar(double relative_angle) {
   used_.insert(used::sonar);
-  return sonar_range(world_, robot_, relative_angle, sonar_spec_, random_);
+  if (!robot_) return sonar_spec_.max_range;
+  return sonar_range(world_, *robot_, relative_angle, sonar_spec_, random_);
 }
 
 Pose2 AgentIo::odometry_pose() {
   used_.insert(used::odometry);
-  return odometry_.estimate();
+  return odometry_ ? odometry_->estimate() : Pose2{};
 }
 
 double AgentIo::odometry_distance() {
   used_.insert(used::odometry);
-  return odometry_.distance();
+  return odometry_ ? odometry_->distance() : 0.0;
 }
 
 double AgentIo::clock() {
@@ -40,25 +48,43 @@ double AgentIo::clock() {
 
 double AgentIo::wheel_speed() {
   used_.insert(used::translate_motor);
-  return world_.robot_wheel_speed(robot_);
+  return robot_ ? world_.robot_wheel_speed(*robot_) : 0.0;
 }
 
 double AgentIo::heading() {
   used_.insert(used::rotate_motor);
-  return world_.robot_pose(robot_).theta;
+  return robot_ ? world_.robot_pose(*robot_).theta : 0.0;
+}
+
+double AgentIo::time_since_contact() {
+  used_.insert(used::bumper);
+  if (!had_contact_) return std::numeric_limits<double>::infinity();
+  return world_.time() - last_contact_time_;
+}
+
+double AgentIo::contact_slip_speed() {
+  used_.insert(used::slip_sensor);
+  return slip_speed_;
+}
+
+double AgentIo::time_at_force_limit() {
+  used_.insert(used::force_sensor);
+  return stall_time_;
 }
 
 void AgentIo::drive(double speed) {
   used_.insert(used::translate_motor);
+  if (!robot_ || halted_) return;
   drive_commanded_ = true;
   commanded_speed_ = speed;
-  world_.wheels(robot_).drive(speed);
+  world_.wheels(*robot_).drive(speed);
 }
 
 void AgentIo::steer(double rate) {
   used_.insert(used::rotate_motor);
+  if (!robot_ || halted_) return;
   steer_commanded_ = true;
-  world_.wheels(robot_).steer(rate);
+  world_.wheels(*robot_).steer(rate);
 }
 
 void AgentIo::hold_heading() { steer(0.0); }
@@ -72,33 +98,71 @@ const PathInfo* AgentIo::path() {
 std::optional<Pose2> AgentIo::goal(const std::string& label) {
   auto it = goals_.find(label);
   if (it == goals_.end()) return std::nullopt;
-  used_.insert(used::geometric_model);
+  // The planner's output is stored on the robot as its part of the schedule.
+  used_.insert(used::schedule);
   return it->second;
 }
 
-void AgentIo::send(const std::string& to, const std::string& label, std::uint64_t bits) {
-  channel_.send({name_, to, label, bits, world_.time()});
+const PushSchedule* AgentIo::schedule() {
+  if (!schedule_) return nullptr;
+  used_.insert(used::schedule);
+  return &*schedule_;
 }
 
-bool AgentIo::receive(const std::string& label) { return channel_.receive(name_, label); }
+bool AgentIo::send(const std::string& to, const std::string& label, std::uint64_t bits) {
+  used_.insert(used::radio);
+  const double now = world_.time();
+  auto it = last_sent_.find(to);
+  if (it != last_sent_.end() && now - it->second < round_ - 1e-12) return false;
+  last_sent_[to] = now;
+  last_send_time_ = now;
+  channel_.send({name_, to, label, bits, now});
+  return true;
+}
+
+bool AgentIo::receive(const std::string& label) { return receive_message(label).has_value(); }
+
+std::optional<Message> AgentIo::receive_message(const std::string& label) {
+  used_.insert(used::radio);
+  Message message;
+  if (!channel_.receive(name_, label, &message)) return std::nullopt;
+  return message;
+}
 
 void AgentIo::begin_tick() {
   drive_commanded_ = false;
   steer_commanded_ = false;
-  bumper_cache_.reset();
+  // The bumper reading cached by after_world_step is still current: nothing moved since.
 }
 
 void AgentIo::end_tick() {
+  if (!robot_) return;
   // Motors nobody commanded this tick are unpowered: the drive back-drivable, the steering compliant
   // (which is what lets a flat bumper align its robot passively).
   if (!drive_commanded_) {
-    world_.wheels(robot_).drive_off();
+    world_.wheels(*robot_).drive_off();
     commanded_speed_ = 0.0;
   }
   drive_in_effect_ = drive_commanded_;
-  if (!steer_commanded_) world_.wheels(robot_).steer_off();
+  if (!steer_commanded_) world_.wheels(*robot_).steer_off();
 }
 
-void AgentIo::after_world_step() { odometry_.update(world_, random_); }
+void AgentIo::after_world_step() {
+  if (!robot_) return;
+  odometry_->update(world_, random_);
+  // The sensor circuits below run on the robot every step (a debounce, a stall timer); reading them
+  // through the accessors is what records the resource.
+  const BumperReading reading = read_bumper(world_, *robot_);
+  bumper_cache_ = reading;
+  if (reading.mode != 0) {
+    had_contact_ = true;
+    last_contact_time_ = world_.time();
+  }
+  slip_speed_ = reading.mode != 0 ? reading.contact_slip_speed : 0.0;
+  const double wheel = world_.robot_wheel_speed(*robot_);
+  const bool stalled = drive_in_effect_ && std::abs(commanded_speed_) > 0.0 &&
+                       std::abs(wheel) < 0.2 * std::abs(commanded_speed_);
+  stall_time_ = stalled ? stall_time_ + world_.time_step() : 0.0;
+}
 
 }  // namespace iinv::sim

@@ -38,15 +38,28 @@ inline constexpr const char* translate_motor = "translate-motor";
 inline constexpr const char* rotate_motor = "rotate-motor";
 inline constexpr const char* path_info = "path-info";
 inline constexpr const char* clock = "clock";
-inline constexpr const char* geometric_model = "geometric-model";
+inline constexpr const char* geometric_model = "geo-model";
+inline constexpr const char* slip_sensor = "slip-sensor";
+inline constexpr const char* force_sensor = "force-sensor";
+inline constexpr const char* radio = "radio";
+inline constexpr const char* schedule = "schedule";
+inline constexpr const char* global_controller = "global-ctl";
 }  // namespace used
+
+/// One robot's part of a planner's push-tracking schedule: the distance [m] to push in each of its turns.
+struct PushSchedule {
+  std::vector<double> push_distances;
+};
 
 class AgentIo {
  public:
   AgentIo(std::string agent_name, PlanarWorld& world, RobotId robot, Channel& channel, std::uint64_t seed,
           OdometrySpec odometry_spec = {}, SonarSpec sonar_spec = {});
+  /// An agent without a body in the world (a global controller on its host): it can only compute and talk.
+  AgentIo(std::string agent_name, PlanarWorld& world, Channel& channel, std::uint64_t seed);
 
   const std::string& name() const { return name_; }
+  bool has_body() const { return robot_.has_value(); }
 
   // Sensors.
   BumperReading bumper();
@@ -58,6 +71,12 @@ class AgentIo {
   double wheel_speed();
   /// Steering encoder: the wheels' heading relative to the start, plus the start's a priori heading.
   double heading();
+  /// Contact debounce of the bumper: seconds since the bumper last touched (infinite if it never did).
+  double time_since_contact();
+  /// Slip sensor: relative tangential speed at the contact [m/s] (0 without contact).
+  double contact_slip_speed();
+  /// Force sensor: how long the drive has been at its force limit while commanded [s].
+  double time_at_force_limit();
 
   // Effectors (reset to "unpowered" before every control tick).
   void drive(double speed);
@@ -72,12 +91,32 @@ class AgentIo {
   const PathInfo* path();
   void set_goal(const std::string& label, Pose2 goal) { goals_[label] = goal; }
   std::optional<Pose2> goal(const std::string& label);
+  void set_schedule(PushSchedule schedule) { schedule_ = std::move(schedule); }
+  /// The planner's schedule for this robot (records `schedule`); nullptr when it was given none.
+  const PushSchedule* schedule();
+  /// Which turn of the schedule comes next (advanced by schedule-done?).
+  std::size_t schedule_step() const { return schedule_step_; }
+  void advance_schedule() { ++schedule_step_; }
+  /// Marks the agent's own controller program as used (the global controller's loop).
+  void use_controller() { used_.insert(used::global_controller); }
 
   // Communication.
-  void set_ring_successor(std::string next) { successor_ = std::move(next); }
-  const std::string& ring_successor() const { return successor_; }
-  void send(const std::string& to, const std::string& label, std::uint64_t bits);
+  /// Sends over the radio; false when this agent already sent to `to` in the current round (a channel
+  /// carries one message per round), so the caller retries next tick.
+  bool send(const std::string& to, const std::string& label, std::uint64_t bits);
   bool receive(const std::string& label);
+  std::optional<Message> receive_message(const std::string& label);
+  /// The radio's round [s]: one message per channel per round.
+  void set_round(double seconds) { round_ = seconds; }
+  double round() const { return round_; }
+  /// The radio's time stamp of this agent's last message (the medium's, not the agent's clock).
+  double last_send_time() const { return last_send_time_; }
+  /// Agents this one has a link to, in the spec's order (its wiring, not a sensor).
+  void set_link_targets(std::vector<std::string> targets) { link_targets_ = std::move(targets); }
+  const std::vector<std::string>& link_targets() const { return link_targets_; }
+  /// Stops every motor for good (the experimenter's stop once the task is done).
+  void halt() { halted_ = true; }
+  bool halted() const { return halted_; }
 
   /// Per-step bookkeeping, in this order: before behaviours tick, after they ticked (unpowers the motors
   /// nobody commanded), after the world stepped.
@@ -91,20 +130,31 @@ class AgentIo {
  private:
   std::string name_;
   PlanarWorld& world_;
-  RobotId robot_;
+  std::optional<RobotId> robot_;
   Channel& channel_;
   Random random_;
-  Odometry odometry_;
+  std::optional<Odometry> odometry_;
   SonarSpec sonar_spec_;
   std::optional<PathInfo> path_;
   std::map<std::string, Pose2> goals_;
-  std::string successor_;
   std::set<std::string> used_;
   double commanded_speed_ = 0.0;
   bool drive_commanded_ = false;
   bool drive_in_effect_ = false;
   bool steer_commanded_ = false;
   std::optional<BumperReading> bumper_cache_;
+  std::optional<PushSchedule> schedule_;
+  std::size_t schedule_step_ = 0;
+  double round_ = 0.2;
+  double last_send_time_ = 0.0;
+  std::map<std::string, double> last_sent_;
+  std::vector<std::string> link_targets_;
+  bool halted_ = false;
+  // Sensor circuits that run every step whether or not a behaviour reads them (debounce, stall timer).
+  bool had_contact_ = false;
+  double last_contact_time_ = 0.0;
+  double slip_speed_ = 0.0;
+  double stall_time_ = 0.0;
 };
 
 }  // namespace iinv::sim

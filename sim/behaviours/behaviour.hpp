@@ -51,10 +51,14 @@ struct BehaviourSettings {
   double search_timeout = 20.0;      ///< [s] guarded-move / spin / graze give up (failure)
   double goto_tolerance = 0.02;      ///< [m]
   std::uint64_t token_bits = 1;      ///< bits of one token message
+  std::uint64_t signal_bits = 1;     ///< bits of one controller signal
+  double schedule_time_factor = 3.0; ///< schedule-done?: a turn also ends after this many times its
+                                     ///< planned duration (distance / push speed), so a stall cannot hang it
 };
 
 /// The registry of every standard skill of PAPER.md §2 (prim-push, align, push-track, steer, goto,
-/// guarded-move, spin, graze, active-slip?, blocked?, end-of-face?, pass-token, receive-token, wait).
+/// guarded-move, spin, graze, active-slip?, blocked?, end-of-face?, pass-token, receive-token, wait) and of
+/// the reorientation protocols (schedule-done?, signal, signalled?, coordinate).
 BehaviourRegistry standard_behaviours(const BehaviourSettings& settings = {});
 
 }  // namespace iinv::sim

@@ -23,6 +23,8 @@ class Channel {
     sent_.push_back(message);
     inboxes_[message.to].push_back(std::move(message));
   }
+  /// Puts a message in an inbox without counting it as sent (a token placed before the run starts).
+  void deliver_initial(Message message) { inboxes_[message.to].push_back(std::move(message)); }
   /// Takes the oldest message for `agent` with `label` (any label when empty); false when none.
   bool receive(const std::string& agent, const std::string& label, Message* out = nullptr) {
     auto& inbox = inboxes_[agent];

@@ -1,5 +1,11 @@
-// The predicate skills (blocked?, end-of-face?, active-slip?) and the token skills, and the registry.
+// The predicate skills (blocked?, end-of-face?, active-slip?, schedule-done?), the communication skills
+// (pass-token, receive-token, signal, signalled?, coordinate), and the registry.
+//
+// Predicates read the robot's sensor circuits through AgentIo (a stall timer on the force sensor, the
+// bumper's contact debounce), not private timers: a condition is evaluated only when the program reaches
+// it, so a timer inside the predicate would count evaluations, not time.
 #include <cmath>
+#include <set>
 
 #include "sim/behaviours/behaviour.hpp"
 #include "sim/behaviours/motion_skills.hpp"
@@ -10,64 +16,80 @@ namespace {
 
 Status answer(bool value) { return value ? Status::success : Status::failure; }
 
-// Impediment: the drive is commanded but the wheels barely turn (the motor is at its force limit).
+// Impediment: the drive has been at its force limit (wheels barely turning under command) for a while.
 class Blocked : public Behaviour {
  public:
   explicit Blocked(const BehaviourSettings& settings) : settings_(settings) {}
-  Status tick(AgentIo& io) override {
-    const bool stalled = io.drive_in_effect() && std::abs(io.commanded_speed()) > 0.0 &&
-                         std::abs(io.wheel_speed()) < settings_.blocked_speed_fraction * std::abs(io.commanded_speed());
-    stalled_time_ = stalled ? stalled_time_ + io.time_step() : 0.0;
-    return answer(stalled_time_ >= settings_.blocked_time);
-  }
+  Status tick(AgentIo& io) override { return answer(io.time_at_force_limit() >= settings_.blocked_time); }
 
  private:
   BehaviourSettings settings_;
-  double stalled_time_ = 0.0;
 };
 
-// Contact break: the bumper touched and has been free for contact_break_time.
+// Contact break: the bumper touched before and has been free for contact_break_time.
 class EndOfFace : public Behaviour {
  public:
   explicit EndOfFace(const BehaviourSettings& settings) : settings_(settings) {}
   Status tick(AgentIo& io) override {
-    if (io.bumper().mode != 0) {
-      had_contact_ = true;
-      free_time_ = 0.0;
-    } else {
-      free_time_ += io.time_step();
-    }
-    return answer(had_contact_ && free_time_ >= settings_.contact_break_time);
+    const double free_for = io.time_since_contact();
+    return answer(std::isfinite(free_for) && free_for >= settings_.contact_break_time);
   }
 
  private:
   BehaviourSettings settings_;
-  bool had_contact_ = false;
-  double free_time_ = 0.0;
 };
 
-// A stationary robot senses relative motion at its contact (the bumper as slip sensor).
+// Relative motion at a robot's contact (the slip sensor).
 class ActiveSlip : public Behaviour {
  public:
   explicit ActiveSlip(const BehaviourSettings& settings) : settings_(settings) {}
-  Status tick(AgentIo& io) override {
-    const BumperReading reading = io.bumper();
-    return answer(reading.mode != 0 && reading.contact_slip_speed > settings_.slip_speed);
-  }
+  Status tick(AgentIo& io) override { return answer(io.contact_slip_speed() > settings_.slip_speed); }
 
  private:
   BehaviourSettings settings_;
 };
 
-// Hands the token to the label's agent, or to the ring successor when there is no label.
+// Position termination from the schedule: this turn's planned push distance, measured by odometry from
+// the moment the condition was armed. A robot whose schedule is used up is done at once. A turn also
+// ends after schedule_time_factor times its planned duration (counted in control ticks).
+class ScheduleDone : public Behaviour {
+ public:
+  explicit ScheduleDone(const BehaviourSettings& settings) : settings_(settings) {}
+  void start(AgentIo& io) override {
+    start_distance_ = io.odometry_distance();
+    elapsed_ = 0.0;
+    fired_ = false;
+  }
+  Status tick(AgentIo& io) override {
+    if (fired_) return Status::success;
+    const PushSchedule* schedule = io.schedule();
+    if (!schedule || io.schedule_step() >= schedule->push_distances.size()) return Status::success;
+    const double planned = schedule->push_distances[io.schedule_step()];
+    elapsed_ += io.time_step();
+    const bool done = std::abs(io.odometry_distance() - start_distance_) >= planned ||
+                      elapsed_ >= settings_.schedule_time_factor * planned / settings_.push_speed;
+    if (done) {
+      io.advance_schedule();
+      fired_ = true;
+    }
+    return answer(done);
+  }
+
+ private:
+  BehaviourSettings settings_;
+  double start_distance_ = 0.0;
+  double elapsed_ = 0.0;
+  bool fired_ = false;
+};
+
+// Hands the token to the label's agent, or to the successor on the agent's ring (its first link).
 class PassToken : public Behaviour {
  public:
   PassToken(const BehaviourSettings& settings, std::string label) : settings_(settings), label_(std::move(label)) {}
   Status tick(AgentIo& io) override {
-    const std::string to = label_.empty() ? io.ring_successor() : label_;
+    const std::string to = !label_.empty() ? label_ : io.link_targets().empty() ? std::string{} : io.link_targets()[0];
     if (to.empty()) return Status::failure;
-    io.send(to, "token", settings_.token_bits);
-    return Status::success;
+    return io.send(to, "token", settings_.token_bits) ? Status::success : Status::running;
   }
 
  private:
@@ -75,9 +97,73 @@ class PassToken : public Behaviour {
   std::string label_;
 };
 
+// A predicate: the token has arrived (and is taken).
 class ReceiveToken : public Behaviour {
  public:
-  Status tick(AgentIo& io) override { return io.receive("token") ? Status::success : Status::running; }
+  Status tick(AgentIo& io) override { return answer(io.receive("token")); }
+};
+
+// A robot's signal to the global controller (its only link), retried until the round allows it.
+class Signal : public Behaviour {
+ public:
+  explicit Signal(const BehaviourSettings& settings) : settings_(settings) {}
+  Status tick(AgentIo& io) override {
+    if (io.link_targets().empty()) return Status::failure;
+    return io.send(io.link_targets()[0], "signal", settings_.signal_bits) ? Status::success : Status::running;
+  }
+
+ private:
+  BehaviourSettings settings_;
+};
+
+// A predicate: the controller's signal has arrived (and is taken).
+class Signalled : public Behaviour {
+ public:
+  Status tick(AgentIo& io) override { return answer(io.receive("signal")); }
+};
+
+// The global controller's loop (PAPER.md §3, protocol 1): once every robot has reported (it reached its
+// contact point and feels no slip), activate the robots in schedule order, one at a time; the active
+// robot's next signal after its activation means its turn ended, and the next one is activated.
+// The order is the controller's wiring (its links, in the spec's order). State persists across the
+// repeat's restarts: the controller's program is one loop.
+class Coordinate : public Behaviour {
+ public:
+  explicit Coordinate(const BehaviourSettings& settings) : settings_(settings) {}
+  Status tick(AgentIo& io) override {
+    io.use_controller();
+    round_ = io.round();
+    const auto& robots = io.link_targets();
+    if (robots.empty()) return Status::failure;
+    while (auto message = io.receive_message("signal")) {
+      reported_.insert(message->from);
+      // A signal sent within a round of the activation may predate it (the robot was reporting "no
+      // slip" while the activation was on its way): only later ones end the turn.
+      if (active_ >= 0 && message->from == robots[static_cast<std::size_t>(active_)] &&
+          message->time > activated_at_ + round_)
+        turn_over_ = true;
+    }
+    if (pending_ < 0) {
+      if (active_ < 0 && reported_.size() == robots.size()) pending_ = 0;
+      else if (active_ >= 0 && turn_over_) pending_ = (active_ + 1) % static_cast<int>(robots.size());
+    }
+    if (pending_ >= 0 && io.send(robots[static_cast<std::size_t>(pending_)], "signal", settings_.signal_bits)) {
+      active_ = pending_;
+      pending_ = -1;
+      turn_over_ = false;
+      activated_at_ = io.last_send_time();
+    }
+    return Status::success;
+  }
+
+ private:
+  BehaviourSettings settings_;
+  std::set<std::string> reported_;
+  int active_ = -1;
+  int pending_ = -1;
+  bool turn_over_ = false;
+  double activated_at_ = 0.0;
+  double round_ = 0.2;
 };
 
 }  // namespace
@@ -96,8 +182,12 @@ BehaviourRegistry standard_behaviours(const BehaviourSettings& settings) {
   registry.add("blocked?", [settings](const std::string&) { return std::make_unique<Blocked>(settings); });
   registry.add("end-of-face?", [settings](const std::string&) { return std::make_unique<EndOfFace>(settings); });
   registry.add("active-slip?", [settings](const std::string&) { return std::make_unique<ActiveSlip>(settings); });
+  registry.add("schedule-done?", [settings](const std::string&) { return std::make_unique<ScheduleDone>(settings); });
   registry.add("pass-token", [settings](const std::string& label) { return std::make_unique<PassToken>(settings, label); });
   registry.add("receive-token", [](const std::string&) { return std::make_unique<ReceiveToken>(); });
+  registry.add("signal", [settings](const std::string&) { return std::make_unique<Signal>(settings); });
+  registry.add("signalled?", [](const std::string&) { return std::make_unique<Signalled>(); });
+  registry.add("coordinate", [settings](const std::string&) { return std::make_unique<Coordinate>(settings); });
   return registry;
 }
 

@@ -117,8 +117,6 @@ class ControlReferee {
     steerer_free_ = touches(scene, scene.steerer) ? 0.0 : steerer_free_ + dt;
     pusher_free_ = touches(scene, scene.pusher) ? 0.0 : pusher_free_ + dt;
     const bool lost_it = steerer_free_ > settings_.steerer_contact_timeout || pusher_free_ > settings_.pusher_contact_timeout;
-    if (lost_it && std::getenv("IINV_SIM_DEBUG"))
-      std::fprintf(stderr, "lost: steerer free %.2f s, pusher free %.2f s\n", steerer_free_, pusher_free_);
     return lost_it;
   }
 

@@ -56,21 +56,25 @@ TEST(ProgramRunner, UntilStopsWhenPredicateHolds) {
   EXPECT_EQ(status, Status::success);
   EXPECT_GE(world.time(), 1.8);
   EXPECT_NEAR(world.robot_pose(robot).x, 0.30, 0.005);
-  EXPECT_EQ(io.resources_used(), (std::set<std::string>{"translate-motor"}));
+  // prim-push drives (translate-motor); blocked? reads the drive's stall timer (force-sensor).
+  EXPECT_EQ(io.resources_used(), (std::set<std::string>{"force-sensor", "translate-motor"}));
 }
 
-// pass-token ; receive-token between two agents: one message of token_bits (1) each way, counted.
+// a runs pass-token, b runs `repeat (if receive-token then pass-token)`: the token goes a -> b -> a, one
+// message of token_bits (1) each way, counted; b's program repeats forever.
 TEST(ProgramRunner, TokensGoThroughTheCountingChannel) {
   PlanarWorld world(0.002);
   const RobotId a = world.add_robot(RobotSpec{}, {0, 0, 0});
   const RobotId b = world.add_robot(RobotSpec{}, {1, 0, 0});
   Channel channel;
   AgentIo io_a("a", world, a, channel, 1), io_b("b", world, b, channel, 2);
-  io_a.set_ring_successor("b");
-  io_b.set_ring_successor("a");
+  io_a.set_link_targets({"b"});
+  io_b.set_link_targets({"a"});
   const Names names{{"pass-token", "receive-token"}};
-  const calc::Program first{Op::sequence, 0, {}, {skill_node(0), skill_node(1)}, {}};
-  const calc::Program second{Op::sequence, 0, {}, {skill_node(1), skill_node(0)}, {}};
+  const calc::Program first = skill_node(0);
+  calc::Program relay{Op::if_then_else, 0, {}, {skill_node(0)}, {}};
+  relay.condition.any_of_all = {{{false, 1}}};
+  const calc::Program second{Op::repeat, 0, {}, {relay}, {}};
   const BehaviourRegistry registry = standard_behaviours();
   ProgramRunner runner_a(first, names.lookup(), registry), runner_b(second, names.lookup(), registry);
   for (int i = 0; i < 10; ++i) {
@@ -78,8 +82,9 @@ TEST(ProgramRunner, TokensGoThroughTheCountingChannel) {
     runner_b.tick(io_b);
   }
   EXPECT_TRUE(runner_a.finished());
-  EXPECT_TRUE(runner_b.finished());
+  EXPECT_FALSE(runner_b.finished());
   EXPECT_EQ(channel.message_count(), 2U);
+  EXPECT_TRUE(channel.receive("a", "token"));
   EXPECT_EQ(channel.bit_count(), 2U);
 }
 

@@ -1,0 +1,69 @@
+#pragma once
+/// A campaign: N seeded trials of one spec protocol under one scenario, on the thread pool, with each
+/// trial checked against the protocol's static signature; and the equivalence of two campaigns.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "diag/diagnostics.hpp"
+#include "elab/model.hpp"
+#include "sim/experiments/reorientation.hpp"
+#include "sim/runner/trial_pool.hpp"
+#include "sim/stats/equivalence.hpp"
+
+namespace iinv::sim {
+
+/// A spec file loaded and elaborated, with its diagnostics (printed by the caller).
+struct LoadedSpec {
+  diag::SourceManager sources;
+  diag::Diagnostics diags;
+  elab::Model model;
+  bool ok = false;
+};
+std::unique_ptr<LoadedSpec> load_spec(const std::string& path);
+
+/// The scenario `name` with `overrides` applied; errors at `span` (the claim, or none) go to diags.
+std::optional<ScenarioSettings> scenario_settings(const LoadedSpec& spec, const std::string& name,
+                                                  const std::vector<ast::ScenarioEntry>& overrides,
+                                                  diag::Diagnostics& diags);
+
+struct CampaignOptions {
+  unsigned threads = 1;
+  Shard shard;
+  std::function<void(std::uint64_t)> progress;
+  double record_interval = 0.0;   ///< record trajectories of the first `recorded_trials` trials
+  std::uint64_t recorded_trials = 0;
+};
+
+struct Campaign {
+  std::string protocol;
+  std::vector<ReorientationOutcome> outcomes;  ///< by trial index
+  std::vector<std::string> violations;         ///< signature mismatches, "trial i: ..." (first trial's in full)
+  std::uint64_t converged = 0, reached_goal = 0;
+};
+
+/// Binds and runs `protocol_name`; nullopt (with diagnostics) when it cannot be simulated.
+std::optional<Campaign> run_campaign(const LoadedSpec& spec, const std::string& protocol_name,
+                                     const ScenarioSettings& settings, const CampaignOptions& options,
+                                     diag::Diagnostics& diags, diag::Span span);
+
+struct EquivalenceResult {
+  double statistic = 0.0;  ///< robust Hausdorff of the final configurations
+  Interval interval;
+  PermutationTest energy;
+  Verdict verdict = Verdict::inconclusive;
+};
+EquivalenceResult compare_campaigns(const Campaign& a, const Campaign& b, const ScenarioSettings& settings);
+
+/// The configuration compared: displacement (dx, dy) and rotation of the object from its start.
+std::vector<Configuration> final_configurations(const Campaign& campaign);
+
+nlohmann::json campaign_json(const Campaign& campaign, const ScenarioSettings& settings);
+nlohmann::json equivalence_json(const EquivalenceResult& result, const ScenarioSettings& settings);
+
+}  // namespace iinv::sim

@@ -1,0 +1,259 @@
+#include "sim/commands/spec_commands.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+
+#include "sim/commands/campaign.hpp"
+#include "sim/commands/report.hpp"
+
+namespace iinv::sim {
+
+namespace {
+
+struct SpecOptions {
+  std::vector<std::string> files;
+  std::vector<std::string> names;
+  std::string scenario;
+  std::string output;
+  std::string report_dir;
+  unsigned threads = 1;
+  std::string shard = "0/1";
+  std::optional<std::uint64_t> seed;
+  std::optional<std::uint64_t> trials;
+};
+
+Shard parse_shard_text(const std::string& text) {
+  Shard shard;
+  if (std::sscanf(text.c_str(), "%lu/%lu", &shard.index, &shard.count) != 2 || shard.count == 0 ||
+      shard.index >= shard.count)
+    throw CLI::ValidationError("--shard", "expected k/N with 0 <= k < N, got '" + text + "'");
+  return shard;
+}
+
+std::function<void(std::uint64_t)> progress_line(std::uint64_t total, const std::string& what) {
+  if (!isatty(STDERR_FILENO)) return {};
+  auto start = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+  auto lock = std::make_shared<std::mutex>();
+  return [start, lock, total, what](std::uint64_t done) {
+    std::lock_guard guard(*lock);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - *start).count();
+    const double rate = static_cast<double>(done) / std::max(elapsed, 1e-9);
+    std::fprintf(stderr, "\r%s: %lu/%lu trials, %.2f/s, %.0f s left   ", what.c_str(), done, total, rate,
+                 static_cast<double>(total - done) / rate);
+    if (done == total) std::fprintf(stderr, "\n");
+  };
+}
+
+// Writes atomically (temporary file + rename) so a reader never sees half a result.
+void write_text_atomically(const std::string& path, const std::string& text) {
+  const std::filesystem::path target(path);
+  const std::filesystem::path temporary = target.string() + ".tmp" + std::to_string(getpid());
+  {
+    std::ofstream out(temporary);
+    if (!out) {
+      std::cerr << "error: cannot write " << path << "\n";
+      throw CLI::RuntimeError(2);
+    }
+    out << text;
+  }
+  std::filesystem::rename(temporary, target);
+}
+
+void emit_json(const nlohmann::json& json, const std::string& path) {
+  if (path.empty()) std::cout << json.dump(2) << "\n";
+  else write_text_atomically(path, json.dump(2) + "\n");
+}
+
+std::unique_ptr<LoadedSpec> load_or_fail(const SpecOptions& options) {
+  if (options.files.size() != 1) {
+    std::cerr << "error: give exactly one spec file with -f\n";
+    throw CLI::RuntimeError(2);
+  }
+  auto spec = load_spec(options.files[0]);
+  if (!spec->ok) {
+    diag::print_all(std::cerr, spec->sources, spec->diags, isatty(STDERR_FILENO) != 0);
+    throw CLI::RuntimeError(2);
+  }
+  return spec;
+}
+
+ScenarioSettings settings_or_fail(const LoadedSpec& spec, const std::string& scenario,
+                                  const std::vector<ast::ScenarioEntry>& overrides, const SpecOptions& options,
+                                  diag::Diagnostics& diags) {
+  if (!spec.model.scenario(scenario)) {
+    std::vector<std::string> names;
+    for (const auto& s : spec.model.scenarios) names.push_back(s.name);
+    std::cerr << "error: no scenario named '" << scenario << "' in " << options.files[0];
+    if (!names.empty()) {
+      std::cerr << " (scenarios:";
+      for (const auto& n : names) std::cerr << " " << n;
+      std::cerr << ")";
+    }
+    std::cerr << "\n";
+    throw CLI::RuntimeError(2);
+  }
+  auto settings = scenario_settings(spec, scenario, overrides, diags);
+  if (!settings) {
+    diag::print_all(std::cerr, spec.sources, diags, isatty(STDERR_FILENO) != 0);
+    throw CLI::RuntimeError(2);
+  }
+  if (options.seed) settings->seed = *options.seed;
+  if (options.trials) settings->trials = *options.trials;
+  return *settings;
+}
+
+Campaign campaign_or_fail(const LoadedSpec& spec, const std::string& protocol, const ScenarioSettings& settings,
+                          const SpecOptions& options, diag::Diagnostics& diags, diag::Span span) {
+  CampaignOptions campaign_options;
+  campaign_options.threads = options.threads;
+  campaign_options.shard = parse_shard_text(options.shard);
+  campaign_options.progress = progress_line(settings.trials / campaign_options.shard.count, protocol);
+  if (!options.report_dir.empty()) {
+    campaign_options.record_interval = 0.25;
+    campaign_options.recorded_trials = 1;
+  }
+  auto campaign = run_campaign(spec, protocol, settings, campaign_options, diags, span);
+  if (!campaign) {
+    diag::print_all(std::cerr, spec.sources, diags, isatty(STDERR_FILENO) != 0);
+    throw CLI::RuntimeError(2);
+  }
+  return *campaign;
+}
+
+void print_violations(const Campaign& campaign) {
+  for (std::size_t i = 0; i < campaign.violations.size() && i < 10; ++i)
+    std::cerr << "error: " << campaign.protocol << ": " << campaign.violations[i] << " [E0920]\n";
+  if (campaign.violations.size() > 10)
+    std::cerr << "note: " << campaign.violations.size() - 10 << " more signature violations\n";
+}
+
+void summary_line(const Campaign& c) {
+  std::cerr << c.protocol << ": " << c.reached_goal << "/" << c.outcomes.size() << " reached the goal, "
+            << c.converged << " converged, " << c.outcomes.size() - c.converged << " non-converged\n";
+}
+
+// The exit code of one simulation claim: 0 as written, 1 not, 3 inconclusive.
+int claim_code(Verdict verdict, bool negated) {
+  if (verdict == Verdict::inconclusive) return 3;
+  const bool equivalent = verdict == Verdict::equivalent;
+  return equivalent != negated ? 0 : 1;
+}
+
+int worst(int a, int b) {
+  if (a == 1 || b == 1) return 1;
+  if (a == 3 || b == 3) return 3;
+  return std::max(a, b);
+}
+
+void add_spec_options(CLI::App* command, SpecOptions& options) {
+  command->add_option("-f,--file", options.files, "spec file")->required()->expected(1)->allow_extra_args(false);
+  command->add_option("-o,--output", options.output, "JSON results file (default: stdout)");
+  command->add_option("--report", options.report_dir, "directory for pictures and an HTML page");
+  command->add_option("-j,--jobs", options.threads, "threads")->check(CLI::Range(1U, 256U));
+  command->add_option("--shard", options.shard, "run shard k/N of the trials");
+  command->add_option("--seed", options.seed, "base seed (overrides the scenario's)");
+  command->add_option("--trials", options.trials, "trials per protocol (overrides the scenario's)")
+      ->check(CLI::Range(1UL, 100000UL));
+}
+
+}  // namespace
+
+void register_spec_commands(CLI::App& sim_app) {
+  auto options = std::make_shared<SpecOptions>();
+
+  auto* run = sim_app.add_subcommand("run", "run a spec protocol's scenario; fails if it uses undeclared resources");
+  add_spec_options(run, *options);
+  run->add_option("protocol", options->names, "protocol")->required()->expected(1);
+  run->add_option("--scenario", options->scenario, "scenario name")->required();
+  run->callback([options] {
+    auto spec = load_or_fail(*options);
+    diag::Diagnostics diags;
+    const ScenarioSettings settings = settings_or_fail(*spec, options->scenario, {}, *options, diags);
+    const Campaign campaign = campaign_or_fail(*spec, options->names[0], settings, *options, diags, {});
+    nlohmann::json json{{"format", "iinv-sim-run"}, {"version", 1}, {"seed", settings.seed},
+                        {"shard", options->shard}, {"result", campaign_json(campaign, settings)}};
+    emit_json(json, options->output);
+    if (!options->report_dir.empty()) write_report(options->report_dir, settings, {campaign}, {});
+    summary_line(campaign);
+    print_violations(campaign);
+    if (!campaign.violations.empty()) throw CLI::RuntimeError(1);
+  });
+
+  auto* equiv = sim_app.add_subcommand("equiv", "equivalence of two protocols by simulation (robust Hausdorff)");
+  add_spec_options(equiv, *options);
+  equiv->add_option("protocols", options->names, "two protocols")->required()->expected(2);
+  equiv->add_option("--scenario", options->scenario, "scenario name")->required();
+  equiv->callback([options] {
+    auto spec = load_or_fail(*options);
+    diag::Diagnostics diags;
+    const ScenarioSettings settings = settings_or_fail(*spec, options->scenario, {}, *options, diags);
+    const Campaign a = campaign_or_fail(*spec, options->names[0], settings, *options, diags, {});
+    const Campaign b = campaign_or_fail(*spec, options->names[1], settings, *options, diags, {});
+    nlohmann::json json{{"format", "iinv-sim-equiv"}, {"version", 1}, {"seed", settings.seed},
+                        {"shard", options->shard},
+                        {"results", {campaign_json(a, settings), campaign_json(b, settings)}}};
+    int code = 0;
+    if (parse_shard_text(options->shard).count == 1) {
+      const EquivalenceResult result = compare_campaigns(a, b, settings);
+      json["equivalence"] = equivalence_json(result, settings);
+      std::cerr << options->names[0] << " ~ " << options->names[1] << ": robust Hausdorff " << result.statistic
+                << ", " << settings.confidence * 100 << "% CI [" << result.interval.low << ", " << result.interval.high
+                << "], epsilon " << settings.epsilon << ", energy p = " << result.energy.p_value << ": "
+                << verdict_name(result.verdict) << "\n";
+      code = claim_code(result.verdict, false);
+      if (!options->report_dir.empty()) write_report(options->report_dir, settings, {a, b}, {result});
+    }
+    emit_json(json, options->output);
+    summary_line(a);
+    summary_line(b);
+    print_violations(a);
+    print_violations(b);
+    if (!a.violations.empty() || !b.violations.empty()) code = 1;
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+
+  auto* check = sim_app.add_subcommand("check", "run every `claim A ~ B by simulation S` of a spec file");
+  add_spec_options(check, *options);
+  check->callback([options] {
+    auto spec = load_or_fail(*options);
+    int code = 0;
+    nlohmann::json claims = nlohmann::json::array();
+    if (spec->model.simulation_claims.empty()) std::cerr << "note: no simulation claims in " << options->files[0] << "\n";
+    for (const auto& claim : spec->model.simulation_claims) {
+      diag::Diagnostics diags;
+      const ScenarioSettings settings = settings_or_fail(*spec, claim.scenario, claim.overrides, *options, diags);
+      const Campaign a = campaign_or_fail(*spec, claim.lhs, settings, *options, diags, claim.span);
+      const Campaign b = campaign_or_fail(*spec, claim.rhs, settings, *options, diags, claim.span);
+      const EquivalenceResult result = compare_campaigns(a, b, settings);
+      int claim_exit = claim_code(result.verdict, claim.negated);
+      if (!a.violations.empty() || !b.violations.empty()) claim_exit = 1;
+      code = worst(code, claim_exit);
+      const char* outcome = claim_exit == 0 ? "holds" : claim_exit == 1 ? "FAILS" : "inconclusive";
+      std::cout << diag::location(spec->sources, claim.span) << ": claim " << claim.text << ": "
+                << verdict_name(result.verdict) << " (robust Hausdorff " << result.statistic << ", CI ["
+                << result.interval.low << ", " << result.interval.high << "], epsilon " << settings.epsilon
+                << "; goal reached " << a.reached_goal << "/" << a.outcomes.size() << " and " << b.reached_goal << "/"
+                << b.outcomes.size() << "): " << outcome << "\n";
+      print_violations(a);
+      print_violations(b);
+      claims.push_back({{"claim", claim.text}, {"location", diag::location(spec->sources, claim.span)},
+                        {"outcome", outcome}, {"equivalence", equivalence_json(result, settings)},
+                        {"results", {campaign_json(a, settings), campaign_json(b, settings)}}});
+      if (!options->report_dir.empty()) {
+        const std::string dir = options->report_dir + "/claim-" + std::to_string(claims.size());
+        write_report(dir, settings, {a, b}, {result});
+      }
+    }
+    if (!options->output.empty())
+      emit_json({{"format", "iinv-sim-check"}, {"version", 1}, {"claims", claims}}, options->output);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace iinv::sim

@@ -1,0 +1,289 @@
+#include "sim/scenario/scenario.hpp"
+
+#include <cmath>
+#include <functional>
+#include <map>
+
+#include "diag/edit_distance.hpp"
+
+namespace iinv::sim {
+
+namespace {
+
+enum class Dimension { length, mass, angle, time, force, plain, count, name };
+
+const char* dimension_units(Dimension d) {
+  switch (d) {
+    case Dimension::length: return "a length (mm, cm, m)";
+    case Dimension::mass: return "a mass (g, kg)";
+    case Dimension::angle: return "an angle (deg, rad)";
+    case Dimension::time: return "a time (ms, s)";
+    case Dimension::force: return "a force (N)";
+    case Dimension::plain: return "a plain number";
+    case Dimension::count: return "a whole number";
+    case Dimension::name: return "a name";
+  }
+  return "";
+}
+
+bool unit_fits(Dimension d, const std::string& unit) {
+  switch (d) {
+    case Dimension::length: return unit == "mm" || unit == "cm" || unit == "m" || unit == "um";
+    case Dimension::mass: return unit == "g" || unit == "kg";
+    case Dimension::angle: return unit == "deg" || unit == "rad";
+    case Dimension::time: return unit == "ms" || unit == "s";
+    case Dimension::force: return unit == "N" || unit == "uN";
+    case Dimension::plain:
+    case Dimension::count: return unit.empty();
+    case Dimension::name: return false;
+  }
+  return false;
+}
+
+struct KeyRule {
+  Dimension dimension;
+  double low;
+  double high;
+  bool allow_range;  // a `LOW .. HIGH` value is accepted
+  bool unit_optional = false;  // a bare number is taken in SI units (angles: radians)
+};
+
+class Reader {
+ public:
+  Reader(ScenarioSettings& settings, diag::Diagnostics& diags) : s_(settings), diags_(diags) {}
+
+  bool apply(const ast::ScenarioEntry& entry) {
+    const std::string& key = entry.key.text;
+    auto it = handlers().find(key);
+    if (it == handlers().end()) {
+      std::vector<std::string> candidates;
+      for (const auto& info : scenario_keys()) candidates.emplace_back(info.key);
+      auto& d = diags_.error(entry.key.span, "E0901", "unknown scenario key '" + key + "'");
+      if (auto near = diag::closest_name(key, candidates)) d.help = "did you mean '" + *near + "'?";
+      else d.help = "the keys are listed in docs/simulator.md, \"Scenario keys\"";
+      return false;
+    }
+    return it->second(*this, entry);
+  }
+
+ private:
+  using Handler = std::function<bool(Reader&, const ast::ScenarioEntry&)>;
+
+  bool one_value(const ast::ScenarioEntry& entry) {
+    if (entry.values.size() == 1) return true;
+    diags_.error(entry.span, "E0902",
+                 "scenario key '" + entry.key.text + "' takes one value, got " + std::to_string(entry.values.size()));
+    return false;
+  }
+
+  bool check_quantity(const ast::ScenarioEntry& entry, const ast::Quantity& q, const KeyRule& rule) {
+    const bool unit_ok = q.unit.empty() ? (rule.unit_optional || rule.dimension == Dimension::plain ||
+                                           rule.dimension == Dimension::count)
+                                        : unit_fits(rule.dimension, q.unit);
+    if (!unit_ok) {
+      auto& d = diags_.error(q.span, "E0903",
+                             "scenario key '" + entry.key.text + "' takes " + dimension_units(rule.dimension) +
+                                 (q.unit.empty() ? ", got a number without unit" : ", got unit '" + q.unit + "'"));
+      d.help = "write the unit, e.g. '" + entry.key.text + " " + example(rule) + ";'";
+      return false;
+    }
+    if (rule.dimension == Dimension::count && q.value != std::floor(q.value)) {
+      diags_.error(q.span, "E0904", "scenario key '" + entry.key.text + "' takes a whole number");
+      return false;
+    }
+    if (!(q.value >= rule.low && q.value <= rule.high)) {
+      auto& d = diags_.error(q.span, "E0904", "scenario key '" + entry.key.text + "' is out of range");
+      d.help = "allowed: " + range_text(rule) + " (SI units after conversion)";
+      return false;
+    }
+    return true;
+  }
+
+  static std::string number(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", v);
+    return buffer;
+  }
+  static std::string range_text(const KeyRule& rule) { return number(rule.low) + " .. " + number(rule.high); }
+  static std::string example(const KeyRule& rule) {
+    switch (rule.dimension) {
+      case Dimension::length: return "30 cm";
+      case Dimension::mass: return "3 kg";
+      case Dimension::angle: return "90 deg";
+      case Dimension::time: return "2 ms";
+      case Dimension::force: return "15 N";
+      default: return "1";
+    }
+  }
+
+  bool read_number(const ast::ScenarioEntry& entry, const KeyRule& rule, double& out) {
+    if (!one_value(entry)) return false;
+    const ast::ScenarioValue& v = entry.values[0];
+    if (v.kind != ast::ScenarioValue::Kind::number) {
+      diags_.error(v.span, "E0902", "scenario key '" + entry.key.text + "' takes " + dimension_units(rule.dimension) +
+                                        (v.kind == ast::ScenarioValue::Kind::range ? ", not a range" : ""));
+      return false;
+    }
+    if (!check_quantity(entry, v.low, rule)) return false;
+    out = v.low.value;
+    return true;
+  }
+
+  bool read_range(const ast::ScenarioEntry& entry, const KeyRule& rule, UniformRange& out) {
+    if (!one_value(entry)) return false;
+    const ast::ScenarioValue& v = entry.values[0];
+    if (v.kind == ast::ScenarioValue::Kind::number) {
+      if (!check_quantity(entry, v.low, rule)) return false;
+      out = {v.low.value, v.low.value};
+      return true;
+    }
+    if (v.kind != ast::ScenarioValue::Kind::range) {
+      diags_.error(v.span, "E0902", "scenario key '" + entry.key.text + "' takes a number or a range LOW .. HIGH");
+      return false;
+    }
+    if (!check_quantity(entry, v.low, rule) || !check_quantity(entry, v.high, rule)) return false;
+    if (v.low.value > v.high.value) {
+      diags_.error(v.span, "E0904", "the range of '" + entry.key.text + "' is empty (LOW > HIGH)");
+      return false;
+    }
+    out = {v.low.value, v.high.value};
+    return true;
+  }
+
+  template <class Int>
+  bool read_count(const ast::ScenarioEntry& entry, double low, double high, Int& out) {
+    double value = 0;
+    if (!read_number(entry, {Dimension::count, low, high, false}, value)) return false;
+    out = static_cast<Int>(value);
+    return true;
+  }
+
+  bool read_compare(const ast::ScenarioEntry& entry) {
+    if (!one_value(entry)) return false;
+    const ast::ScenarioValue& v = entry.values[0];
+    if (v.kind == ast::ScenarioValue::Kind::name && (v.name.text == "theta" || v.name.text == "pose")) {
+      s_.compare = v.name.text == "theta" ? CompareCoordinates::theta : CompareCoordinates::pose;
+      compare_span_ = v.span;
+      return true;
+    }
+    auto& d = diags_.error(v.span, "E0902", "scenario key 'compare' takes 'theta' or 'pose'");
+    if (v.kind == ast::ScenarioValue::Kind::name)
+      if (auto near = diag::closest_name(v.name.text, {"theta", "pose"})) d.help = "did you mean '" + *near + "'?";
+    return false;
+  }
+
+  // epsilon's unit follows `compare`: an angle for theta, a length for pose (checked by the caller after
+  // every entry, since `compare` may come later).
+  bool read_epsilon(const ast::ScenarioEntry& entry) {
+    if (!one_value(entry)) return false;
+    const ast::ScenarioValue& v = entry.values[0];
+    if (v.kind != ast::ScenarioValue::Kind::number) {
+      diags_.error(v.span, "E0902", "scenario key 'epsilon' takes a number with unit");
+      return false;
+    }
+    epsilon_ = v.low;
+    epsilon_entry_ = entry;
+    return true;
+  }
+
+ public:
+  bool finish() {
+    if (!epsilon_) return true;
+    const bool theta = s_.compare == CompareCoordinates::theta;
+    const KeyRule rule = theta ? KeyRule{Dimension::angle, 1e-6, 3.15, false} : KeyRule{Dimension::length, 1e-6, 10.0, false};
+    if (!check_quantity(epsilon_entry_, *epsilon_, rule)) return false;
+    s_.epsilon = epsilon_->value;
+    return true;
+  }
+
+ private:
+  static const std::map<std::string, Handler>& handlers() {
+    static const std::map<std::string, Handler> table = [] {
+      std::map<std::string, Handler> h;
+      auto number = [](double ScenarioSettings::*field, KeyRule rule) {
+        return [field, rule](Reader& r, const ast::ScenarioEntry& e) { return r.read_number(e, rule, r.s_.*field); };
+      };
+      auto range = [](UniformRange ScenarioSettings::*field, KeyRule rule) {
+        return [field, rule](Reader& r, const ast::ScenarioEntry& e) { return r.read_range(e, rule, r.s_.*field); };
+      };
+      h["object-length"] = number(&ScenarioSettings::object_length, {Dimension::length, 0.05, 2.0, false});
+      h["object-width"] = number(&ScenarioSettings::object_width, {Dimension::length, 0.05, 2.0, false});
+      h["object-mass"] = number(&ScenarioSettings::object_mass, {Dimension::mass, 0.1, 10.0, false});
+      h["symmetry"] = [](Reader& r, const ast::ScenarioEntry& e) { return r.read_count(e, 1, 8, r.s_.symmetry); };
+      h["floor-friction"] = range(&ScenarioSettings::floor_friction, {Dimension::plain, 0.05, 1.5, true});
+      h["contact-friction"] = range(&ScenarioSettings::contact_friction, {Dimension::plain, 0.0, 1.5, true});
+      h["placement-noise"] = number(&ScenarioSettings::placement_noise, {Dimension::length, 0.0, 0.3, false});
+      h["heading-noise"] = number(&ScenarioSettings::heading_noise, {Dimension::angle, 0.0, 0.8, false});
+      h["orientation-noise"] = number(&ScenarioSettings::orientation_noise, {Dimension::angle, 0.0, 0.8, false});
+      h["sonar-noise"] = number(&ScenarioSettings::sonar_noise, {Dimension::length, 0.0, 0.1, false});
+      h["odometry-noise"] = number(&ScenarioSettings::odometry_noise, {Dimension::plain, 0.0, 0.2, false});
+      h["backdrive-force"] = number(&ScenarioSettings::backdrive_force, {Dimension::force, 0.0, 25.0, false});
+      h["goal"] = number(&ScenarioSettings::goal, {Dimension::angle, -6.2832, 6.2832, false});
+      h["goal-tolerance"] = number(&ScenarioSettings::goal_tolerance, {Dimension::angle, 0.001, 0.8, false});
+      h["trials"] = [](Reader& r, const ast::ScenarioEntry& e) { return r.read_count(e, 1, 100000, r.s_.trials); };
+      h["seed"] = [](Reader& r, const ast::ScenarioEntry& e) { return r.read_count(e, 0, 9.0e15, r.s_.seed); };
+      h["time-step"] = number(&ScenarioSettings::time_step, {Dimension::time, 0.0005, 0.01, false});
+      h["time-limit"] = number(&ScenarioSettings::time_limit, {Dimension::time, 0.1, 3600.0, false});
+      h["settle-tolerance"] = number(&ScenarioSettings::settle_tolerance, {Dimension::length, 1e-6, 0.1, false});
+      h["settle-window"] = number(&ScenarioSettings::settle_window, {Dimension::time, 0.05, 60.0, false});
+      h["compare"] = [](Reader& r, const ast::ScenarioEntry& e) { return r.read_compare(e); };
+      h["epsilon"] = [](Reader& r, const ast::ScenarioEntry& e) { return r.read_epsilon(e); };
+      h["bootstrap-resamples"] = [](Reader& r, const ast::ScenarioEntry& e) {
+        return r.read_count(e, 100, 100000, r.s_.bootstrap_resamples);
+      };
+      h["permutations"] = [](Reader& r, const ast::ScenarioEntry& e) { return r.read_count(e, 99, 100000, r.s_.permutations); };
+      h["confidence"] = number(&ScenarioSettings::confidence, {Dimension::plain, 0.5, 0.999, false});
+      return h;
+    }();
+    return table;
+  }
+
+  ScenarioSettings& s_;
+  diag::Diagnostics& diags_;
+  std::optional<ast::Quantity> epsilon_;
+  ast::ScenarioEntry epsilon_entry_;
+  diag::Span compare_span_;
+};
+
+}  // namespace
+
+const std::vector<ScenarioKeyInfo>& scenario_keys() {
+  static const std::vector<ScenarioKeyInfo> keys{
+      {"object-length", "m", "0.05 .. 2", "the object's extent along its x axis (the long faces' length)"},
+      {"object-width", "m", "0.05 .. 2", "the object's extent along its y axis"},
+      {"object-mass", "kg", "0.1 .. 10", "the object's mass"},
+      {"symmetry", "", "1 .. 8", "rotational symmetry order; theta is compared modulo 2 pi / symmetry"},
+      {"floor-friction", "", "0.05 .. 1.5, number or range", "object-floor Coulomb coefficient, uniform per trial"},
+      {"contact-friction", "", "0 .. 1.5, number or range", "object-bumper coefficient, uniform per trial"},
+      {"placement-noise", "m", "0 .. 0.3", "uniform +- on each robot's start position"},
+      {"heading-noise", "rad", "0 .. 0.8", "uniform +- on each robot's start heading"},
+      {"orientation-noise", "rad", "0 .. 0.8", "uniform +- on the object's start orientation"},
+      {"sonar-noise", "m", "0 .. 0.1", "sonar range noise (standard deviation)"},
+      {"odometry-noise", "", "0 .. 0.2", "odometry's relative noise per step (distance and heading)"},
+      {"backdrive-force", "N", "0 .. 25", "force that back-drives an unpowered drive train"},
+      {"goal", "rad", "-2 pi .. 2 pi", "the rotation to achieve, counter-clockwise"},
+      {"goal-tolerance", "rad", "0.001 .. 0.8", "the experimenter stops the robots within this of the goal"},
+      {"trials", "", "1 .. 100000", "seeded trials per protocol"},
+      {"seed", "", ">= 0", "base seed; trial i uses trial_seed(seed, i)"},
+      {"time-step", "s", "0.0005 .. 0.01", "fixed physics and control step"},
+      {"time-limit", "s", "0.1 .. 3600", "simulated time after which a trial still moving is non-converged"},
+      {"settle-tolerance", "m", "1e-6 .. 0.1", "converged: the pose moved less than this (SE(2) distance)..."},
+      {"settle-window", "s", "0.05 .. 60", "... over this much simulated time"},
+      {"compare", "name", "theta | pose", "coordinates of the final configurations compared"},
+      {"epsilon", "rad or m", "> 0", "equivalence margin (an angle for theta, a length for pose)"},
+      {"bootstrap-resamples", "", "100 .. 100000", "percentile bootstrap resamples"},
+      {"permutations", "", "99 .. 100000", "energy-distance permutation test permutations"},
+      {"confidence", "", "0.5 .. 0.999", "bootstrap interval's confidence"},
+  };
+  return keys;
+}
+
+bool apply_scenario_entries(ScenarioSettings& settings, const std::vector<ast::ScenarioEntry>& entries,
+                            diag::Diagnostics& diags) {
+  Reader reader(settings, diags);
+  bool ok = true;
+  for (const auto& entry : entries) ok = reader.apply(entry) && ok;
+  return reader.finish() && ok;
+}
+
+}  // namespace iinv::sim

@@ -1,0 +1,71 @@
+#pragma once
+/// The settings of one simulation experiment, read from a spec's `scenario NAME { KEY VALUE; ... }` block
+/// and a claim's overrides (docs/simulator.md, "Scenario keys": every key, its unit and its range).
+/// Unknown keys, wrong units and values out of range are located diagnostics, never exceptions.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ast/declarations.hpp"
+#include "diag/diagnostics.hpp"
+
+namespace iinv::sim {
+
+/// A closed interval a trial draws uniformly from (low == high: a fixed value).
+struct UniformRange {
+  double low = 0.0;
+  double high = 0.0;
+};
+
+enum class CompareCoordinates { theta, pose };
+
+/// Every scenario key with its default; SI units (m, kg, s, rad).
+struct ScenarioSettings {
+  std::string name;
+  // The object: a box, length along its x axis, width along y.
+  double object_length = 1.2;
+  double object_width = 0.45;
+  double object_mass = 3.0;
+  int symmetry = 2;                        ///< rotational symmetry order used to reduce theta
+  UniformRange floor_friction{0.30, 0.40};
+  UniformRange contact_friction{0.30, 0.50};
+  // Randomised starts and noise.
+  double placement_noise = 0.05;           ///< [m] uniform +- on each robot's start position
+  double heading_noise = 0.1;              ///< [rad] uniform +- on each robot's start heading
+  double orientation_noise = 0.035;        ///< [rad] uniform +- on the object's start orientation
+  double sonar_noise = 0.01;               ///< [m] sonar range sigma
+  double odometry_noise = 0.01;            ///< relative sigma per step
+  double backdrive_force = 15.0;           ///< [N] an unpowered drive train's resistance
+  // The task.
+  double goal = 1.5707963267948966;        ///< [rad] rotation to achieve (counter-clockwise)
+  double goal_tolerance = 0.0524;          ///< [rad] the experimenter stops the robots within this of the goal
+  // Runs and termination.
+  std::uint64_t trials = 20;
+  std::uint64_t seed = 1;
+  double time_step = 0.004;                ///< [s]
+  double time_limit = 60.0;                ///< [s] of simulated time
+  double settle_tolerance = 0.002;         ///< [m] (pose distance, rho * dtheta for rotation)
+  double settle_window = 2.0;              ///< [s]
+  // Comparison.
+  CompareCoordinates compare = CompareCoordinates::theta;
+  double epsilon = 0.1745;                 ///< [rad] for theta, [m] for pose
+  int bootstrap_resamples = 1000;
+  int permutations = 999;
+  double confidence = 0.95;
+};
+
+/// One documented key: what the docs table and "did you mean" are built from.
+struct ScenarioKeyInfo {
+  const char* key;
+  const char* unit;   ///< "m", "kg", "rad", "s", "N", "" (a plain number), "name"
+  const char* range;  ///< as documented
+  const char* meaning;
+};
+const std::vector<ScenarioKeyInfo>& scenario_keys();
+
+/// Applies `entries` on top of `settings`; every problem goes to `diags`. Returns false on any error.
+bool apply_scenario_entries(ScenarioSettings& settings, const std::vector<ast::ScenarioEntry>& entries,
+                            diag::Diagnostics& diags);
+
+}  // namespace iinv::sim
