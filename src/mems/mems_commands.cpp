@@ -9,6 +9,7 @@
 #include <random>
 
 #include "mems/actuator_array.hpp"
+#include "mems/array_slack.hpp"
 #include "mems/equilibria.hpp"
 #include "mems/gripper.hpp"
 #include "mems/part_io.hpp"
@@ -179,9 +180,9 @@ void run_simulate(const CommonOptions& options, const MemsPartLookup& lookup, in
   const auto parts = load_parts(options, lookup);
   const auto& [name, part] = parts.front();
   const ArrayGeometry array = array_with_cells(cells);
-  // Agreement within a tolerance tied to the cell size (two pitches over the part's radius); the plan's slack
-  // defaults to the same, so that each squeeze is robust to the array's discretisation.
-  const double tolerance = 2.0 * std::max(array.cell_width, array.cell_height) / part.radius();
+  // Agreement within the array's derived angular error for this part (array_slack.hpp, docs/mems.md); the plan's
+  // slack defaults to the same, so that each squeeze is robust to the array's discretisation.
+  const double tolerance = array_angle_error(array, part, analyse(part, Device::squeeze_field)).angle;
   const Plan plan = plan_orientation(part, Device::squeeze_field, options.slack > 0 ? options.slack : tolerance);
   if (!plan.exists) fail(1, name + ": " + plan.reason);
   if (2 * part.radius() > std::min(array.columns * array.cell_width, array.rows * array.cell_height))

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "mems/actuator_array.hpp"
+#include "mems/array_slack.hpp"
 #include "mems/equilibria.hpp"
 #include "mems/planner.hpp"
 
@@ -84,12 +85,14 @@ TEST(Array, DiscreteArrayReachesTheContinuousEquilibrium) {
   // half length, 0.24 / 2 = 0.12 rad, and its centroid within a pitch of the line.
   const ArrayGeometry array = array_with_cells(11000);
   const Polygon part = *validate_polygon(rectangle(4e-3, 2e-3)).polygon;
+  // The tolerance is the array's derived angular error for this part (array_slack.hpp): 0.040 rad.
+  const double angle_error = array_angle_error(array, part, analyse(part, Device::squeeze_field)).angle;
   for (double start : {0.6, -0.9, 2.0}) {
     const Pose pose{array.centre() + Point(0.4e-3, -0.7e-3), start};
     const SqueezeLine line{0.3, 0.0};
     const ArrayRun run = simulate_squeeze(array, part, pose, line);
     EXPECT_FALSE(run.left_the_array);
-    EXPECT_LT(circular_distance(line.angle - run.final_pose.angle, 0.0, pi), 0.12) << start;
+    EXPECT_LT(circular_distance(line.angle - run.final_pose.angle, 0.0, pi), angle_error) << start;
     const Point normal(-std::sin(line.angle), std::cos(line.angle));
     EXPECT_LT(std::abs(normal.dot(run.final_pose.position - array.centre())), 240e-6) << start;
   }
@@ -100,8 +103,9 @@ TEST(Array, RatchetPlanOrientsFromRandomStarts) {
   // (plan from the continuous model, verified by brute force in equilibria_test). Spread tolerance: 0.12 rad as above.
   const ArrayGeometry array = array_with_cells(11000);
   const Polygon part = ratchet_part();
-  // Slack tied to the cell size (0.12 rad, as above): the plan must stay two squeezes even with that margin.
-  const Plan plan = plan_orientation(part, Device::squeeze_field, 0.12);
+  // Slack: the array's angular error for this part (array_slack.hpp, docs/mems.md); the plan must stay two squeezes.
+  const double slack = array_angle_error(array, part, analyse(part, Device::squeeze_field)).angle;
+  const Plan plan = plan_orientation(part, Device::squeeze_field, slack);
   ASSERT_TRUE(plan.exists);
   ASSERT_EQ(plan.length(), 2u);
   std::mt19937_64 generator(2024);
@@ -112,7 +116,21 @@ TEST(Array, RatchetPlanOrientsFromRandomStarts) {
     for (double alpha : plan.line_angles) pose = simulate_squeeze(array, part, pose, {alpha, 0.0}).final_pose;
     finals.push_back(pose.angle);
   }
-  for (double f : finals) EXPECT_LT(circular_distance(f, finals.front(), pi), 0.12);
-  // And they agree with the planner's prediction.
-  EXPECT_LT(circular_distance(finals.front(), plan.final_orientation, pi), 0.12);
+  for (double f : finals) EXPECT_LT(circular_distance(f, finals.front(), pi), 2 * slack);
+  // And they agree with the planner's prediction within the array's angular error.
+  EXPECT_LT(circular_distance(finals.front(), plan.final_orientation, pi), slack);
+}
+
+TEST(Array, AngleErrorByHand) {
+  // 4 x 2 mm bar on 180 x 240 um cells (wh = 4.32e-8 m^2): edge midpoints at 1 mm (twice) and 2 mm (twice) from the
+  // centroid; chord bound 2R = 2 sqrt(5) mm, half of it squared 5e-6 m^2. Variance (wh)^2/12 (2 (1e-3)^2 + 2 (2e-3)^2)
+  // + 8 (wh)^2/12 5e-6; stiffness U''(0) = 2a(2a^2/3 - b^2) with a = 2, b = 1 mm (equilibria_test) = 6.667 mm^3.
+  const ArrayGeometry array = array_with_cells(11000);
+  const Polygon bar = *validate_polygon(rectangle(4e-3, 2e-3)).polygon;
+  const auto error = array_angle_error(array, bar, analyse(bar, Device::squeeze_field));
+  const double wh = 180e-6 * 240e-6;
+  const double variance = wh * wh / 12 * (2 * 1e-6 + 2 * 4e-6) + 8 * wh * wh / 12 * 5e-6;
+  EXPECT_NEAR(error.moment_error, 3 * std::sqrt(variance), 1e-15);
+  EXPECT_NEAR(error.stiffness, 2 * 2e-3 * (2 * 4e-6 / 3 - 1e-6), 1e-13);
+  EXPECT_NEAR(error.angle, 3 * std::sqrt(variance) / (2 * 2e-3 * (2 * 4e-6 / 3 - 1e-6)), 1e-6);
 }
