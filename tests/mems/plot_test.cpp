@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
+#include <algorithm>
 
 #include "plot/plot.hpp"
 
@@ -51,6 +54,42 @@ TEST(Plot, WritesSvgAndPng) {
   // No temporary file is left behind.
   for (const auto& entry : std::filesystem::directory_iterator(scratch_directory()))
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+}
+
+// The strings of an SVG's <tspan> elements, with PLplot's one-entity-per-character encoding (&#xNN;) decoded.
+std::vector<std::string> svg_texts(const std::string& svg) {
+  std::vector<std::string> texts;
+  for (std::size_t at = svg.find("<tspan"); at != std::string::npos; at = svg.find("<tspan", at + 1)) {
+    const std::size_t open = svg.find('>', at), close = svg.find("</tspan>", at);
+    std::string text;
+    for (std::size_t i = open + 1; i < close;) {
+      if (svg.compare(i, 3, "&#x") == 0) {
+        const std::size_t end = svg.find(';', i);
+        text += static_cast<char>(std::stoi(svg.substr(i + 3, end - i - 3), nullptr, 16));
+        i = end + 1;
+      } else {
+        text += svg[i++];
+      }
+    }
+    texts.push_back(text);
+  }
+  return texts;
+}
+
+TEST(Plot, SvgHoldsTheFiguresTextsAndShapes) {
+  // Every title, axis label, legend label (with its literal '#'), annotation and table cell of sample_figure() is
+  // written as text.
+  const auto path = scratch_directory() / "structure.svg";
+  iinv::plot::write_figure(sample_figure(), path);
+  std::ifstream file(path);
+  std::stringstream buffer;
+  buffer << file.rdbuf();
+  const std::string svg = buffer.str();
+  const auto texts = svg_texts(svg);
+  for (const char* expected : {"line, step, scatter", "x [m]", "y [m]", "polygon", "histogram", "value", "count",
+                               "square #1", "step", "points", "note", "triangle", "name", "a", "b", "2"})
+    EXPECT_NE(std::find(texts.begin(), texts.end(), expected), texts.end()) << expected;
+  EXPECT_EQ(svg.find("<svg"), svg.rfind("<svg"));  // one document
 }
 
 TEST(Plot, RejectsInvalidFigures) {
