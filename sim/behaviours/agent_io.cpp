@@ -62,6 +62,11 @@ double AgentIo::time_since_contact() {
   return world_.time() - last_contact_time_;
 }
 
+int AgentIo::last_contact_mode() {
+  used_.insert(used::bumper);
+  return last_contact_mode_;
+}
+
 double AgentIo::contact_slip_speed() {
   used_.insert(used::slip_sensor);
   return slip_speed_;
@@ -156,6 +161,7 @@ void AgentIo::after_world_step() {
   bumper_cache_ = reading;
   if (reading.mode != 0) {
     had_contact_ = true;
+    last_contact_mode_ = reading.mode;
     last_contact_time_ = world_.time();
   }
   slip_speed_ = reading.mode != 0 ? reading.contact_slip_speed : 0.0;

@@ -73,6 +73,8 @@ class AgentIo {
   double heading();
   /// Contact debounce of the bumper: seconds since the bumper last touched (infinite if it never did).
   double time_since_contact();
+  /// The bumper's last non-zero contact mode (0 if it never touched).
+  int last_contact_mode();
   /// Slip sensor: relative tangential speed at the contact [m/s] (0 without contact).
   double contact_slip_speed();
   /// Force sensor: how long the drive has been at its force limit while commanded [s].
@@ -152,6 +154,7 @@ class AgentIo {
   bool halted_ = false;
   // Sensor circuits that run every step whether or not a behaviour reads them (debounce, stall timer).
   bool had_contact_ = false;
+  int last_contact_mode_ = 0;
   double last_contact_time_ = 0.0;
   double slip_speed_ = 0.0;
   double stall_time_ = 0.0;

@@ -140,21 +140,27 @@ class GuardedMove : public Behaviour {
   Period period_;
 };
 
-// Drives on a circle of radius search_speed / spin_rate until the bumper touches again.
+// Drives on a circle of radius search_speed / spin_rate until the bumper touches again, turning toward
+// the side where the bumper last touched (the face the robot slid off lies that way).
 class Spin : public Behaviour {
  public:
   explicit Spin(const BehaviourSettings& settings) : settings_(settings), period_(settings.search_timeout) {}
-  void start(AgentIo&) override { period_.restart(); }
+  void start(AgentIo& io) override {
+    period_.restart();
+    const int last = io.last_contact_mode();
+    direction_ = last != 0 && last < 8 ? -1.0 : 1.0;
+  }
   Status tick(AgentIo& io) override {
     if (period_.elapsed() > 0.5 && io.bumper().mode != 0) return Status::success;
     io.drive(settings_.search_speed);
-    io.steer(settings_.spin_rate);
+    io.steer(direction_ * settings_.spin_rate);
     return period_.advance(io) ? Status::failure : Status::running;
   }
 
  private:
   BehaviourSettings settings_;
   Period period_;
+  double direction_ = 1.0;
 };
 
 // Turns 30 degrees toward the face and moves near-parallel to it until re-contact (a longer moment arm),

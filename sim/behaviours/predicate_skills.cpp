@@ -39,11 +39,16 @@ class EndOfFace : public Behaviour {
   BehaviourSettings settings_;
 };
 
-// Relative motion at a robot's contact (the slip sensor).
+// A stationary robot senses relative motion at its contact (PAPER.md §2): the slip sensor reads the
+// contact's tangential speed, and a robot whose drive is pushing reads no slip (its contact slides along
+// the face by design while it tracks it).
 class ActiveSlip : public Behaviour {
  public:
   explicit ActiveSlip(const BehaviourSettings& settings) : settings_(settings) {}
-  Status tick(AgentIo& io) override { return answer(io.contact_slip_speed() > settings_.slip_speed); }
+  Status tick(AgentIo& io) override {
+    const double slip = io.contact_slip_speed();
+    return answer(!io.drive_in_effect() && slip > settings_.slip_speed);
+  }
 
  private:
   BehaviourSettings settings_;

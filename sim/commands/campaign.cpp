@@ -47,11 +47,14 @@ std::optional<Campaign> run_campaign(const LoadedSpec& spec, const std::string& 
   const calc::Signature signature = calc::signature(spec.model.resources, spec.model.skills, *protocol);
   Campaign campaign;
   campaign.protocol = protocol_name;
+  ScenarioSettings own = settings;
+  own.seed += options.seed_offset;
+  if (auto it = settings.goal_for.find(protocol_name); it != settings.goal_for.end()) own.goal = it->second;
   const auto results = run_trials<ReorientationOutcome>(
       settings.trials, options.threads, options.shard,
       [&](std::uint64_t trial) {
         const double interval = trial < options.recorded_trials ? options.record_interval : 0.0;
-        return run_reorientation_trial(*binding, settings, trial, registry, interval);
+        return run_reorientation_trial(*binding, own, trial, registry, interval);
       },
       options.progress);
   for (const auto& [trial, outcome] : results) {

@@ -38,6 +38,7 @@ struct CampaignOptions {
   std::function<void(std::uint64_t)> progress;
   double record_interval = 0.0;   ///< record trajectories of the first `recorded_trials` trials
   std::uint64_t recorded_trials = 0;
+  std::uint64_t seed_offset = 0;  ///< 1 for the right side of a comparison: independent trials
 };
 
 struct Campaign {

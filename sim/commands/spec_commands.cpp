@@ -109,8 +109,10 @@ ScenarioSettings settings_or_fail(const LoadedSpec& spec, const std::string& sce
 }
 
 Campaign campaign_or_fail(const LoadedSpec& spec, const std::string& protocol, const ScenarioSettings& settings,
-                          const SpecOptions& options, diag::Diagnostics& diags, diag::Span span) {
+                          const SpecOptions& options, diag::Diagnostics& diags, diag::Span span,
+                          std::uint64_t seed_offset = 0) {
   CampaignOptions campaign_options;
+  campaign_options.seed_offset = seed_offset;
   campaign_options.threads = options.threads;
   campaign_options.shard = parse_shard_text(options.shard);
   campaign_options.progress = progress_line(settings.trials / campaign_options.shard.count, protocol);
@@ -194,7 +196,7 @@ void register_spec_commands(CLI::App& sim_app) {
     diag::Diagnostics diags;
     const ScenarioSettings settings = settings_or_fail(*spec, options->scenario, {}, *options, diags);
     const Campaign a = campaign_or_fail(*spec, options->names[0], settings, *options, diags, {});
-    const Campaign b = campaign_or_fail(*spec, options->names[1], settings, *options, diags, {});
+    const Campaign b = campaign_or_fail(*spec, options->names[1], settings, *options, diags, {}, 1);
     nlohmann::json json{{"format", "iinv-sim-equiv"}, {"version", 1}, {"seed", settings.seed},
                         {"shard", options->shard},
                         {"results", {campaign_json(a, settings), campaign_json(b, settings)}}};
@@ -229,7 +231,7 @@ void register_spec_commands(CLI::App& sim_app) {
       diag::Diagnostics diags;
       const ScenarioSettings settings = settings_or_fail(*spec, claim.scenario, claim.overrides, *options, diags);
       const Campaign a = campaign_or_fail(*spec, claim.lhs, settings, *options, diags, claim.span);
-      const Campaign b = campaign_or_fail(*spec, claim.rhs, settings, *options, diags, claim.span);
+      const Campaign b = campaign_or_fail(*spec, claim.rhs, settings, *options, diags, claim.span, 1);
       const EquivalenceResult result = compare_campaigns(a, b, settings);
       int claim_exit = claim_code(result.verdict, claim.negated);
       if (!a.violations.empty() || !b.violations.empty()) claim_exit = 1;

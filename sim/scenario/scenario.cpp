@@ -172,6 +172,17 @@ class Reader {
     return false;
   }
 
+  bool read_goal_for(const ast::ScenarioEntry& entry) {
+    if (entry.values.size() != 2 || entry.values[0].kind != ast::ScenarioValue::Kind::name ||
+        entry.values[1].kind != ast::ScenarioValue::Kind::number) {
+      diags_.error(entry.span, "E0902", "scenario key 'goal-for' takes a protocol name and an angle");
+      return false;
+    }
+    if (!check_quantity(entry, entry.values[1].low, {Dimension::angle, -6.2832, 6.2832, false})) return false;
+    s_.goal_for[entry.values[0].name.text] = entry.values[1].low.value;
+    return true;
+  }
+
   // epsilon's unit follows `compare`: an angle for theta, a length for pose (checked by the caller after
   // every entry, since `compare` may come later).
   bool read_epsilon(const ast::ScenarioEntry& entry) {
@@ -219,6 +230,7 @@ class Reader {
       h["odometry-noise"] = number(&ScenarioSettings::odometry_noise, {Dimension::plain, 0.0, 0.2, false});
       h["backdrive-force"] = number(&ScenarioSettings::backdrive_force, {Dimension::force, 0.0, 25.0, false});
       h["goal"] = number(&ScenarioSettings::goal, {Dimension::angle, -6.2832, 6.2832, false});
+      h["goal-for"] = [](Reader& r, const ast::ScenarioEntry& e) { return r.read_goal_for(e); };
       h["goal-tolerance"] = number(&ScenarioSettings::goal_tolerance, {Dimension::angle, 0.001, 0.8, false});
       h["trials"] = [](Reader& r, const ast::ScenarioEntry& e) { return r.read_count(e, 1, 100000, r.s_.trials); };
       h["seed"] = [](Reader& r, const ast::ScenarioEntry& e) { return r.read_count(e, 0, 9.0e15, r.s_.seed); };
@@ -262,6 +274,7 @@ const std::vector<ScenarioKeyInfo>& scenario_keys() {
       {"odometry-noise", "", "0 .. 0.2", "odometry's relative noise per step (distance and heading)"},
       {"backdrive-force", "N", "0 .. 25", "force that back-drives an unpowered drive train"},
       {"goal", "rad", "-2 pi .. 2 pi", "the rotation to achieve, counter-clockwise"},
+      {"goal-for", "name rad", "-2 pi .. 2 pi", "`goal-for PROTOCOL ANGLE`: that protocol's own goal"},
       {"goal-tolerance", "rad", "0.001 .. 0.8", "the experimenter stops the robots within this of the goal"},
       {"trials", "", "1 .. 100000", "seeded trials per protocol"},
       {"seed", "", ">= 0", "base seed; trial i uses trial_seed(seed, i)"},

@@ -3,6 +3,7 @@
 /// and a claim's overrides (docs/simulator.md, "Scenario keys": every key, its unit and its range).
 /// Unknown keys, wrong units and values out of range are located diagnostics, never exceptions.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,10 +40,11 @@ struct ScenarioSettings {
   double backdrive_force = 15.0;           ///< [N] an unpowered drive train's resistance
   // The task.
   double goal = 1.5707963267948966;        ///< [rad] rotation to achieve (counter-clockwise)
+  std::map<std::string, double> goal_for;  ///< `goal-for PROTOCOL ANGLE`: a protocol's own goal
   double goal_tolerance = 0.0524;          ///< [rad] the experimenter stops the robots within this of the goal
   // Runs and termination.
   std::uint64_t trials = 20;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;                  ///< the left side of a comparison; the right side uses seed + 1
   double time_step = 0.004;                ///< [s]
   double time_limit = 60.0;                ///< [s] of simulated time
   double settle_tolerance = 0.002;         ///< [m] (pose distance, rho * dtheta for rotation)

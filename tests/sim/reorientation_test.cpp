@@ -1,0 +1,152 @@
+// The reorientation protocols run from spec files: behaviours bound by skill name, runs checked against
+// the static signature, and equivalence by simulation (two seeds alike, a 60-degree goal different).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "calculus/signature.hpp"
+#include "sim/commands/campaign.hpp"
+#include "sim/experiments/signature_check.hpp"
+
+namespace iinv::sim {
+namespace {
+
+const std::string reorientation_spec = std::string(IINV_SOURCE_DIR) + "/specs/sim/reorientation-sim.iinv";
+
+std::unique_ptr<LoadedSpec> spec_from_text(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "iinv-sim-test";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / name;
+  std::ofstream(path) << text;
+  return load_spec(path.string());
+}
+
+// A small world for the failure cases: one robot that does not carry what its behaviours read.
+const char* lying_robots = R"(
+resource translate-motor : effector;
+resource rotate-motor : effector;
+resource contact : sensor;
+resource orientation : sensor;
+resource bumper-8 : sensor provides contact, orientation;
+resource force-sensor : sensor;
+resource radio : communication;
+robot R has translate-motor, rotate-motor, bumper-8, radio;
+skill prim-push uses translate-motor;
+skill align uses rotate-motor, orientation;
+skill push-track = prim-push ; align;
+skill blocked? uses contact;   # the behaviour reads the force sensor: the spec understates it
+skill pass-token(to) uses radio;
+skill levitate uses translate-motor;
+protocol liar { agent r1 : R runs push-track until blocked?; }
+protocol chatty { agent r1, r2 : R runs push-track until blocked? ; pass-token(r2); }
+protocol magic { agent r1 : R runs levitate; }
+scenario short { trials 1; time-limit 3 s; time-step 4 ms; }
+)";
+
+TEST(Reorientation, SkillWithoutBehaviourIsAnErrorNamingIt) {
+  auto spec = spec_from_text("magic.iinv", lying_robots);
+  ASSERT_TRUE(spec->ok);
+  diag::Diagnostics diags;
+  auto settings = scenario_settings(*spec, "short", {}, diags);
+  ASSERT_TRUE(settings);
+  EXPECT_FALSE(run_campaign(*spec, "magic", *settings, {}, diags, {}));
+  ASSERT_TRUE(diags.has_errors());
+  EXPECT_EQ(diags.items().back().code, "E0912");
+  EXPECT_NE(diags.items().back().message.find("'levitate'"), std::string::npos);
+}
+
+// blocked? reads the drive's force sensor, which robot R lacks: the run fails naming it.
+TEST(Reorientation, UndeclaredResourceFailsTheRun) {
+  auto spec = spec_from_text("liar.iinv", lying_robots);
+  ASSERT_TRUE(spec->ok);
+  diag::Diagnostics diags;
+  auto settings = scenario_settings(*spec, "short", {}, diags);
+  ASSERT_TRUE(settings);
+  auto campaign = run_campaign(*spec, "liar", *settings, {}, diags, {});
+  ASSERT_TRUE(campaign);
+  ASSERT_FALSE(campaign->violations.empty());
+  EXPECT_NE(campaign->violations[0].find("force-sensor"), std::string::npos) << campaign->violations[0];
+}
+
+// pass-token(r2) without a declared link: the message is counted and reported as undeclared.
+TEST(Reorientation, UndeclaredMessagesFailTheRun) {
+  auto spec = spec_from_text("chatty.iinv", lying_robots);
+  ASSERT_TRUE(spec->ok);
+  diag::Diagnostics diags;
+  auto settings = scenario_settings(*spec, "short", {}, diags);
+  ASSERT_TRUE(settings);
+  auto campaign = run_campaign(*spec, "chatty", *settings, {}, diags, {});
+  ASSERT_TRUE(campaign);
+  bool message_violation = false;
+  for (const auto& v : campaign->violations) message_violation = message_violation || v.find("on no declared channel") != std::string::npos;
+  EXPECT_TRUE(message_violation);
+}
+
+// local-offline from reorientation.iinv conforms to its signature, and the experimenter stops it within
+// goal-tolerance (3 deg) of the 90-degree goal, so every final rotation lies in 90 +- 3 deg plus what the
+// object slides after the stop (allow 2 deg more).
+TEST(Reorientation, LocalOfflineConformsAndReachesTheGoal) {
+  auto spec = load_spec(reorientation_spec);
+  ASSERT_TRUE(spec->ok);
+  diag::Diagnostics diags;
+  auto settings = scenario_settings(*spec, "couch", {}, diags);
+  ASSERT_TRUE(settings);
+  settings->trials = 4;
+  CampaignOptions options;
+  options.threads = 2;
+  auto campaign = run_campaign(*spec, "local-offline", *settings, options, diags, {});
+  ASSERT_TRUE(campaign);
+  EXPECT_TRUE(campaign->violations.empty()) << campaign->violations.front();
+  EXPECT_EQ(campaign->reached_goal, 4U);
+  for (const auto& o : campaign->outcomes) {
+    EXPECT_NEAR(degrees(o.final_displacement.theta), 90.0, 5.0);
+    EXPECT_GT(o.messages.size(), 0U);  // the token ring carried messages
+  }
+}
+
+// Deterministic for any thread count: trial i depends on (seed, i) only.
+TEST(Reorientation, SameResultsForOneAndTwoThreads) {
+  auto spec = load_spec(reorientation_spec);
+  ASSERT_TRUE(spec->ok);
+  diag::Diagnostics diags;
+  auto settings = scenario_settings(*spec, "couch", {}, diags);
+  ASSERT_TRUE(settings);
+  settings->trials = 2;
+  settings->time_limit = 4.0;
+  CampaignOptions one, two;
+  two.threads = 2;
+  auto a = run_campaign(*spec, "synch-online", *settings, one, diags, {});
+  auto b = run_campaign(*spec, "synch-online", *settings, two, diags, {});
+  ASSERT_TRUE(a && b);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(a->outcomes[i].final_displacement.x, b->outcomes[i].final_displacement.x);
+    EXPECT_EQ(a->outcomes[i].final_displacement.theta, b->outcomes[i].final_displacement.theta);
+  }
+}
+
+// Two seeds of local-offline both end in 90 +- 5 deg (above), so their robust Hausdorff distance is at
+// most 10 deg... in practice the stop rule bounds it by the tolerance band (6 deg) < epsilon 10 deg:
+// equivalent. With a 60-degree goal the two limit sets are 30 deg apart (> epsilon): different.
+TEST(Reorientation, TwoSeedsEquivalentAndSixtyDegreesDifferent) {
+  auto spec = load_spec(reorientation_spec);
+  ASSERT_TRUE(spec->ok);
+  diag::Diagnostics diags;
+  auto settings = scenario_settings(*spec, "couch-60", {}, diags);
+  ASSERT_TRUE(settings);
+  settings->trials = 6;
+  CampaignOptions left, right;
+  left.threads = right.threads = 2;
+  right.seed_offset = 1;
+  auto a = run_campaign(*spec, "local-offline", *settings, left, diags, {});
+  auto b = run_campaign(*spec, "local-offline", *settings, right, diags, {});
+  auto c = run_campaign(*spec, "local-offline-60", *settings, right, diags, {});
+  ASSERT_TRUE(a && b && c);
+  EXPECT_EQ(compare_campaigns(*a, *b, *settings).verdict, Verdict::equivalent);
+  const EquivalenceResult different = compare_campaigns(*a, *c, *settings);
+  EXPECT_EQ(different.verdict, Verdict::different);
+  EXPECT_NEAR(degrees(different.statistic), 30.0, 6.0);
+}
+
+}  // namespace
+}  // namespace iinv::sim

@@ -1,0 +1,74 @@
+// Scenario keys read from spec text: units converted, unknown keys and bad values located errors.
+#include <gtest/gtest.h>
+
+#include "elab/elaborate.hpp"
+#include "elab/loader.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace iinv::sim {
+namespace {
+
+struct Parsed {
+  diag::SourceManager sources;
+  diag::Diagnostics diags;
+  elab::Model model;
+  ScenarioSettings settings;
+  bool ok = false;
+};
+
+std::unique_ptr<Parsed> parse(const std::string& body) {
+  auto p = std::make_unique<Parsed>();
+  const auto loaded = elab::load_text("test.iinv", "scenario s { " + body + " }\n", ".", p->sources, p->diags);
+  p->model = elab::elaborate(loaded, p->diags);
+  EXPECT_FALSE(p->diags.has_errors()) << "the spec itself must parse";
+  const elab::Scenario* scenario = p->model.scenario("s");
+  EXPECT_NE(scenario, nullptr);
+  if (scenario) p->ok = apply_scenario_entries(p->settings, scenario->entries, p->diags);
+  return p;
+}
+
+// Unit conversion is LANGUAGE.md §2's: cm -> m, g -> kg, deg -> rad, ms -> s.
+TEST(Scenario, ValuesAreConvertedToSi) {
+  auto p = parse("object-length 120 cm; object-mass 2500 g; goal 60 deg; time-step 4 ms; floor-friction 0.2 .. 0.3; "
+                 "trials 12; compare pose; epsilon 5 cm;");
+  ASSERT_TRUE(p->ok);
+  EXPECT_DOUBLE_EQ(p->settings.object_length, 1.2);
+  EXPECT_DOUBLE_EQ(p->settings.object_mass, 2.5);
+  EXPECT_NEAR(p->settings.goal, std::numbers::pi / 3, 1e-12);
+  EXPECT_DOUBLE_EQ(p->settings.time_step, 0.004);
+  EXPECT_DOUBLE_EQ(p->settings.floor_friction.low, 0.2);
+  EXPECT_DOUBLE_EQ(p->settings.floor_friction.high, 0.3);
+  EXPECT_EQ(p->settings.trials, 12U);
+  EXPECT_EQ(p->settings.compare, CompareCoordinates::pose);
+  EXPECT_DOUBLE_EQ(p->settings.epsilon, 0.05);
+}
+
+TEST(Scenario, UnknownKeyIsALocatedErrorWithASuggestion) {
+  auto p = parse("trails 5;");
+  EXPECT_FALSE(p->ok);
+  ASSERT_EQ(p->diags.error_count(), 1U);
+  const diag::Diagnostic& d = p->diags.items().back();
+  EXPECT_EQ(d.code, "E0901");
+  ASSERT_TRUE(d.help.has_value());
+  EXPECT_NE(d.help->find("trials"), std::string::npos);
+  // "scenario s { " is 13 characters: the key starts at column 14 of line 1.
+  EXPECT_EQ(diag::location(p->sources, d.span), "test.iinv:1:14");
+}
+
+TEST(Scenario, OutOfRangeAndWrongUnitAreErrors) {
+  auto p = parse("object-mass 50 kg; time-step 4 m; goal 1.5; trials 2.5; compare angle;");
+  EXPECT_FALSE(p->ok);
+  std::vector<std::string> codes;
+  for (const auto& d : p->diags.items()) codes.push_back(d.code);
+  // 50 kg > 10 kg; metres are not a time; an angle needs its unit; trials is a whole number; compare is theta|pose.
+  EXPECT_EQ(codes, (std::vector<std::string>{"E0904", "E0903", "E0903", "E0904", "E0902"}));
+}
+
+TEST(Scenario, EpsilonTakesTheUnitOfTheComparedCoordinates) {
+  auto p = parse("compare theta; epsilon 5 cm;");
+  EXPECT_FALSE(p->ok);
+  EXPECT_EQ(p->diags.items().back().code, "E0903");
+}
+
+}  // namespace
+}  // namespace iinv::sim
