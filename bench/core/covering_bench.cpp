@@ -36,11 +36,12 @@ prover::Optimum least_of(const CoveringInstance& in) {
   std::abort();
 }
 
-// range(0) agents; ten instances per size, in groups of two identical agents over six kinds.
+// range(0) agents; ten instances per size, in groups of two identical agents over eight kinds. The
+// baseline tries every agent on every cover, without using the symmetry of identical agents.
 void least_vs_brute_force(benchmark::State& state) {
   const auto agents = static_cast<std::size_t>(state.range(0));
   std::vector<CoveringInstance> instances;
-  for (std::uint64_t seed = 0; seed < 10; ++seed) instances.push_back(covering_instance(seed * 7919 + agents, agents, 6, 2));
+  for (std::uint64_t seed = 0; seed < 10; ++seed) instances.push_back(covering_instance(seed * 7919 + agents, agents, 8, 2));
   double prover_seconds = 0, brute_seconds = 0;
   std::uint64_t tried = 0;
   for (auto _ : state) {
@@ -49,7 +50,7 @@ void least_vs_brute_force(benchmark::State& state) {
       const prover::Optimum o = least_of(in);
       prover_seconds += since(start);
       start = Clock::now();
-      const testing::BruteResult b = testing::brute_least(in.resources, in.problem);
+      const testing::BruteResult b = testing::brute_least(in.resources, in.problem, /*skip_symmetric=*/false);
       brute_seconds += since(start);
       tried += b.assignments_tried;
       if (!o.complete) disagree("the prover ran out of budget");

@@ -47,8 +47,11 @@ inline bool contains(const calc::ResourceCounts& big, const calc::ResourceCounts
   return true;
 }
 
-/// Tries all prod(|covers|)^agents choices; only for small instances.
-inline BruteResult brute_least(const calc::ResourceTable& resources, const calc::CoveringProblem& p) {
+/// Tries every agent on every cover (prod |covers|^count choices); only for small instances. With
+/// `skip_symmetric`, identical agents of one group take non-decreasing cover indices: the same multisets,
+/// far fewer tries (the tests use it; the benchmark's baseline does not).
+inline BruteResult brute_least(const calc::ResourceTable& resources, const calc::CoveringProblem& p,
+                               bool skip_symmetric = true) {
   std::vector<std::size_t> agent_group;
   for (std::size_t g = 0; g < p.groups.size(); ++g) agent_group.insert(agent_group.end(), p.groups[g].count, g);
   BruteResult out;
@@ -67,7 +70,7 @@ inline BruteResult brute_least(const calc::ResourceTable& resources, const calc:
       return;
     }
     // Identical agents of one group take non-decreasing cover indices: the same multisets, far fewer tries.
-    const bool same_group_as_previous = i > 0 && agent_group[i] == agent_group[i - 1];
+    const bool same_group_as_previous = skip_symmetric && i > 0 && agent_group[i] == agent_group[i - 1];
     const std::size_t first = same_group_as_previous ? choice[i - 1] : 0;
     for (std::size_t c = first; c < p.groups[agent_group[i]].covers.size(); ++c) {
       choice[i] = c;
