@@ -30,12 +30,13 @@ int main(int argc, char** argv) {
   iinv::cli::register_extensions(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    // A subcommand's outcome (mems, sim): its exit code as it is. Caught first: it derives from ParseError.
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     // Usage errors are input errors (exit 2); --help and --version succeed.
     return code == 0 ? 0 : 2;
-  } catch (const CLI::RuntimeError& e) {
-    return e.get_exit_code();
   }
   for (auto& [cmd, action] : actions) {
     if (cmd->parsed()) {

@@ -26,7 +26,8 @@ int run_verify(const std::vector<std::string>& files, const CommonOptions& o) {
     if (j.is_discarded()) {
       // Locate the JSON error for the user: parse again with exceptions to learn the byte.
       try {
-        (void)nlohmann::json::parse(buffer.str());
+        const nlohmann::json unused = nlohmann::json::parse(buffer.str());
+        (void)unused;
       } catch (const nlohmann::json::parse_error& e) {
         std::cerr << file << ": error: not valid JSON at byte " << e.byte << " [E0901]\n";
       }
