@@ -16,6 +16,10 @@ file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
   get_filename_component(dir_name ${dir} NAME)
   # Fuzz targets need clang and their own preset; the top level adds them (IINV_BUILD_FUZZ).
+  # The simulator's tests exist only with the simulator (IINV_BUILD_SIM).
+  if(dir_name STREQUAL "sim" AND NOT TARGET iinv_sim)
+    continue()
+  endif()
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT dir_name STREQUAL "fuzz")
     add_subdirectory(${dir})
   endif()

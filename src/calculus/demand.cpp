@@ -1,6 +1,7 @@
 #include "calculus/demand.hpp"
 
 #include <algorithm>
+#include <map>
 
 namespace iinv::calc {
 
@@ -76,6 +77,18 @@ class Evaluator {
   }
 
   Demand named(SkillId id, int depth) {
+    // Each skill's demand on this body is derived once: skills reused by others (s2 = s1 | s1, s1 = s0 | s0)
+    // would otherwise cost exponential time.
+    if (auto it = memo_.find(id); it != memo_.end()) {
+      record_named(id, depth, "as derived above", it->second);
+      return it->second;
+    }
+    Demand d = derive(id, depth);
+    memo_.emplace(id, d);
+    return d;
+  }
+
+  Demand derive(SkillId id, int depth) {
     // A body whose mechanics realize the skill performs it with nothing else.
     for (const auto& [rid, n] : body_) {
       const Resource& r = resources_[rid];
@@ -112,6 +125,7 @@ class Evaluator {
   const SkillTable& skills_;
   const ResourceCounts& body_;
   std::vector<DemandStep>* trace_;
+  std::map<SkillId, Demand> memo_;
 };
 
 }  // namespace

@@ -23,11 +23,16 @@ const json& field(const json& j, const char* key, const std::string& where) {
   return *it;
 }
 
+// Counts, costs and bits above this are refused: the kernel's arithmetic on them must not overflow.
+constexpr std::uint64_t largest_number = std::uint64_t{1} << 40;
+
 std::uint64_t read_uint(const json& j, const std::string& where) {
   if (!j.is_number_unsigned() && !(j.is_number_integer() && j.get<std::int64_t>() >= 0)) {
     fail(where, "expected a non-negative integer");
   }
-  return j.get<std::uint64_t>();
+  const auto value = j.get<std::uint64_t>();
+  if (value > largest_number) fail(where, "number too large (at most 2^40)");
+  return value;
 }
 
 std::string read_string(const json& j, const std::string& where) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "prover/certificate_trim.hpp"
+
 namespace iinv::prover {
 
 const char* verdict_name(Verdict v) {
@@ -116,14 +118,13 @@ kernel::Certificate make_certificate(const calc::ResourceTable& resources, const
                                      const ClaimResult& r, const ProverOptions& options) {
   kernel::Certificate cert;
   cert.claim = r.claim;
-  cert.resources = resources;
-  cert.skills = skills;
   cert.protocols.push_back(*r.lhs);
   if (r.rhs->name != r.lhs->name) cert.protocols.push_back(*r.rhs);
   cert.verdict = r.verdict == Verdict::holds ? "holds" : "refuted";
   for (std::size_t i = 0; i < r.directions.size(); ++i) {
     cert.directions.push_back(evidence_of(resources, r.directions[i], r.claim.minimal && i == 0, options));
   }
+  trim_to_reach(cert, resources, skills);
   return cert;
 }
 
