@@ -12,7 +12,7 @@ namespace {
 
 void parse_and_check(benchmark::State& state) {
   const std::string text = large_spec(static_cast<std::size_t>(state.range(0)));
-  std::size_t claims = 0;
+  std::size_t claims = 0, not_as_written = 0;
   for (auto _ : state) {
     driver::CheckedProgram p = driver::load_text("large.iinv", text);
     if (p.input_errors()) {
@@ -21,16 +21,21 @@ void parse_and_check(benchmark::State& state) {
     }
     driver::decide_all(p, prover::ProverOptions{});
     claims = p.claims.size();
+    not_as_written = 0;
+    // The generator's claims are random: whether each comes out as written does not change the work done,
+    // but every certificate must pass the kernel.
     for (const driver::CheckedClaim& c : p.claims) {
-      if (!c.result.as_written || !c.result.kernel.accepted()) {
-        state.SkipWithError(("claim not as written: " + c.source->text).c_str());
+      if (!c.result.kernel.accepted()) {
+        state.SkipWithError(("kernel rejected: " + c.source->text).c_str());
         return;
       }
+      if (!c.result.as_written) ++not_as_written;
     }
     benchmark::DoNotOptimize(p);
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
   state.counters["claims"] = static_cast<double>(claims);
+  state.counters["not_as_written"] = static_cast<double>(not_as_written);
   state.counters["MB_per_s_target"] = 10;
 }
 BENCHMARK(parse_and_check)->Arg(1 << 20)->Arg(4 << 20)->Unit(benchmark::kMillisecond);
@@ -47,9 +52,15 @@ skill feel uses contact;
 skill push uses motor;
 protocol one { agent cell[1] : Small runs feel | push; }
 protocol many { agent cell[11000] : Small runs feel | push; }
-protocol host { agent h : Big runs feel | push; }
-claim one <= host;
-claim not many <= host;
+protocol host-1 { agent h[1] : Big runs feel | push; }
+protocol host-11000 { agent h[11000] : Big runs feel | push; }
+protocol bare-1 { agent h[1] : Small runs push; }
+protocol bare-11000 { agent h[11000] : Small runs push; }
+# The same two claims on one element and on 11,000: one that holds, one refuted with least additions.
+claim one <= host-1;
+claim not one <=0 bare-1;
+claim many <= host-11000;
+claim not many <=0 bare-11000;
 )";
 
 double seconds_to_decide(const driver::CheckedProgram& p, std::size_t claim) {
@@ -69,8 +80,8 @@ void array_of_1_vs_11000(benchmark::State& state) {
   const driver::CheckedProgram p = driver::load_text("array.iinv", array_spec);
   double one = 0, many = 0;
   for (auto _ : state) {
-    one += seconds_to_decide(p, 0);
-    many += seconds_to_decide(p, 1);
+    one += seconds_to_decide(p, 0) + seconds_to_decide(p, 1);
+    many += seconds_to_decide(p, 2) + seconds_to_decide(p, 3);
   }
   state.counters["ratio_11000_to_1"] = many / one;
   state.counters["ratio_target_below"] = 2;

@@ -29,7 +29,7 @@ namespace {
 class CoverEnumerator {
  public:
   CoverEnumerator(const ResourceTable& resources, std::vector<ResourceId> shared_demands,
-                  const std::vector<bool>& allowed, std::size_t cap)
+                  const ResourceCounts* allowed, std::size_t cap)
       : resources_(resources), demands_(std::move(shared_demands)), allowed_(allowed), cap_(cap) {}
 
   void run() { extend({}); }
@@ -40,7 +40,7 @@ class CoverEnumerator {
  private:
   bool usable(ResourceId s) const {
     const Resource& r = resources_[s];
-    return !r.exclusive && r.kind != Kind::mechanics && (allowed_.empty() || allowed_[s]);
+    return !r.exclusive && r.kind != Kind::mechanics && (!allowed_ || allowed_->count(s) > 0);
   }
 
   bool served(const std::vector<ResourceId>& chosen, ResourceId d) const {
@@ -81,20 +81,20 @@ class CoverEnumerator {
 
   const ResourceTable& resources_;
   std::vector<ResourceId> demands_;
-  const std::vector<bool>& allowed_;
+  const ResourceCounts* allowed_;
   std::size_t cap_;
 };
 
 }  // namespace
 
-CoverList minimal_covers(const ResourceTable& resources, const Demand& demand, const std::vector<bool>& allowed,
+CoverList minimal_covers(const ResourceTable& resources, const Demand& demand, const ResourceCounts* allowed,
                          std::size_t cap) {
   Cover exclusive_part;
   std::vector<ResourceId> shared;
   for (const auto& [id, n] : demand.units) {
     if (n == 0) continue;
     if (resources[id].exclusive) {
-      if (!allowed.empty() && !allowed[id]) return {};
+      if (allowed && allowed->count(id) == 0) return {};
       exclusive_part[id] = n;
     } else {
       shared.push_back(id);
@@ -115,13 +115,13 @@ CoverList minimal_covers(const ResourceTable& resources, const Demand& demand, c
 
 SignatureCover signature_cover(const ResourceTable& resources, const Demand& demand, const ResourceCounts& inventory) {
   SignatureCover out;
-  std::vector<bool> allowed(resources.size(), false);
-  for (const auto& [id, n] : inventory) allowed[id] = n > 0;
+  // Only what the robot carries (counts of zero are never stored).
+  const ResourceCounts* allowed = &inventory;
   for (const auto& [id, n] : demand.units) {
     const bool servable = resources[id].exclusive
                               ? (inventory.count(id) && inventory.at(id) >= n)
                               : std::any_of(resources.servers_of(id).begin(), resources.servers_of(id).end(),
-                                            [&](ResourceId s) { return allowed[s] && !resources[s].exclusive; });
+                                            [&](ResourceId s) { return inventory.count(s) > 0 && !resources[s].exclusive; });
     if (!servable) out.missing.push_back(id);
   }
   if (!out.missing.empty()) return out;

@@ -13,14 +13,14 @@ using Cover = ResourceCounts;
 /// True when `cover` serves every unit of `demand` (mechanics are met free).
 bool covers(const ResourceTable& resources, const Cover& cover, const Demand& demand);
 
-/// Every cover of `demand` that is minimal under inclusion, using only resources for which
-/// `allowed(id)` holds (all resources when empty). Sorted. At most `cap` are produced; `capped` says so.
+/// Every cover of `demand` that is minimal under inclusion, using only resources `allowed` holds
+/// (any resource when null). Sorted. At most `cap` are produced; `capped` says so.
 struct CoverList {
   std::vector<Cover> covers;
   bool capped = false;
 };
 CoverList minimal_covers(const ResourceTable& resources, const Demand& demand,
-                         const std::vector<bool>& allowed, std::size_t cap = 4096);
+                         const ResourceCounts* allowed, std::size_t cap = 4096);
 
 /// The signature's cover of one agent: least cost, then fewest instances, then the alphabetically
 /// first sorted list of names (LANGUAGE.md §5). Empty when the inventory cannot meet the demand.

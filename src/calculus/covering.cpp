@@ -20,7 +20,7 @@ CoveringProblem make_covering_problem(const ResourceTable& resources, const Skil
     if (inserted) {
       DemandGroup g;
       g.demand = d;
-      CoverList list = minimal_covers(resources, d, {});
+      CoverList list = minimal_covers(resources, d, nullptr);
       p.covers_capped = p.covers_capped || list.capped;
       g.covers = std::move(list.covers);
       p.groups.push_back(std::move(g));
@@ -40,7 +40,7 @@ CoveringProblem make_covering_problem(const ResourceTable& resources, const Skil
       else g.demand.units[id] = n;
     }
     if (!g.demand.units.empty()) {
-      CoverList list = minimal_covers(resources, g.demand, {});
+      CoverList list = minimal_covers(resources, g.demand, nullptr);
       p.covers_capped = p.covers_capped || list.capped;
       g.covers = std::move(list.covers);
       p.groups.push_back(std::move(g));

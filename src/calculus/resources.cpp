@@ -30,24 +30,31 @@ ResourceId ResourceTable::add(Resource r) {
 
 void ResourceTable::close() {
   const std::size_t n = resources_.size();
-  closure_.assign(n, std::vector<bool>(n, false));
+  // Sparse: most resources provide nothing, and a spec may declare thousands.
+  closure_.assign(n, {});
+  std::vector<std::size_t> seen_in(n, SIZE_MAX);
   // Depth-first search from every resource along `provides`; cycles are harmless (LANGUAGE.md §3).
   for (std::size_t start = 0; start < n; ++start) {
     std::vector<ResourceId> stack{static_cast<ResourceId>(start)};
     while (!stack.empty()) {
       const ResourceId r = stack.back();
       stack.pop_back();
-      if (closure_[start][r]) continue;
-      closure_[start][r] = true;
+      if (seen_in[r] == start) continue;
+      seen_in[r] = start;
+      closure_[start].push_back(r);
       for (ResourceId p : resources_[r].provides) stack.push_back(p);
     }
+    std::sort(closure_[start].begin(), closure_[start].end());
   }
   servers_.assign(n, {});
   for (std::size_t s = 0; s < n; ++s) {
-    for (std::size_t d = 0; d < n; ++d) {
-      if (closure_[s][d]) servers_[d].push_back(static_cast<ResourceId>(s));
-    }
+    for (ResourceId d : closure_[s]) servers_[d].push_back(static_cast<ResourceId>(s));
   }
+}
+
+bool ResourceTable::serves(ResourceId server, ResourceId demanded) const {
+  const std::vector<ResourceId>& c = closure_[server];
+  return std::binary_search(c.begin(), c.end(), demanded);
 }
 
 std::optional<ResourceId> ResourceTable::find(const std::string& name) const {

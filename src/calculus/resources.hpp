@@ -45,14 +45,14 @@ class ResourceTable {
   const std::vector<Resource>& all() const { return resources_; }
 
   /// True when one instance of `server` serves a demand for `demanded` (itself or via `provides`).
-  bool serves(ResourceId server, ResourceId demanded) const { return closure_[server][demanded]; }
+  bool serves(ResourceId server, ResourceId demanded) const;
   /// Everything that can serve a demand for `demanded`, in id order.
   const std::vector<ResourceId>& servers_of(ResourceId demanded) const { return servers_[demanded]; }
 
  private:
   std::vector<Resource> resources_;
   std::map<std::string, ResourceId> by_name_;
-  std::vector<std::vector<bool>> closure_;
+  std::vector<std::vector<ResourceId>> closure_;  // sorted: what each resource serves (itself included)
   std::vector<std::vector<ResourceId>> servers_;
 };
 

@@ -45,6 +45,7 @@ kernel::ClaimStatement statement_of(const elab::Claim& c) {
 void decide_all(CheckedProgram& program, const prover::ProverOptions& options) {
   if (program.input_errors()) return;
   const elab::Model& m = program.model;
+  program.claims.reserve(m.claims.size());
   for (const elab::Claim& c : m.claims) {
     auto lhs = m.side(c.lhs);
     auto rhs = m.side(c.rhs);

@@ -1,19 +1,17 @@
 #include "prover/certificate_trim.hpp"
 
-#include <functional>
-#include <limits>
+#include <map>
+#include <set>
 
 namespace iinv::prover {
 
 namespace {
 
-constexpr std::uint32_t dropped = std::numeric_limits<std::uint32_t>::max();
-
+// Sparse on purpose: a claim reaches a few resources of a file that may declare thousands.
 class Reach {
  public:
   Reach(const kernel::Certificate& cert, const calc::ResourceTable& resources, const calc::SkillTable& skills)
-      : cert_(cert), resources_(resources), skills_(skills),
-        skill_kept_(skills.size(), false), resource_kept_(resources.size(), false) {}
+      : cert_(cert), resources_(resources), skills_(skills) {}
 
   void run() {
     for (const calc::Protocol& p : cert_.protocols) {
@@ -24,33 +22,22 @@ class Reach {
       name_all(p.offboard);
     }
     name_all(cert_.claim.additions);
-    // Close under "serves" and "provides" until nothing changes.
-    bool changed = true;
-    while (changed) {
-      changed = false;
-      for (calc::ResourceId r = 0; r < resources_.size(); ++r) {
-        if (!resource_kept_[r]) continue;
-        for (calc::ResourceId s : resources_.servers_of(r)) changed |= keep_resource(s);
-        for (calc::ResourceId p : resources_[r].provides) changed |= keep_resource(p);
-        if (auto realized = resources_[r].realizes; realized && !skill_kept_[*realized]) {
-          keep_skill(*realized);
-          changed = true;
-        }
-      }
+    // Close under "serves", "provides" and "realizes" with a work list.
+    while (!pending_.empty()) {
+      const calc::ResourceId r = pending_.back();
+      pending_.pop_back();
+      for (calc::ResourceId s : resources_.servers_of(r)) keep_resource(s);
+      for (calc::ResourceId p : resources_[r].provides) keep_resource(p);
+      if (auto realized = resources_[r].realizes) keep_skill(*realized);
     }
   }
 
-  const kernel::Certificate& cert_;
-  const calc::ResourceTable& resources_;
-  const calc::SkillTable& skills_;
-  std::vector<bool> skill_kept_;
-  std::vector<bool> resource_kept_;
+  std::set<calc::SkillId> skills_kept;
+  std::set<calc::ResourceId> resources_kept;
 
  private:
-  bool keep_resource(calc::ResourceId r) {
-    if (resource_kept_[r]) return false;
-    resource_kept_[r] = true;
-    return true;
+  void keep_resource(calc::ResourceId r) {
+    if (resources_kept.insert(r).second) pending_.push_back(r);
   }
 
   void name_all(const calc::ResourceCounts& counts) {
@@ -58,8 +45,7 @@ class Reach {
   }
 
   void keep_skill(calc::SkillId id) {
-    if (skill_kept_[id]) return;
-    skill_kept_[id] = true;
+    if (!skills_kept.insert(id).second) return;
     const calc::Skill& s = skills_[id];
     name_all(s.uses);
     if (s.composite) walk(s.body);
@@ -73,27 +59,32 @@ class Reach {
     for (const calc::Program& c : p.children) walk(c);
   }
 
+  const kernel::Certificate& cert_;
+  const calc::ResourceTable& resources_;
+  const calc::SkillTable& skills_;
+  std::vector<calc::ResourceId> pending_;
 };
 
-std::vector<std::uint32_t> numbering(const std::vector<bool>& kept) {
-  std::vector<std::uint32_t> out(kept.size(), dropped);
+// Old id -> new id, keeping the original order.
+std::map<std::uint32_t, std::uint32_t> numbering(const std::set<std::uint32_t>& kept) {
+  std::map<std::uint32_t, std::uint32_t> out;
   std::uint32_t next = 0;
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    if (kept[i]) out[i] = next++;
-  }
+  for (std::uint32_t id : kept) out.emplace(id, next++);
   return out;
 }
 
-calc::ResourceCounts renumber(const calc::ResourceCounts& c, const std::vector<std::uint32_t>& map) {
+using Numbering = std::map<std::uint32_t, std::uint32_t>;
+
+calc::ResourceCounts renumber(const calc::ResourceCounts& c, const Numbering& map) {
   calc::ResourceCounts out;
-  for (const auto& [id, n] : c) out[map[id]] = n;
+  for (const auto& [id, n] : c) out[map.at(id)] = n;
   return out;
 }
 
-void renumber(calc::Program& p, const std::vector<std::uint32_t>& skill_map) {
-  if (p.op == calc::Program::Op::skill) p.skill = skill_map[p.skill];
+void renumber(calc::Program& p, const Numbering& skill_map) {
+  if (p.op == calc::Program::Op::skill) p.skill = skill_map.at(p.skill);
   for (auto& conj : p.condition.any_of_all) {
-    for (calc::Predicate& pr : conj) pr.skill = skill_map[pr.skill];
+    for (calc::Predicate& pr : conj) pr.skill = skill_map.at(pr.skill);
   }
   for (calc::Program& c : p.children) renumber(c, skill_map);
 }
@@ -104,23 +95,21 @@ void trim_to_reach(kernel::Certificate& cert, const calc::ResourceTable& full_re
                    const calc::SkillTable& full_skills) {
   Reach reach(cert, full_resources, full_skills);
   reach.run();
-  const auto rmap = numbering(reach.resource_kept_);
-  const auto smap = numbering(reach.skill_kept_);
+  const Numbering rmap = numbering(reach.resources_kept);
+  const Numbering smap = numbering(reach.skills_kept);
 
   calc::ResourceTable resources;
-  for (calc::ResourceId r = 0; r < full_resources.size(); ++r) {
-    if (rmap[r] == dropped) continue;
+  for (calc::ResourceId r : reach.resources_kept) {
     calc::Resource res = full_resources[r];
     std::vector<calc::ResourceId> provides;
-    for (calc::ResourceId p : res.provides) provides.push_back(rmap[p]);
+    for (calc::ResourceId p : res.provides) provides.push_back(rmap.at(p));
     res.provides = std::move(provides);
-    if (res.realizes) res.realizes = smap[*res.realizes];
+    if (res.realizes) res.realizes = smap.at(*res.realizes);
     resources.add(std::move(res));
   }
   resources.close();
   calc::SkillTable skills;
-  for (calc::SkillId s = 0; s < full_skills.size(); ++s) {
-    if (smap[s] == dropped) continue;
+  for (calc::SkillId s : reach.skills_kept) {
     calc::Skill skill = full_skills[s];
     skill.uses = renumber(skill.uses, rmap);
     renumber(skill.body, smap);
