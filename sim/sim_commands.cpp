@@ -1,5 +1,7 @@
 #include "sim/sim_commands.hpp"
 
+#include "sim/commands/pusher_steerer_tables.hpp"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -28,6 +30,7 @@ struct CommonOptions {
   int runs = 5;
   bool flat_pusher = false;
   double scurve_radius = 1.5;
+  std::string plot;  ///< arc: the table as a picture (.svg or .png)
 };
 
 Shard parse_shard(const std::string& text) {
@@ -110,7 +113,17 @@ void register_sim_commands(CLI::App& sim_app) {
 
   auto* arc = sim_app.add_subcommand("arc", "Pusher/Steerer arc endurance: 3 boxes x 4 radii, degrees before control is lost");
   add_common(arc, *options);
-  arc->callback([options] { write_json(arc_campaign(*options), options->output); });
+  arc->add_option("--plot", options->plot, "draw the table and degrees against radius to FILE (.svg, .png)");
+  arc->callback([options] {
+    const nlohmann::json json = arc_campaign(*options);
+    write_json(json, options->output);
+    if (!options->output.empty()) std::cout << format_table(arc_table(json));
+    std::string error;
+    if (!options->plot.empty() && !write_arc_plot(json, options->plot, error)) {
+      std::cerr << "error: " << options->plot << ": " << error << "\n";
+      throw CLI::RuntimeError(2);
+    }
+  });
 
   auto* scurve = sim_app.add_subcommand("scurve", "S-curve with contact-mode restriction (modes 3-13, 4-12, 5-11)");
   add_common(scurve, *options);
@@ -137,6 +150,7 @@ void register_sim_commands(CLI::App& sim_app) {
                                 {"achieved_radius_m", result.achieved_radius}});
     }
     write_json(json, options->output);
+    if (!options->output.empty()) std::cout << format_table(scurve_table(json));
   });
 
   auto* merge = sim_app.add_subcommand("merge", "merge the JSON results of shards into the single-run result");

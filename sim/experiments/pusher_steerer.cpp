@@ -75,6 +75,7 @@ void build_scene(Scene& scene, const PusherSteererSettings& settings, const ArcB
                random.uniform(-settings.start_heading_noise, settings.start_heading_noise)});
   RobotSpec steerer;
   steerer.name = "Tommy";
+  steerer.rolling_resistance = settings.steerer_backdrive_force;
   const double steerer_x = box.width / 2.0 + steerer.radius + 0.002;
   scene.steerer = scene.world->add_robot(
       steerer, {steerer_x, 0.0, std::numbers::pi + random.uniform(-settings.start_heading_noise, settings.start_heading_noise)});
