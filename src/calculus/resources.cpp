@@ -63,6 +63,13 @@ std::optional<ResourceId> ResourceTable::find(const std::string& name) const {
   return it->second;
 }
 
+ResourceCounts without_mechanics(const ResourceTable& table, ResourceCounts counts) {
+  for (auto it = counts.begin(); it != counts.end();) {
+    it = table[it->first].kind == Kind::mechanics ? counts.erase(it) : std::next(it);
+  }
+  return counts;
+}
+
 std::uint64_t total_cost(const ResourceTable& table, const ResourceCounts& counts) {
   std::uint64_t sum = 0;
   for (const auto& [id, n] : counts) {

@@ -56,6 +56,9 @@ class ResourceTable {
   std::vector<std::vector<ResourceId>> servers_;
 };
 
+/// The multiset without its mechanics: they are geometry, free, never counted (LANGUAGE.md §5).
+ResourceCounts without_mechanics(const ResourceTable& table, ResourceCounts counts);
+
 /// Sum of `cost` over a multiset.
 std::uint64_t total_cost(const ResourceTable& table, const ResourceCounts& counts);
 /// Number of instances in a multiset.

@@ -92,12 +92,8 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
   }
   if (!o.cert_dir.empty()) save_certificates(o, programs);
   const int code = driver::exit_code(programs);
-  std::string content;
-  if (o.format == "json") {
-    content = report::check_report_json(programs).dump(2) + "\n";
-  } else if (o.format == "sarif") {
-    content = report::sarif_report(programs).dump(2) + "\n";
-  } else {
+  std::string content = report::render_machine_report(o.format, programs);
+  if (o.format == "text") {
     std::size_t errors = 0, simulation = 0;
     for (const driver::CheckedProgram& p : programs) {
       errors += p.diags.error_count();

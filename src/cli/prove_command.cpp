@@ -34,12 +34,8 @@ int run_prove(const std::string& claim_text, const CommonOptions& o) {
                                                      kernel::to_json(*checked.claims.front().result.certificate).dump(1));
     if (!err.empty()) std::cerr << "iinv: " << err << "\n";
   }
-  std::string content;
-  if (o.format == "json") {
-    content = report::check_report_json(programs).dump(2) + "\n";
-  } else if (o.format == "sarif") {
-    content = report::sarif_report(programs).dump(2) + "\n";
-  } else {
+  std::string content = report::render_machine_report(o.format, programs);
+  if (o.format == "text") {
     std::ostringstream text;
     report::print_claim(text, checked, checked.claims.front(), o.output.empty() ? report::terminal_style(1) : report::Style{},
                         true);

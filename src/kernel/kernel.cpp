@@ -133,13 +133,6 @@ void require_acyclic(const calc::SkillTable& skills) {
   for (calc::SkillId id = 0; id < skills.size(); ++id) visit(id);
 }
 
-calc::ResourceCounts without_mechanics(const calc::ResourceTable& resources, calc::ResourceCounts counts) {
-  for (auto it = counts.begin(); it != counts.end();) {
-    it = resources[it->first].kind == calc::Kind::mechanics ? counts.erase(it) : std::next(it);
-  }
-  return counts;
-}
-
 bool contained_in(const calc::ResourceCounts& a, const calc::ResourceCounts& b) {
   for (const auto& [id, n] : a) {
     auto it = b.find(id);
@@ -201,7 +194,7 @@ DirectionTruth check_direction(const Certificate& cert, const DirectionEvidence&
     if (!calc::assignment_shape_ok(problem, *d.installation)) {
       throw Failure{Rejection::installation_invalid, "counts per group do not add up to the recomputed groups"};
     }
-    const auto needed = without_mechanics(cert.resources, calc::additions_needed(problem, *d.installation));
+    const auto needed = calc::without_mechanics(cert.resources, calc::additions_needed(problem, *d.installation));
     if (!contained_in(needed, d.extra)) {
       throw Failure{Rejection::demand_unserved,
                     "the installation needs " + calc::format_counts(cert.resources, needed) + " beyond the additions"};
@@ -225,9 +218,9 @@ DirectionTruth check_direction(const Certificate& cert, const DirectionEvidence&
     const std::uint64_t cost = calc::total_cost(cert.resources, d.extra);
     if (d.better) {
       if (!calc::assignment_shape_ok(problem, *d.better)) throw Failure{Rejection::installation_invalid, "better"};
-      const auto needed = without_mechanics(cert.resources, calc::additions_needed(problem, *d.better));
+      const auto needed = calc::without_mechanics(cert.resources, calc::additions_needed(problem, *d.better));
       const bool cheaper = calc::total_cost(cert.resources, needed) < cost;
-      const bool smaller = contained_in(needed, d.extra) && needed != without_mechanics(cert.resources, d.extra);
+      const bool smaller = contained_in(needed, d.extra) && needed != calc::without_mechanics(cert.resources, d.extra);
       if (!cheaper && !smaller) throw Failure{Rejection::verdict_wrong, "the better installation is not better"};
       truth.minimal_ok = false;
     } else if (d.no_cheaper) {

@@ -17,11 +17,6 @@ const char* verdict_name(Verdict v) {
 
 namespace {
 
-calc::ResourceCounts without_mechanics(const calc::ResourceTable& r, calc::ResourceCounts c) {
-  for (auto it = c.begin(); it != c.end();) it = r[it->first].kind == calc::Kind::mechanics ? c.erase(it) : std::next(it);
-  return c;
-}
-
 void mark_unknown(DirectionResult& d, const std::string& why) {
   d.unknown = true;
   if (d.unknown_reason.empty()) d.unknown_reason = why;
@@ -60,7 +55,7 @@ DirectionResult search_direction(const calc::ResourceTable& resources, const cal
       d.minimal_tree_nodes = calc::tree_size(proof.tree);
       d.minimal_ok = true;
       // A zero-cost item of R may be dropped at no cost: R is minimal only if nothing works without it.
-      for (const auto& [id, n] : without_mechanics(resources, extra)) {
+      for (const auto& [id, n] : calc::without_mechanics(resources, extra)) {
         if (resources[id].cost != 0) continue;
         calc::ResourceCounts less = extra;
         if (--less[id] == 0) less.erase(id);
@@ -100,7 +95,7 @@ kernel::DirectionEvidence evidence_of(const calc::ResourceTable& resources, cons
       const std::uint64_t cost = calc::total_cost(resources, d.extra);
       calc::DenseCovering dense(resources, d.problem, calc::Measure{{}, false});
       e.no_cheaper = kernel::TreeEvidence{calc::Measure{{}, false}, cost, prove_lower_bound(dense, cost, budget).tree};
-      for (const auto& [id, n] : without_mechanics(resources, d.extra)) {
+      for (const auto& [id, n] : calc::without_mechanics(resources, d.extra)) {
         if (resources[id].cost != 0) continue;
         calc::ResourceCounts less = d.extra;
         if (--less[id] == 0) less.erase(id);

@@ -199,11 +199,7 @@ class Minimizer {
   }
 
   calc::ResourceCounts additions_of(const Assignment& x) const {
-    calc::ResourceCounts a = calc::additions_needed(dense_.problem(), x);
-    for (auto it = a.begin(); it != a.end();) {
-      it = resources_[it->first].kind == calc::Kind::mechanics ? a.erase(it) : std::next(it);
-    }
-    return a;
+    return calc::without_mechanics(resources_, calc::additions_needed(dense_.problem(), x));
   }
 
   void record(const Assignment& x, std::uint64_t value) {

@@ -134,4 +134,10 @@ json sarif_report(const std::vector<driver::CheckedProgram>& programs) {
                                  {"results", std::move(results)}}})}};
 }
 
+std::string render_machine_report(const std::string& format, const std::vector<driver::CheckedProgram>& programs) {
+  if (format == "json") return check_report_json(programs).dump(2) + "\n";
+  if (format == "sarif") return sarif_report(programs).dump(2) + "\n";
+  return {};
+}
+
 }  // namespace iinv::report

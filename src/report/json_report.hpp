@@ -15,4 +15,7 @@ nlohmann::json check_report_json(const std::vector<driver::CheckedProgram>& prog
 nlohmann::json sarif_report(const std::vector<driver::CheckedProgram>& programs);
 nlohmann::json diagnostic_json(const diag::SourceManager& sources, const diag::Diagnostic& d);
 
+/// `json` or `sarif` renderings of checked programs, ready to write; empty for any other format.
+std::string render_machine_report(const std::string& format, const std::vector<driver::CheckedProgram>& programs);
+
 }  // namespace iinv::report

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <ostream>
 #include <sstream>
 
 #include "driver/check.hpp"
@@ -22,6 +23,13 @@ struct ExpectedError {
   std::optional<unsigned> column;
   std::string word;
 };
+
+// Readable test listings: `errors/misspelt_skill.iinv:3:16 "did you mean"` instead of raw bytes.
+void PrintTo(const ExpectedError& e, std::ostream* os) {
+  *os << e.file << ':' << e.line;
+  if (e.column) *os << ':' << *e.column;
+  *os << " \"" << e.word << '"';
+}
 
 std::vector<ExpectedError> expected_errors() {
   std::ifstream in(fs::path(IINV_SHARED_DIR) / "conformance" / "errors" / "expected.txt");
