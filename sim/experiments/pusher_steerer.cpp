@@ -211,7 +211,9 @@ SCurveResult run_scurve_trial(const PusherSteererSettings& settings, const ArcBo
     record(scene, settings, result.trajectory);
     const Pose2 pose = scene.world->object_pose(scene.box);
     const double step = std::hypot(pose.x - previous.x, pose.y - previous.y);
-    if (step > 1e-4) {
+    // Chords of 5 cm: the direction of 0.1 mm steps is mostly contact jitter, and summing its absolute
+    // changes made a 1.5 m S-curve look like 0.1-0.2 m turns.
+    if (step > 0.05) {
       const double direction = std::atan2(pose.y - previous.y, pose.x - previous.x);
       if (have_direction) turned += std::abs(wrap_angle(direction - previous_direction));
       previous_direction = direction;
