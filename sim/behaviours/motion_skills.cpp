@@ -170,11 +170,15 @@ class Graze : public Behaviour {
   explicit Graze(const BehaviourSettings& settings) : settings_(settings), period_(settings.search_timeout) {}
   void start(AgentIo& io) override {
     period_.restart();
-    target_heading_ = io.heading() + radians(30.0);
+    // Toward the side of the last contact (mode < 8: right, negative angles): the face lies that way.
+    // Always turning left (+30 deg) steered half the grazes away from the face.
+    const int last = io.last_contact_mode();
+    side_ = last != 0 && last < 8 ? -1.0 : 1.0;
+    target_heading_ = io.heading() + side_ * radians(30.0);
   }
   Status tick(AgentIo& io) override {
     if (period_.elapsed() > 0.5 && io.bumper().mode != 0) return Status::success;
-    if (period_.elapsed() > 1.0 && io.sonar(radians(60.0)) > 1.0) return Status::failure;
+    if (period_.elapsed() > 1.0 && io.sonar(side_ * radians(60.0)) > 1.0) return Status::failure;
     const double error = wrap_angle(target_heading_ - io.heading());
     io.steer(4.0 * error);
     io.drive(std::abs(error) < radians(5.0) ? settings_.search_speed : 0.0);
@@ -184,6 +188,7 @@ class Graze : public Behaviour {
  private:
   BehaviourSettings settings_;
   Period period_;
+  double side_ = 1.0;
   double target_heading_ = 0.0;
 };
 
