@@ -14,6 +14,7 @@ void check_cycles(Context& ctx, const std::vector<const ast::SkillDecl*>& decls)
   enum class Mark { none, active, done };
   std::vector<Mark> mark(skills.size(), Mark::none);
   std::vector<calc::SkillId> stack;
+  std::vector<calc::SkillId> to_break;
   std::function<void(calc::SkillId)> visit;
   std::function<void(const calc::Program&)> walk = [&](const calc::Program& p) {
     if (p.op == calc::Program::Op::skill) visit(p.skill);
@@ -34,8 +35,8 @@ void check_cycles(Context& ctx, const std::vector<const ast::SkillDecl*>& decls)
       chain += skills[id].name;
       ctx.diags.error(decls[id]->name.span, "E0403", "cyclic skill definition: " + chain).help =
           "a composite skill may not use itself, directly or through others";
-      // Break the cycle so later passes terminate.
-      ctx.model.skills.at(id).body = calc::Program{};
+      // Break the cycle so later passes terminate, once the walk no longer reads this body.
+      to_break.push_back(id);
       return;
     }
     mark[id] = Mark::active;
@@ -45,6 +46,7 @@ void check_cycles(Context& ctx, const std::vector<const ast::SkillDecl*>& decls)
     mark[id] = Mark::done;
   };
   for (calc::SkillId id = 0; id < skills.size(); ++id) visit(id);
+  for (calc::SkillId id : to_break) ctx.model.skills.at(id).body = calc::Program{};
 }
 
 }  // namespace
