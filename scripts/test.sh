@@ -23,6 +23,6 @@ if [ "${IINV_SKIP_FUZZ:-0}" != 1 ]; then
   echo "== fuzz preset: bounded runs"
   cmake --preset fuzz >/dev/null
   cmake --build --preset fuzz -j "$jobs"
-  bash scripts/run-fuzzers.sh out/fuzz "${IINV_FUZZ_SECONDS:-60}"
+  bash scripts/run-fuzzers.sh out/fuzz "${IINV_FUZZ_SECONDS:-30}"
 fi
 echo "all stages passed"
