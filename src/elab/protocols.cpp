@@ -182,7 +182,10 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
   }
   calc::Protocol p = *base;
   p.name = alias.name.text;
-  for (const auto& [agent_name, robot_name] : alias.rebinds) {
+  for (const auto& rebinding : alias.rebinds) {
+    // Named references, not structured bindings: clang 14 cannot capture those in the lambda below.
+    const ast::Name& agent_name = rebinding.first;
+    const ast::Name& robot_name = rebinding.second;
     auto agent = std::find_if(p.agents.begin(), p.agents.end(), [&](const calc::Agent& a) { return a.name == agent_name.text; });
     if (agent == p.agents.end()) {
       ctx.diags.error(agent_name.span, "E0532",
