@@ -1,14 +1,11 @@
 #pragma once
-/// Generated inputs for bench/core: a large spec text, and covering problems with `provides` chains.
+/// Generated covering problems with `provides` chains for bench/core.
 #include <cstdint>
 #include <string>
 
 #include "calculus/covering.hpp"
 
 namespace iinv::bench {
-
-/// A spec of about `target_bytes` bytes: many resources, robots, skills, protocols and claims.
-std::string large_spec(std::size_t target_bytes);
 
 /// A covering problem (A's demand groups against B's pools) and the resources it names.
 struct CoveringInstance {
