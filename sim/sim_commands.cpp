@@ -2,16 +2,12 @@
 
 #include "sim/commands/pusher_steerer_tables.hpp"
 
-#include <unistd.h>
-
-#include <chrono>
-#include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "sim/commands/command_io.hpp"
+#include "sim/commands/results_merge.hpp"
 #include "sim/commands/spec_commands.hpp"
 #include "sim/experiments/pusher_steerer.hpp"
 #include "sim/physics/random.hpp"
@@ -32,41 +28,6 @@ struct CommonOptions {
   double scurve_radius = 1.5;
   std::string plot;  ///< arc: the table as a picture (.svg or .png)
 };
-
-Shard parse_shard(const std::string& text) {
-  Shard shard;
-  if (std::sscanf(text.c_str(), "%lu/%lu", &shard.index, &shard.count) != 2 || shard.count == 0 ||
-      shard.index >= shard.count)
-    throw CLI::ValidationError("--shard", "expected k/N with 0 <= k < N, got '" + text + "'");
-  return shard;
-}
-
-void write_json(const nlohmann::json& json, const std::string& path) {
-  if (path.empty()) {
-    std::cout << json.dump(2) << "\n";
-    return;
-  }
-  std::ofstream out(path);
-  if (!out) {
-    std::cerr << "error: cannot write " << path << "\n";
-    throw CLI::RuntimeError(2);
-  }
-  out << json.dump(2) << "\n";
-}
-
-// A progress line on a terminal only (trials done, rate, time left).
-std::function<void(std::uint64_t)> progress(std::uint64_t total) {
-  if (!isatty(STDERR_FILENO)) return {};
-  auto start = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
-  auto lock = std::make_shared<std::mutex>();
-  return [start, lock, total](std::uint64_t done) {
-    std::lock_guard guard(*lock);
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - *start).count();
-    const double rate = done / std::max(elapsed, 1e-9);
-    std::fprintf(stderr, "\r%lu/%lu trials, %.2f/s, %.0f s left   ", done, total, rate, (total - done) / rate);
-    if (done == total) std::fprintf(stderr, "\n");
-  };
-}
 
 void add_common(CLI::App* command, CommonOptions& options) {
   command->add_option("-o,--output", options.output, "JSON results file");
@@ -91,7 +52,7 @@ nlohmann::json arc_campaign(const CommonOptions& options) {
         return run_arc_trial(settings, boxes[case_index / radii.size()], radii[case_index % radii.size()],
                              trial_seed(options.seed, trial));
       },
-      progress(total));
+      progress_line(total, "arc"));
   nlohmann::json json{{"format", "iinv-sim-arc"}, {"version", 1}, {"seed", options.seed},
                       {"runs", options.runs}, {"pusher", options.flat_pusher ? "Camel" : "Lily"},
                       {"trial_count", total}, {"trials", nlohmann::json::array()}};
@@ -116,7 +77,7 @@ void register_sim_commands(CLI::App& sim_app) {
   arc->add_option("--plot", options->plot, "draw the table and degrees against radius to FILE (.svg, .png)");
   arc->callback([options] {
     const nlohmann::json json = arc_campaign(*options);
-    write_json(json, options->output);
+    emit_json(json, options->output);
     if (!options->output.empty()) std::cout << format_table(arc_table(json));
     std::string error;
     if (!options->plot.empty() && !write_arc_plot(json, options->plot, error)) {
@@ -141,15 +102,17 @@ void register_sim_commands(CLI::App& sim_app) {
           return run_scurve_trial(settings, paper_arc_boxes()[0], radius, range[0], range[1],
                                   trial_seed(options->seed, trial));
         },
-        progress(total));
-    nlohmann::json json{{"format", "iinv-sim-scurve"}, {"version", 1}, {"radius_m", radius}, {"trials", nlohmann::json::array()}};
+        progress_line(total, "scurve"));
+    nlohmann::json json{{"format", "iinv-sim-scurve"}, {"version", 1}, {"seed", options->seed}, {"runs", options->runs},
+                        {"pusher", options->flat_pusher ? "Camel" : "Lily"}, {"radius_m", radius},
+                        {"trial_count", total}, {"trials", nlohmann::json::array()}};
     for (const auto& [trial, result] : results) {
       const auto& range = ranges[trial / static_cast<std::uint64_t>(options->runs)];
       json["trials"].push_back({{"trial", trial}, {"modes", std::to_string(range[0]) + "-" + std::to_string(range[1])},
                                 {"completed", result.completed}, {"distance_m", result.distance},
                                 {"achieved_radius_m", result.achieved_radius}});
     }
-    write_json(json, options->output);
+    emit_json(json, options->output);
     if (!options->output.empty()) std::cout << format_table(scurve_table(json));
   });
 
@@ -158,23 +121,16 @@ void register_sim_commands(CLI::App& sim_app) {
   merge->add_option("inputs", *inputs, "shard result files")->required();
   merge->add_option("-o,--output", options->output, "JSON results file");
   merge->callback([options, inputs] {
-    nlohmann::json merged;
-    std::vector<nlohmann::json> trials;
-    for (const auto& path : *inputs) {
-      std::ifstream in(path);
-      nlohmann::json part;
-      try {
-        in >> part;
-      } catch (const std::exception& error) {
-        std::cerr << path << ": error: not a results file: " << error.what() << "\n";
-        throw CLI::RuntimeError(2);
-      }
-      if (merged.is_null()) merged = part;
-      for (const auto& trial : part.at("trials")) trials.push_back(trial);
+    std::vector<ResultsPart> parts;
+    for (const auto& path : *inputs) parts.push_back({path, read_json_file(path)});
+    const MergedResults merged = merge_results(parts);
+    if (!merged.error.empty()) {
+      std::cerr << "error: " << merged.error << "\n";
+      throw CLI::RuntimeError(2);
     }
-    std::sort(trials.begin(), trials.end(), [](const auto& a, const auto& b) { return a.at("trial") < b.at("trial"); });
-    merged["trials"] = trials;
-    write_json(merged, options->output);
+    emit_json(merged.json, options->output);
+    if (!merged.summary.empty()) std::cerr << merged.summary << "\n";
+    if (merged.exit_code != 0) throw CLI::RuntimeError(merged.exit_code);
   });
 
   register_spec_commands(sim_app);

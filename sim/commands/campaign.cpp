@@ -73,12 +73,12 @@ std::vector<Configuration> final_configurations(const Campaign& campaign) {
   return result;
 }
 
-EquivalenceResult compare_campaigns(const Campaign& a, const Campaign& b, const ScenarioSettings& settings) {
+EquivalenceResult compare_configurations(const std::vector<Configuration>& xs, const std::vector<Configuration>& ys,
+                                         const ScenarioSettings& settings) {
   const double rho = std::sqrt((settings.object_length * settings.object_length +
                                 settings.object_width * settings.object_width) / 12.0);
   const Metric metric = settings.compare == CompareCoordinates::theta ? theta_metric(settings.symmetry)
                                                                       : pose_metric(rho, settings.symmetry);
-  const auto xs = final_configurations(a), ys = final_configurations(b);
   EquivalenceResult result;
   result.statistic = robust_hausdorff(xs, ys, metric);
   result.interval = bootstrap_hausdorff_interval(xs, ys, metric, splitmix64(settings.seed ^ 0xB007ULL),
@@ -88,48 +88,8 @@ EquivalenceResult compare_campaigns(const Campaign& a, const Campaign& b, const 
   return result;
 }
 
-nlohmann::json campaign_json(const Campaign& campaign, const ScenarioSettings& settings) {
-  nlohmann::json trials = nlohmann::json::array();
-  double time_sum = 0.0;
-  std::vector<std::uint64_t> non_converged;
-  for (const auto& o : campaign.outcomes) {
-    if (o.reached_goal) time_sum += o.time_to_goal;
-    if (!o.converged) non_converged.push_back(o.trial);
-    std::uint64_t bits = 0;
-    for (const auto& m : o.messages) bits += m.bits;
-    trials.push_back({{"trial", o.trial}, {"converged", o.converged}, {"reached_goal", o.reached_goal},
-                      {"programs_ended", o.programs_ended}, {"time_to_goal_s", o.time_to_goal},
-                      {"end_time_s", o.end_time}, {"dx_m", o.final_displacement.x}, {"dy_m", o.final_displacement.y},
-                      {"rotation_rad", o.final_displacement.theta}, {"floor_friction", o.floor_friction},
-                      {"contact_friction", o.contact_friction}, {"messages", o.messages.size()}, {"bits", bits},
-                      {"behaviour_failures", o.behaviour_failures}});
-  }
-  const double n = static_cast<double>(std::max<std::size_t>(1, campaign.outcomes.size()));
-  nlohmann::json used = nlohmann::json::array();
-  if (!campaign.outcomes.empty())
-    for (const auto& agent_used : campaign.outcomes.front().resources_used) used.push_back(agent_used);
-  return {{"protocol", campaign.protocol},
-          {"scenario", settings.name},
-          {"trials", trials},
-          {"summary",
-           {{"trial_count", campaign.outcomes.size()},
-            {"success_rate", static_cast<double>(campaign.reached_goal) / n},
-            {"converged", campaign.converged},
-            {"non_converged_trials", non_converged},
-            {"mean_time_to_goal_s", campaign.reached_goal ? time_sum / static_cast<double>(campaign.reached_goal) : -1.0}}},
-          {"resources_used_trial_0", used},
-          {"signature_violations", campaign.violations}};
-}
-
-nlohmann::json equivalence_json(const EquivalenceResult& r, const ScenarioSettings& settings) {
-  return {{"compare", settings.compare == CompareCoordinates::theta ? "theta" : "pose"},
-          {"epsilon", settings.epsilon},
-          {"robust_hausdorff", r.statistic},
-          {"interval", {r.interval.low, r.interval.high}},
-          {"confidence", settings.confidence},
-          {"energy_distance", r.energy.statistic},
-          {"energy_p_value", r.energy.p_value},
-          {"verdict", verdict_name(r.verdict)}};
+EquivalenceResult compare_campaigns(const Campaign& a, const Campaign& b, const ScenarioSettings& settings) {
+  return compare_configurations(final_configurations(a), final_configurations(b), settings);
 }
 
 }  // namespace iinv::sim

@@ -8,8 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "diag/diagnostics.hpp"
 #include "elab/model.hpp"
 #include "sim/experiments/reorientation.hpp"
@@ -59,12 +57,12 @@ struct EquivalenceResult {
   PermutationTest energy;
   Verdict verdict = Verdict::inconclusive;
 };
+/// The equivalence statistic, interval, permutation test and verdict of two sets of final configurations.
+EquivalenceResult compare_configurations(const std::vector<Configuration>& xs, const std::vector<Configuration>& ys,
+                                         const ScenarioSettings& settings);
 EquivalenceResult compare_campaigns(const Campaign& a, const Campaign& b, const ScenarioSettings& settings);
 
 /// The configuration compared: displacement (dx, dy) and rotation of the object from its start.
 std::vector<Configuration> final_configurations(const Campaign& campaign);
-
-nlohmann::json campaign_json(const Campaign& campaign, const ScenarioSettings& settings);
-nlohmann::json equivalence_json(const EquivalenceResult& result, const ScenarioSettings& settings);
 
 }  // namespace iinv::sim

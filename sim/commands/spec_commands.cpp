@@ -2,15 +2,12 @@
 
 #include <unistd.h>
 
-#include <chrono>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <mutex>
 
 #include "sim/commands/campaign.hpp"
+#include "sim/commands/command_io.hpp"
 #include "sim/commands/report.hpp"
+#include "sim/commands/results_json.hpp"
 
 namespace iinv::sim {
 
@@ -27,48 +24,6 @@ struct SpecOptions {
   std::optional<std::uint64_t> seed;
   std::optional<std::uint64_t> trials;
 };
-
-Shard parse_shard_text(const std::string& text) {
-  Shard shard;
-  if (std::sscanf(text.c_str(), "%lu/%lu", &shard.index, &shard.count) != 2 || shard.count == 0 ||
-      shard.index >= shard.count)
-    throw CLI::ValidationError("--shard", "expected k/N with 0 <= k < N, got '" + text + "'");
-  return shard;
-}
-
-std::function<void(std::uint64_t)> progress_line(std::uint64_t total, const std::string& what) {
-  if (!isatty(STDERR_FILENO)) return {};
-  auto start = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
-  auto lock = std::make_shared<std::mutex>();
-  return [start, lock, total, what](std::uint64_t done) {
-    std::lock_guard guard(*lock);
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - *start).count();
-    const double rate = static_cast<double>(done) / std::max(elapsed, 1e-9);
-    std::fprintf(stderr, "\r%s: %lu/%lu trials, %.2f/s, %.0f s left   ", what.c_str(), done, total, rate,
-                 static_cast<double>(total - done) / rate);
-    if (done == total) std::fprintf(stderr, "\n");
-  };
-}
-
-// Writes atomically (temporary file + rename) so a reader never sees half a result.
-void write_text_atomically(const std::string& path, const std::string& text) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path temporary = target.string() + ".tmp" + std::to_string(getpid());
-  {
-    std::ofstream out(temporary);
-    if (!out) {
-      std::cerr << "error: cannot write " << path << "\n";
-      throw CLI::RuntimeError(2);
-    }
-    out << text;
-  }
-  std::filesystem::rename(temporary, target);
-}
-
-void emit_json(const nlohmann::json& json, const std::string& path) {
-  if (path.empty()) std::cout << json.dump(2) << "\n";
-  else write_text_atomically(path, json.dump(2) + "\n");
-}
 
 std::unique_ptr<LoadedSpec> load_or_fail(const SpecOptions& options) {
   if (options.files.size() != 1) {
@@ -114,7 +69,7 @@ Campaign campaign_or_fail(const LoadedSpec& spec, const std::string& protocol, c
   CampaignOptions campaign_options;
   campaign_options.seed_offset = seed_offset;
   campaign_options.threads = options.threads;
-  campaign_options.shard = parse_shard_text(options.shard);
+  campaign_options.shard = parse_shard(options.shard);
   campaign_options.progress = progress_line(settings.trials / campaign_options.shard.count, protocol);
   if (!options.report_dir.empty()) {
     campaign_options.record_interval = 0.25;
@@ -138,13 +93,6 @@ void print_violations(const Campaign& campaign) {
 void summary_line(const Campaign& c) {
   std::cerr << c.protocol << ": " << c.reached_goal << "/" << c.outcomes.size() << " reached the goal, "
             << c.converged << " converged, " << c.outcomes.size() - c.converged << " non-converged\n";
-}
-
-// The exit code of one simulation claim: 0 as written, 1 not, 3 inconclusive.
-int claim_code(Verdict verdict, bool negated) {
-  if (verdict == Verdict::inconclusive) return 3;
-  const bool equivalent = verdict == Verdict::equivalent;
-  return equivalent != negated ? 0 : 1;
 }
 
 int worst(int a, int b) {
@@ -179,7 +127,8 @@ void register_spec_commands(CLI::App& sim_app) {
     const ScenarioSettings settings = settings_or_fail(*spec, options->scenario, {}, *options, diags);
     const Campaign campaign = campaign_or_fail(*spec, options->names[0], settings, *options, diags, {});
     nlohmann::json json{{"format", "iinv-sim-run"}, {"version", 1}, {"seed", settings.seed},
-                        {"shard", options->shard}, {"result", campaign_json(campaign, settings)}};
+                        {"settings", settings_json(settings)}, {"shard", options->shard},
+                        {"result", campaign_json(campaign, settings)}};
     emit_json(json, options->output);
     if (!options->report_dir.empty()) write_report(options->report_dir, settings, {campaign}, {});
     summary_line(campaign);
@@ -198,17 +147,14 @@ void register_spec_commands(CLI::App& sim_app) {
     const Campaign a = campaign_or_fail(*spec, options->names[0], settings, *options, diags, {});
     const Campaign b = campaign_or_fail(*spec, options->names[1], settings, *options, diags, {}, 1);
     nlohmann::json json{{"format", "iinv-sim-equiv"}, {"version", 1}, {"seed", settings.seed},
-                        {"shard", options->shard},
+                        {"settings", settings_json(settings)}, {"shard", options->shard},
                         {"results", {campaign_json(a, settings), campaign_json(b, settings)}}};
     int code = 0;
-    if (parse_shard_text(options->shard).count == 1) {
+    if (parse_shard(options->shard).count == 1) {
       const EquivalenceResult result = compare_campaigns(a, b, settings);
       json["equivalence"] = equivalence_json(result, settings);
-      std::cerr << options->names[0] << " ~ " << options->names[1] << ": robust Hausdorff " << result.statistic
-                << ", " << settings.confidence * 100 << "% CI [" << result.interval.low << ", " << result.interval.high
-                << "], epsilon " << settings.epsilon << ", energy p = " << result.energy.p_value << ": "
-                << verdict_name(result.verdict) << "\n";
-      code = claim_code(result.verdict, false);
+      std::cerr << equivalence_line(options->names[0], options->names[1], result, settings) << "\n";
+      code = equivalence_exit_code(result.verdict, false);
       if (!options->report_dir.empty()) write_report(options->report_dir, settings, {a, b}, {result});
     }
     emit_json(json, options->output);
@@ -233,7 +179,7 @@ void register_spec_commands(CLI::App& sim_app) {
       const Campaign a = campaign_or_fail(*spec, claim.lhs, settings, *options, diags, claim.span);
       const Campaign b = campaign_or_fail(*spec, claim.rhs, settings, *options, diags, claim.span, 1);
       const EquivalenceResult result = compare_campaigns(a, b, settings);
-      int claim_exit = claim_code(result.verdict, claim.negated);
+      int claim_exit = equivalence_exit_code(result.verdict, claim.negated);
       if (!a.violations.empty() || !b.violations.empty()) claim_exit = 1;
       code = worst(code, claim_exit);
       const char* outcome = claim_exit == 0 ? "holds" : claim_exit == 1 ? "FAILS" : "inconclusive";

@@ -12,58 +12,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_fixture.hpp"
+
 namespace {
 
+using iinv::test_support::Cli;
+using iinv::test_support::RunResult;
+using iinv::test_support::slurp;
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-struct RunResult {
-  int exit_code = -1;
-  std::string out;  // stdout only; stderr goes to err_file
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// A fresh directory per test, removed afterwards.
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("iinv-cli-" + std::to_string(rd()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p;
-  }
-
-  RunResult iinv(const std::string& args) {
-    const fs::path err_file = dir_ / ".stderr";
-    const std::string command = "cd '" + dir_.string() + "' && '" IINV_BINARY "' " + args + " 2>'" + err_file.string() + "'";
-    RunResult r;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return r;
-    char buffer[4096];
-    std::size_t n;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-    const int status = pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = slurp(err_file);
-    return r;
-  }
-
-  fs::path dir_;
-};
 
 // A spec whose claims all come out as written: cost by hand in LANGUAGE.md §1's style.
 constexpr const char* good = R"(resource motor : effector;
