@@ -12,6 +12,7 @@ option(IINV_BUILD_TESTS "Build the test suite" ON)
 option(IINV_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(IINV_BUILD_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(IINV_BUILD_SIM "Build the Bullet simulator" ON)
+option(IINV_WITH_MPI "Let `mpirun -np N iinv sim ...` split a campaign across ranks (Open MPI)" OFF)
 option(IINV_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
 include(cmake/Warnings.cmake)

@@ -9,6 +9,7 @@
 #include "sim/commands/command_io.hpp"
 #include "sim/commands/results_merge.hpp"
 #include "sim/commands/spec_commands.hpp"
+#include "sim/commands/swap_command.hpp"
 #include "sim/experiments/pusher_steerer.hpp"
 #include "sim/physics/random.hpp"
 #include "sim/runner/trial_pool.hpp"
@@ -46,7 +47,7 @@ nlohmann::json arc_campaign(const CommonOptions& options) {
   const std::uint64_t per_case = static_cast<std::uint64_t>(options.runs);
   const std::uint64_t total = boxes.size() * radii.size() * per_case;
   const auto results = run_trials<ArcResult>(
-      total, options.threads, parse_shard(options.shard),
+      total, options.threads, trial_shard(options.shard),
       [&](std::uint64_t trial) {
         const std::uint64_t case_index = trial / per_case;
         return run_arc_trial(settings, boxes[case_index / radii.size()], radii[case_index % radii.size()],
@@ -76,14 +77,16 @@ void register_sim_commands(CLI::App& sim_app) {
   add_common(arc, *options);
   arc->add_option("--plot", options->plot, "draw the table and degrees against radius to FILE (.svg, .png)");
   arc->callback([options] {
-    const nlohmann::json json = arc_campaign(*options);
-    emit_json(json, options->output);
-    if (!options->output.empty()) std::cout << format_table(arc_table(json));
+    const auto merged = results_to_write(arc_campaign(*options), options->shard);
+    if (!merged) return finish(0);
+    emit_json(merged->json, options->output);
+    if (!options->output.empty()) std::cout << format_table(arc_table(merged->json));
     std::string error;
-    if (!options->plot.empty() && !write_arc_plot(json, options->plot, error)) {
+    if (!options->plot.empty() && !write_arc_plot(merged->json, options->plot, error)) {
       std::cerr << "error: " << options->plot << ": " << error << "\n";
-      throw CLI::RuntimeError(2);
+      finish(2);
     }
+    finish(0);
   });
 
   auto* scurve = sim_app.add_subcommand("scurve", "S-curve with contact-mode restriction (modes 3-13, 4-12, 5-11)");
@@ -96,7 +99,7 @@ void register_sim_commands(CLI::App& sim_app) {
     const std::uint64_t total = 3 * static_cast<std::uint64_t>(options->runs);
     const double radius = options->scurve_radius;
     const auto results = run_trials<SCurveResult>(
-        total, options->threads, parse_shard(options->shard),
+        total, options->threads, trial_shard(options->shard),
         [&](std::uint64_t trial) {
           const auto& range = ranges[trial / static_cast<std::uint64_t>(options->runs)];
           return run_scurve_trial(settings, paper_arc_boxes()[0], radius, range[0], range[1],
@@ -112,8 +115,11 @@ void register_sim_commands(CLI::App& sim_app) {
                                 {"completed", result.completed}, {"distance_m", result.distance},
                                 {"achieved_radius_m", result.achieved_radius}});
     }
-    emit_json(json, options->output);
-    if (!options->output.empty()) std::cout << format_table(scurve_table(json));
+    const auto merged = results_to_write(json, options->shard);
+    if (!merged) return finish(0);
+    emit_json(merged->json, options->output);
+    if (!options->output.empty()) std::cout << format_table(scurve_table(merged->json));
+    finish(0);
   });
 
   auto* merge = sim_app.add_subcommand("merge", "merge the JSON results of shards into the single-run result");
@@ -134,6 +140,7 @@ void register_sim_commands(CLI::App& sim_app) {
   });
 
   register_spec_commands(sim_app);
+  register_swap_command(sim_app);
 }
 
 }  // namespace iinv::sim

@@ -52,6 +52,8 @@ struct BehaviourSettings {
   double goto_tolerance = 0.02;      ///< [m]
   std::uint64_t token_bits = 1;      ///< bits of one token message
   std::uint64_t signal_bits = 1;     ///< bits of one controller signal
+  bool steer_reads_odometry = true;  ///< steer measures arc length by odometry (else nominal speed x ticks)
+  double leg_time = 6.0;             ///< [s] leg-over?: the length of one leg of a role-swapping schedule
   double schedule_time_factor = 3.0; ///< schedule-done?: a turn also ends after this many times its
                                      ///< planned duration (distance / push speed), so a stall cannot hang it
 };

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "sim/behaviours/behaviour.hpp"
+#include "sim/behaviours/clock_skills.hpp"
 #include "sim/behaviours/motion_skills.hpp"
 
 namespace iinv::sim {
@@ -193,6 +194,7 @@ BehaviourRegistry standard_behaviours(const BehaviourSettings& settings) {
   registry.add("signal", [settings](const std::string&) { return std::make_unique<Signal>(settings); });
   registry.add("signalled?", [](const std::string&) { return std::make_unique<Signalled>(); });
   registry.add("coordinate", [settings](const std::string&) { return std::make_unique<Coordinate>(settings); });
+  registry.add("leg-over?", [settings](const std::string&) { return make_leg_over(settings); });
   return registry;
 }
 

@@ -12,6 +12,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "sim/runner/ranks.hpp"
+
 namespace iinv::sim {
 
 Shard parse_shard(const std::string& text) {
@@ -20,6 +22,36 @@ Shard parse_shard(const std::string& text) {
       shard.index >= shard.count)
     throw CLI::ValidationError("--shard", "expected k/N with 0 <= k < N, got '" + text + "'");
   return shard;
+}
+
+Shard trial_shard(const std::string& shard_option) {
+  const Shard requested = parse_shard(shard_option);
+  const Ranks& ranks = Ranks::world();
+  if (!ranks.distributed()) return requested;
+  if (requested.count != 1) {
+    std::cerr << "error: --shard and mpirun both split the trials: give one of them\n";
+    throw CLI::RuntimeError(2);
+  }
+  return {ranks.rank(), ranks.size()};
+}
+
+std::optional<MergedResults> results_to_write(const nlohmann::json& part, const std::string& shard_option) {
+  if (parse_shard(shard_option).count != 1) {
+    MergedResults shard_alone;
+    shard_alone.json = part;
+    return shard_alone;
+  }
+  auto merged = combine_ranks(part);
+  if (merged && !merged->error.empty()) {
+    std::cerr << "error: " << merged->error << "\n";
+    throw CLI::RuntimeError(2);
+  }
+  return merged;
+}
+
+void finish(int code) {
+  code = Ranks::world().broadcast(code);
+  if (code != 0) throw CLI::RuntimeError(code);
 }
 
 std::function<void(std::uint64_t)> progress_line(std::uint64_t total, const std::string& what) {

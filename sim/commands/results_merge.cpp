@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "sim/commands/results_json.hpp"
+#include "sim/runner/ranks.hpp"
 
 namespace iinv::sim {
 
@@ -98,14 +99,14 @@ MergedResults merge_checked(const std::vector<ResultsPart>& parts) {
   }
   MergedResults merged;
   merged.json = header;
-  if (format == "iinv-sim-arc" || format == "iinv-sim-scurve") {
+  if (format == "iinv-sim-arc" || format == "iinv-sim-scurve" || format == "iinv-sim-swap") {
     std::vector<const nlohmann::json*> lists;
     for (const auto& part : parts) lists.push_back(&part.json.at("trials"));
     merged.json["trials"] = merged_trials(lists, parts, header.at("trial_count").get<std::uint64_t>());
     return merged;
   }
   if (format != "iinv-sim-run" && format != "iinv-sim-equiv")
-    throw Failure{fmt::format("{}: format '{}' is not one iinv sim merges (run, equiv, arc, scurve)",
+    throw Failure{fmt::format("{}: format '{}' is not one iinv sim merges (run, equiv, arc, scurve, swap)",
                               parts.front().path, format)};
   const ScenarioSettings settings = settings_from_json(header.at("settings"));
   merged.json["shard"] = "0/1";
@@ -120,23 +121,39 @@ MergedResults merge_checked(const std::vector<ResultsPart>& parts) {
   merged.json["results"] = {a, b};
   merged.json["equivalence"] = equivalence_json(result, settings);
   merged.exit_code = equivalence_exit_code(result.verdict, false);
+  merged.verdict = result.verdict;
   merged.summary = equivalence_line(a.at("protocol").get<std::string>(), b.at("protocol").get<std::string>(), result,
                                     settings);
   return merged;
 }
 
+MergedResults refusal(std::string reason) {
+  MergedResults refused;
+  refused.error = std::move(reason);
+  refused.exit_code = 2;
+  return refused;
+}
+
 }  // namespace
 
 MergedResults merge_results(const std::vector<ResultsPart>& parts) {
-  if (parts.empty()) return {{}, "no results to merge: give the JSON files of the shards", 2, ""};
+  if (parts.empty()) return refusal("no results to merge: give the JSON files of the shards");
   try {
     return merge_checked(parts);
   } catch (const Failure& failure) {
-    return {{}, failure.message, 2, ""};
+    return refusal(failure.message);
   } catch (const std::exception& error) {
-    return {{}, fmt::format("not an iinv sim results file ({}): give the -o files of `iinv sim` runs", error.what()),
-            2, ""};
+    return refusal(fmt::format("not an iinv sim results file ({}): give the -o files of `iinv sim` runs", error.what()));
   }
+}
+
+std::optional<MergedResults> combine_ranks(const nlohmann::json& part) {
+  const Ranks& ranks = Ranks::world();
+  const std::vector<std::string> texts = ranks.gather(part.dump());
+  if (ranks.rank() != 0) return std::nullopt;
+  std::vector<ResultsPart> parts;
+  for (std::size_t k = 0; k < texts.size(); ++k) parts.push_back({"rank " + std::to_string(k), nlohmann::json::parse(texts[k])});
+  return merge_results(parts);
 }
 
 }  // namespace iinv::sim

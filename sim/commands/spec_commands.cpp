@@ -8,6 +8,8 @@
 #include "sim/commands/command_io.hpp"
 #include "sim/commands/report.hpp"
 #include "sim/commands/results_json.hpp"
+#include "sim/commands/results_merge.hpp"
+#include "sim/runner/ranks.hpp"
 
 namespace iinv::sim {
 
@@ -63,13 +65,22 @@ ScenarioSettings settings_or_fail(const LoadedSpec& spec, const std::string& sce
   return *settings;
 }
 
+// --report draws from every trial's record in this process.
+Shard campaign_shard(const SpecOptions& options) {
+  if (Ranks::world().distributed() && !options.report_dir.empty()) {
+    std::cerr << "error: --report draws from every trial in one process: run it without mpirun\n";
+    throw CLI::RuntimeError(2);
+  }
+  return trial_shard(options.shard);
+}
+
 Campaign campaign_or_fail(const LoadedSpec& spec, const std::string& protocol, const ScenarioSettings& settings,
                           const SpecOptions& options, diag::Diagnostics& diags, diag::Span span,
                           std::uint64_t seed_offset = 0) {
   CampaignOptions campaign_options;
   campaign_options.seed_offset = seed_offset;
   campaign_options.threads = options.threads;
-  campaign_options.shard = parse_shard(options.shard);
+  campaign_options.shard = campaign_shard(options);
   campaign_options.progress = progress_line(settings.trials / campaign_options.shard.count, protocol);
   if (!options.report_dir.empty()) {
     campaign_options.record_interval = 0.25;
@@ -83,17 +94,34 @@ Campaign campaign_or_fail(const LoadedSpec& spec, const std::string& protocol, c
   return *campaign;
 }
 
-void print_violations(const Campaign& campaign) {
-  for (std::size_t i = 0; i < campaign.violations.size() && i < 10; ++i)
-    std::cerr << "error: " << campaign.protocol << ": " << campaign.violations[i] << " [E0920]\n";
-  if (campaign.violations.size() > 10)
-    std::cerr << "note: " << campaign.violations.size() - 10 << " more signature violations\n";
+void print_violations(const nlohmann::json& campaign) {
+  const auto& violations = campaign.at("signature_violations");
+  const std::string protocol = campaign.at("protocol").get<std::string>();
+  for (std::size_t i = 0; i < violations.size() && i < 10; ++i)
+    std::cerr << "error: " << protocol << ": " << violations[i].get<std::string>() << " [E0920]\n";
+  if (violations.size() > 10) std::cerr << "note: " << violations.size() - 10 << " more signature violations\n";
 }
 
-void summary_line(const Campaign& c) {
-  std::cerr << c.protocol << ": " << c.reached_goal << "/" << c.outcomes.size() << " reached the goal, "
-            << c.converged << " converged, " << c.outcomes.size() - c.converged << " non-converged\n";
+struct TrialCounts {
+  std::size_t trials = 0, reached = 0, converged = 0;
+};
+TrialCounts counts_of(const nlohmann::json& campaign) {
+  TrialCounts c;
+  for (const auto& t : campaign.at("trials")) {
+    ++c.trials;
+    c.reached += t.at("reached_goal").get<bool>() ? 1 : 0;
+    c.converged += t.at("converged").get<bool>() ? 1 : 0;
+  }
+  return c;
 }
+
+void summary_line(const nlohmann::json& campaign) {
+  const TrialCounts c = counts_of(campaign);
+  std::cerr << campaign.at("protocol").get<std::string>() << ": " << c.reached << "/" << c.trials
+            << " reached the goal, " << c.converged << " converged, " << c.trials - c.converged << " non-converged\n";
+}
+
+bool has_violations(const nlohmann::json& campaign) { return !campaign.at("signature_violations").empty(); }
 
 int worst(int a, int b) {
   if (a == 1 || b == 1) return 1;
@@ -126,14 +154,17 @@ void register_spec_commands(CLI::App& sim_app) {
     diag::Diagnostics diags;
     const ScenarioSettings settings = settings_or_fail(*spec, options->scenario, {}, *options, diags);
     const Campaign campaign = campaign_or_fail(*spec, options->names[0], settings, *options, diags, {});
-    nlohmann::json json{{"format", "iinv-sim-run"}, {"version", 1}, {"seed", settings.seed},
-                        {"settings", settings_json(settings)}, {"shard", options->shard},
-                        {"result", campaign_json(campaign, settings)}};
+    const nlohmann::json part{{"format", "iinv-sim-run"}, {"version", 1}, {"seed", settings.seed},
+                              {"settings", settings_json(settings)}, {"shard", options->shard},
+                              {"result", campaign_json(campaign, settings)}};
+    const auto merged = results_to_write(part, options->shard);
+    if (!merged) return finish(0);
+    const nlohmann::json& json = merged->json;
     emit_json(json, options->output);
     if (!options->report_dir.empty()) write_report(options->report_dir, settings, {campaign}, {});
-    summary_line(campaign);
-    print_violations(campaign);
-    if (!campaign.violations.empty()) throw CLI::RuntimeError(1);
+    summary_line(json.at("result"));
+    print_violations(json.at("result"));
+    finish(has_violations(json.at("result")) ? 1 : 0);
   });
 
   auto* equiv = sim_app.add_subcommand("equiv", "equivalence of two protocols by simulation (robust Hausdorff)");
@@ -146,30 +177,32 @@ void register_spec_commands(CLI::App& sim_app) {
     const ScenarioSettings settings = settings_or_fail(*spec, options->scenario, {}, *options, diags);
     const Campaign a = campaign_or_fail(*spec, options->names[0], settings, *options, diags, {});
     const Campaign b = campaign_or_fail(*spec, options->names[1], settings, *options, diags, {}, 1);
-    nlohmann::json json{{"format", "iinv-sim-equiv"}, {"version", 1}, {"seed", settings.seed},
-                        {"settings", settings_json(settings)}, {"shard", options->shard},
-                        {"results", {campaign_json(a, settings), campaign_json(b, settings)}}};
-    int code = 0;
-    if (parse_shard(options->shard).count == 1) {
-      const EquivalenceResult result = compare_campaigns(a, b, settings);
-      json["equivalence"] = equivalence_json(result, settings);
-      std::cerr << equivalence_line(options->names[0], options->names[1], result, settings) << "\n";
-      code = equivalence_exit_code(result.verdict, false);
-      if (!options->report_dir.empty()) write_report(options->report_dir, settings, {a, b}, {result});
-    }
+    const nlohmann::json part{{"format", "iinv-sim-equiv"}, {"version", 1}, {"seed", settings.seed},
+                              {"settings", settings_json(settings)}, {"shard", options->shard},
+                              {"results", {campaign_json(a, settings), campaign_json(b, settings)}}};
+    // A shard alone names no verdict: it saw a part of the trials only (`iinv sim merge` gives it).
+    const auto merged = results_to_write(part, options->shard);
+    if (!merged) return finish(0);
+    const nlohmann::json& json = merged->json;
     emit_json(json, options->output);
-    summary_line(a);
-    summary_line(b);
-    print_violations(a);
-    print_violations(b);
-    if (!a.violations.empty() || !b.violations.empty()) code = 1;
-    if (code != 0) throw CLI::RuntimeError(code);
+    if (!merged->summary.empty()) std::cerr << merged->summary << "\n";
+    if (merged->verdict && !options->report_dir.empty())
+      write_report(options->report_dir, settings, {a, b}, {compare_campaigns(a, b, settings)});
+    const auto& results = json.at("results");
+    for (const auto& side : results) summary_line(side);
+    for (const auto& side : results) print_violations(side);
+    finish(has_violations(results[0]) || has_violations(results[1]) ? 1 : merged->exit_code);
   });
 
   auto* check = sim_app.add_subcommand("check", "run every `claim A ~ B by simulation S` of a spec file");
   add_spec_options(check, *options);
   check->callback([options] {
     auto spec = load_or_fail(*options);
+    if (parse_shard(options->shard).count != 1) {
+      std::cerr << "error: sim check decides every claim and needs all of its trials: split a campaign with "
+                   "`iinv sim equiv --shard k/N` and `iinv sim merge`, or run under mpirun\n";
+      throw CLI::RuntimeError(2);
+    }
     int code = 0;
     nlohmann::json claims = nlohmann::json::array();
     if (spec->model.simulation_claims.empty()) std::cerr << "note: no simulation claims in " << options->files[0] << "\n";
@@ -178,29 +211,35 @@ void register_spec_commands(CLI::App& sim_app) {
       const ScenarioSettings settings = settings_or_fail(*spec, claim.scenario, claim.overrides, *options, diags);
       const Campaign a = campaign_or_fail(*spec, claim.lhs, settings, *options, diags, claim.span);
       const Campaign b = campaign_or_fail(*spec, claim.rhs, settings, *options, diags, claim.span, 1);
-      const EquivalenceResult result = compare_campaigns(a, b, settings);
-      int claim_exit = equivalence_exit_code(result.verdict, claim.negated);
-      if (!a.violations.empty() || !b.violations.empty()) claim_exit = 1;
+      const auto merged = results_to_write({{"format", "iinv-sim-equiv"}, {"version", 1}, {"seed", settings.seed},
+                                         {"settings", settings_json(settings)}, {"shard", options->shard},
+                                         {"results", {campaign_json(a, settings), campaign_json(b, settings)}}},
+                                            options->shard);
+      if (!merged) continue;
+      const nlohmann::json& json = merged->json;
+      const auto& results = json.at("results");
+      const auto& equivalence = json.at("equivalence");
+      int claim_exit = equivalence_exit_code(*merged->verdict, claim.negated);
+      if (has_violations(results[0]) || has_violations(results[1])) claim_exit = 1;
       code = worst(code, claim_exit);
       const char* outcome = claim_exit == 0 ? "holds" : claim_exit == 1 ? "FAILS" : "inconclusive";
+      const TrialCounts ca = counts_of(results[0]), cb = counts_of(results[1]);
       std::cout << diag::location(spec->sources, claim.span) << ": claim " << claim.text << ": "
-                << verdict_name(result.verdict) << " (robust Hausdorff " << result.statistic << ", CI ["
-                << result.interval.low << ", " << result.interval.high << "], epsilon " << settings.epsilon
-                << "; goal reached " << a.reached_goal << "/" << a.outcomes.size() << " and " << b.reached_goal << "/"
-                << b.outcomes.size() << "): " << outcome << "\n";
-      print_violations(a);
-      print_violations(b);
+                << verdict_name(*merged->verdict) << " (robust Hausdorff " << equivalence.at("robust_hausdorff").get<double>()
+                << ", CI [" << equivalence.at("interval")[0].get<double>() << ", "
+                << equivalence.at("interval")[1].get<double>() << "], epsilon " << settings.epsilon << "; goal reached "
+                << ca.reached << "/" << ca.trials << " and " << cb.reached << "/" << cb.trials << "): " << outcome << "\n";
+      for (const auto& side : results) print_violations(side);
       claims.push_back({{"claim", claim.text}, {"location", diag::location(spec->sources, claim.span)},
-                        {"outcome", outcome}, {"equivalence", equivalence_json(result, settings)},
-                        {"results", {campaign_json(a, settings), campaign_json(b, settings)}}});
+                        {"outcome", outcome}, {"equivalence", equivalence}, {"results", results}});
       if (!options->report_dir.empty()) {
         const std::string dir = options->report_dir + "/claim-" + std::to_string(claims.size());
-        write_report(dir, settings, {a, b}, {result});
+        write_report(dir, settings, {a, b}, {compare_campaigns(a, b, settings)});
       }
     }
-    if (!options->output.empty())
+    if (Ranks::world().rank() == 0 && !options->output.empty())
       emit_json({{"format", "iinv-sim-check"}, {"version", 1}, {"claims", claims}}, options->output);
-    if (code != 0) throw CLI::RuntimeError(code);
+    finish(code);
   });
 }
 

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "sim/behaviours/behaviour.hpp"
+#include "sim/experiments/contact_referee.hpp"
 #include "sim/physics/planar_world.hpp"
 #include "sim/physics/random.hpp"
 #include "sim/program/program_runner.hpp"
@@ -108,37 +109,6 @@ void step_scene(Scene& scene) {
   scene.steerer_io->after_world_step();
 }
 
-// The referee (not a robot) watches both contacts: a robot that has not touched the box for its timeout
-// has lost it.
-class ControlReferee {
- public:
-  explicit ControlReferee(const PusherSteererSettings& settings) : settings_(settings) {}
-  bool lost(Scene& scene) {
-    const double dt = scene.world->time_step();
-    steerer_free_ = touches(scene, scene.steerer) ? 0.0 : steerer_free_ + dt;
-    pusher_free_ = touches(scene, scene.pusher) ? 0.0 : pusher_free_ + dt;
-    const bool lost_it = steerer_free_ > settings_.steerer_contact_timeout || pusher_free_ > settings_.pusher_contact_timeout;
-    return lost_it;
-  }
-
- private:
-  static bool touches(Scene& scene, RobotId robot) {
-    const btRigidBody& body = scene.world->robot_body(robot);
-    const btDispatcher* dispatcher = scene.world->bullet().getDispatcher();
-    for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
-      const btPersistentManifold* manifold = const_cast<btDispatcher*>(dispatcher)->getManifoldByIndexInternal(m);
-      if (manifold->getBody0() != &body && manifold->getBody1() != &body) continue;
-      const btCollisionObject* other = manifold->getBody0() == &body ? manifold->getBody1() : manifold->getBody0();
-      if (!scene.world->is_object(other)) continue;
-      for (int p = 0; p < manifold->getNumContacts(); ++p)
-        if (manifold->getContactPoint(p).getDistance() < 0.005) return true;
-    }
-    return false;
-  }
-  PusherSteererSettings settings_;
-  double steerer_free_ = 0.0, pusher_free_ = 0.0;
-};
-
 void record(const Scene& scene, const PusherSteererSettings& settings, std::vector<TrajectorySample>& out) {
   if (!settings.record_trajectory) return;
   const double t = scene.world->time();
@@ -158,7 +128,7 @@ ArcResult run_arc_trial(const PusherSteererSettings& settings, const ArcBox& box
   build_scene(scene, settings, box, [radius](double) { return 1.0 / radius; }, 1, 15, seed, programs, registry);
   // Counter-clockwise: the circle's centre is R to the left of the Steerer's start, whose motion is +x.
   const Vec2 centre{scene.steerer_start.x, scene.steerer_start.y + radius};
-  ControlReferee referee(settings);
+  ContactReferee referee(scene.steerer, settings.steerer_contact_timeout, scene.pusher, settings.pusher_contact_timeout);
   ArcResult result;
   auto box_angle = [&] {
     const Pose2 pose = scene.world->object_pose(scene.box);
@@ -180,7 +150,7 @@ ArcResult run_arc_trial(const PusherSteererSettings& settings, const ArcBox& box
       result.capped = true;
       break;
     }
-    if (referee.lost(scene)) break;
+    if (referee.lost(*scene.world)) break;
   }
   result.degrees = std::min(std::max(0.0, degrees(swept)), settings.cap_degrees);
   result.simulated_time = scene.world->time();
@@ -199,7 +169,7 @@ SCurveResult run_scurve_trial(const PusherSteererSettings& settings, const ArcBo
   build_scene(scene, settings, box,
               [radius, semicircle](double s) { return (static_cast<long>(s / semicircle) % 2 == 0 ? 1.0 : -1.0) / radius; },
               good_mode_low, good_mode_high, seed, programs, registry);
-  ControlReferee referee(settings);
+  ContactReferee referee(scene.steerer, settings.steerer_contact_timeout, scene.pusher, settings.pusher_contact_timeout);
   SCurveResult result;
   const double goal_distance = std::min(4.0 * semicircle, 9.0);
   Pose2 previous = scene.world->object_pose(scene.box);
@@ -225,7 +195,7 @@ SCurveResult run_scurve_trial(const PusherSteererSettings& settings, const ArcBo
       result.completed = true;
       break;
     }
-    if (referee.lost(scene)) break;
+    if (referee.lost(*scene.world)) break;
   }
   result.achieved_radius = turned > 0.0 ? result.distance / turned : 0.0;
   return result;

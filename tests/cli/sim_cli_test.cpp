@@ -17,16 +17,18 @@ const std::string spec = "-f '" IINV_SOURCE_DIR "/specs/sim/reorientation-sim.ii
 const std::string equiv = "sim equiv " + spec + " local-offline local-offline --scenario couch --trials 4";
 
 TEST_F(Cli, ShardsOfAnEquivalenceMergeIntoTheSingleRunByteForByte) {
-  ASSERT_EQ(iinv(equiv + " -j2 -o single.json").exit_code, 0);
+  // Whatever the verdict on 4 trials, the merge must reach the same one (and exit with its code).
+  const auto single = iinv(equiv + " -j2 -o single.json");
   ASSERT_EQ(iinv(equiv + " --shard 0/3 -o s0.json").exit_code, 0);
   ASSERT_EQ(iinv(equiv + " --shard 1/3 -o s1.json").exit_code, 0);
   ASSERT_EQ(iinv(equiv + " --shard 2/3 -o s2.json").exit_code, 0);
   // Shards name no verdict: each saw a part of the trials only.
   EXPECT_FALSE(nlohmann::json::parse(slurp(dir_ / "s0.json")).contains("equivalence"));
   const auto merged = iinv("sim merge s2.json s0.json s1.json -o merged.json");
-  EXPECT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(merged.exit_code, single.exit_code) << merged.err;
   EXPECT_EQ(slurp(dir_ / "merged.json"), slurp(dir_ / "single.json"));
-  EXPECT_NE(merged.err.find("equivalent"), std::string::npos) << merged.err;
+  const std::string verdict = nlohmann::json::parse(slurp(dir_ / "single.json")).at("equivalence").at("verdict");
+  EXPECT_NE(merged.err.find(": " + verdict), std::string::npos) << merged.err;
 }
 
 TEST_F(Cli, ShardsOfARunMergeIntoTheSingleRun) {
@@ -52,5 +54,20 @@ TEST_F(Cli, MergeRefusesAMissingShardADuplicateAndAnotherRun) {
   EXPECT_EQ(broken.exit_code, 2);
   EXPECT_NE(broken.err.find("broken.json: error: not a JSON results file"), std::string::npos) << broken.err;
 }
+
+#ifdef IINV_MPIEXEC
+// Two ranks split the trials (rank k runs shard k/2) and rank 0 merges: the single run's bytes, its exit code.
+// Open MPI refuses root unless told twice (containers run CI as root).
+TEST_F(Cli, TwoMpiRanksGiveTheSingleRunByteForByte) {
+  const auto single = iinv(equiv + " -o single.json");
+  const std::string mpiexec = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '" IINV_MPIEXEC
+                              "' -n 2 --oversubscribe";
+  const auto ranks = iinv(equiv + " -o mpi.json", mpiexec);
+  EXPECT_EQ(ranks.exit_code, single.exit_code) << ranks.err;
+  EXPECT_EQ(slurp(dir_ / "mpi.json"), slurp(dir_ / "single.json"));
+  // A --shard split and mpirun at once is refused on every rank.
+  EXPECT_EQ(iinv(equiv + " --shard 0/2", mpiexec).exit_code, 2);
+}
+#endif
 
 }  // namespace
