@@ -156,6 +156,34 @@ constexpr named_directive<typename x3::extension::as_parser<Subject>::value_type
 }
 
 
+/// `terminator<Construct, Follows>()`: the `;` that ends a statement. When it is missing but the next
+/// token can only begin what follows (`Follows`: a declaration keyword, or a protocol item), the statement
+/// is complete but for it: the `;` is reported where it belongs and the statement is kept, so its name is
+/// declared and later uses of it raise no errors. Otherwise it fails, and `>` reports "expected ';'".
+template <typename Construct, bool (*Follows)(const char*, const char*)>
+struct terminator_parser : x3::parser<terminator_parser<Construct, Follows>> {
+  using attribute_type = x3::unused_type;
+  static const bool has_attribute = false;
+  template <typename It, typename Context, typename RContext, typename Attribute>
+  bool parse(It& first, const It& last, const Context& context, RContext&, Attribute&) const {
+    const char* token = lex::skip_trivia(first, last);
+    if (token != last && *token == ';') {
+      first = token + 1;
+      return true;
+    }
+    parse_state& st = state(context);
+    if (st.diags_ == nullptr || st.statement_ == nullptr || !Follows(token, last)) return false;
+    report_missing_semicolon(*st.diags_, st, st.statement_, token, last, Construct::construct_name);
+    ++st.errors_;
+    return true;
+  }
+};
+
+template <typename Construct, bool (*Follows)(const char*, const char*)>
+constexpr terminator_parser<Construct, Follows> terminator() {
+  return {};
+}
+
 inline constexpr span_gen span_of{};
 inline constexpr nested_gen nested{};
 inline constexpr annotated_gen annotated{};
@@ -165,6 +193,11 @@ inline constexpr recovering_gen recovering{};
 
 namespace boost::spirit::x3 {
 
+template <typename Construct, bool (*Follows)(const char*, const char*)>
+struct get_info<iinv::grammar::prim::terminator_parser<Construct, Follows>> {
+  using result_type = std::string;
+  std::string operator()(const iinv::grammar::prim::terminator_parser<Construct, Follows>&) const { return "';'"; }
+};
 template <typename Subject>
 struct get_info<iinv::grammar::prim::named_directive<Subject>> {
   using result_type = std::string;

@@ -2,6 +2,8 @@
 // declaration at a time so a syntax error costs one statement, then recover and go on.
 #include "grammar/parse.hpp"
 
+#include <algorithm>
+
 #include "grammar/lexical.hpp"
 #include "grammar/recovery.hpp"
 #include "grammar/rules_def.hpp"
@@ -19,6 +21,8 @@ ast::File parse(const diag::SourceManager& sources, diag::FileId file, diag::Dia
 
   ast::File result;
   result.file = file;
+  // Every declaration ends in ';' or '}': a bound that saves re-growing (and moving) a large file's list.
+  result.declarations.reserve(static_cast<std::size_t>(std::count(begin, end, ';') + std::count(begin, end, '}')));
   parse_state state;
   state.base_ = begin;
   state.file_ = file;
@@ -33,6 +37,7 @@ ast::File parse(const diag::SourceManager& sources, diag::FileId file, diag::Dia
       break;
     }
     const char* const statement = it;
+    state.statement_ = statement;
     state.construct_.clear();
     state.depth_ = 0;
     try {

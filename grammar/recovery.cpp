@@ -113,6 +113,34 @@ const char* report_expectation(diag::Diagnostics& diags, const parse_state& stat
   return where;
 }
 
+bool starts_declaration(const char* token, const char* end) {
+  return token >= end || (lex::is_name_start(*token) && lex::is_declaration_keyword(token_text(token, end)));
+}
+
+bool starts_protocol_item(const char* token, const char* end) {
+  if (token >= end) return false;
+  if (*token == '}') return true;
+  if (!lex::is_name_start(*token)) return false;
+  const std::string_view word = token_text(token, end);
+  return word == "agent" || word == "uses" || word == "link" || word == "broadcast" || word == "couple";
+}
+
+void report_missing_semicolon(diag::Diagnostics& diags, const parse_state& state, const char* begin,
+                              const char* next, const char* end, std::string_view construct) {
+  // The last token before `next`, scanned as the lexer sees tokens (comments between are trivia).
+  const char* last_begin = nullptr;
+  const char* last_end = begin;
+  for (const char* p = lex::skip_trivia(begin, end); p < next; p = lex::skip_trivia(p, end)) {
+    last_begin = p;
+    last_end = lex::token_end(p, end);
+    p = last_end;
+  }
+  auto& d = diags.error(state.span(last_end, last_end), codes::syntax,
+                        "expected ';' after " + std::string(construct) + ", found " +
+                            lex::describe_token(next, end));
+  d.help = last_begin ? "add ';' after `" + std::string(last_begin, last_end) + "`" : std::string("add ';'");
+}
+
 void report_no_declaration(diag::Diagnostics& diags, const parse_state& state, const char* where,
                            const char* end) {
   const char* token = lex::skip_trivia(where, end);

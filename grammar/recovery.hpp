@@ -22,6 +22,17 @@ const char* recover_item(const char* begin, const char* error, const char* end);
 const char* report_expectation(diag::Diagnostics& diags, const parse_state& state, const char* where,
                         const char* end, std::string_view which);
 
+/// True when the token at `token` starts a new declaration (or is the end of the file): a statement
+/// that stops right before it has only lost its `;`.
+bool starts_declaration(const char* token, const char* end);
+/// True when the token at `token` starts a protocol item or closes the block (`}`).
+bool starts_protocol_item(const char* token, const char* end);
+
+/// Reports a `;` missing at the end of `construct` (which began at `begin`; the next token is at `next`),
+/// at the end of the statement's last token, where the `;` belongs. The statement is kept.
+void report_missing_semicolon(diag::Diagnostics& diags, const parse_state& state, const char* begin,
+                              const char* next, const char* end, std::string_view construct);
+
 /// Reports a statement that starts with no declaration keyword.
 void report_no_declaration(diag::Diagnostics& diags, const parse_state& state, const char* where,
                            const char* end);

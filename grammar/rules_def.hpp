@@ -166,6 +166,12 @@ IINV_CONSTRUCT(link_item_class, "the link");
 IINV_CONSTRUCT(broadcast_item_class, "the broadcast");
 IINV_CONSTRUCT(couple_item_class, "the couple item");
 IINV_CONSTRUCT(scenario_entry_class, "the scenario entry");
+// The `;` ending a declaration or a protocol item: see prim::terminator_parser.
+template <typename Construct>
+constexpr auto end_of = prim::terminator<Construct, &starts_declaration>();
+template <typename Construct>
+constexpr auto end_of_item = prim::terminator<Construct, &starts_protocol_item>();
+
 struct agent_decl_name_class {};
 struct link_first_segment_class {};
 struct link_segment_class {};
@@ -201,7 +207,7 @@ const auto set_path = [](auto& ctx) {
   x3::_val(ctx).path = std::move(x3::_attr(ctx).text);
   x3::_val(ctx).path_span = x3::_attr(ctx).span;
 };
-const auto import_decl_def = annotated[kw("import") > prim::string[set_path] > ';'];
+const auto import_decl_def = annotated[kw("import") > prim::string[set_path] > end_of<import_decl_class>];
 
 const auto resource_attribute = prim::kw_name("shared")[append(&ast::ResourceDecl::sharing)] |
                                 prim::kw_name("exclusive")[append(&ast::ResourceDecl::sharing)] |
@@ -210,10 +216,10 @@ const auto resource_attribute = prim::kw_name("shared")[append(&ast::ResourceDec
                                 (kw("provides") > resource_list[append(&ast::ResourceDecl::provides)]) |
                                 (kw("realizes") > skill_name[append(&ast::ResourceDecl::realizes)]);
 const auto resource_decl_def = annotated[kw("resource") > resource_name[assign(&ast::ResourceDecl::name)] > ':' >
-                               kind_name[assign(&ast::ResourceDecl::kind)] > *resource_attribute > ';'];
+                               kind_name[assign(&ast::ResourceDecl::kind)] > *resource_attribute > end_of<resource_decl_class>];
 
 const auto robot_decl_def = annotated[kw("robot") > robot_name[assign(&ast::RobotDecl::name)] > kw("has") >
-                            counted_list[assign(&ast::RobotDecl::inventory)] > ';'];
+                            counted_list[assign(&ast::RobotDecl::inventory)] > end_of<robot_decl_class>];
 
 const auto set_body = [](auto& ctx) {
   x3::_val(ctx).composite = true;
@@ -223,7 +229,7 @@ const auto skill_decl_def = annotated[kw("skill") > skill_name[assign(&ast::Skil
     -(lit('(') > label_name[assign(&ast::SkillDecl::parameter)] > ')') >
     named((kw("uses") > counted_list[assign(&ast::SkillDecl::uses)]) | (lit('=') > expr[set_body]),
           "`uses` or '='") >
-    ';'];
+    end_of<skill_decl_class>];
 
 // Protocol items.
 const auto set_array_size = [](auto& ctx) { x3::_val(ctx).array_size = x3::_attr(ctx).value; };
@@ -231,8 +237,8 @@ const auto agent_decl_name_def = annotated[agent_name[assign(&ast::AgentName::na
 const auto agent_item_def = annotated[kw("agent") > agent_decl_name[append(&ast::AgentItem::names)] >
                             *(',' > agent_decl_name[append(&ast::AgentItem::names)]) > ':' >
                             robot_name[assign(&ast::AgentItem::robot)] > kw("runs") >
-                            expr[assign(&ast::AgentItem::program)] > ';'];
-const auto uses_item_def = annotated[kw("uses") > counted_list[assign(&ast::UsesItem::resources)] > ';'];
+                            expr[assign(&ast::AgentItem::program)] > end_of_item<agent_item_class>];
+const auto uses_item_def = annotated[kw("uses") > counted_list[assign(&ast::UsesItem::resources)] > end_of_item<uses_item_class>];
 
 const auto set_both_ways = [](auto& ctx) { x3::_val(ctx).both_ways = true; };
 const auto arrow = named(lit("<->")[set_both_ways] | lit("->"), "'->' or '<->'");
@@ -247,13 +253,13 @@ const auto add_link_target = [](auto& ctx) {
 const auto set_bits = [](auto& ctx) { x3::_val(ctx).bits = x3::_attr(ctx).value; };
 const auto link_item_def = annotated[kw("link") > link_first_segment[append(&ast::LinkItem::segments)] >
     *(',' > named(link_segment[append(&ast::LinkItem::segments)] | agent_name[add_link_target], "an agent name")) >
-    ':' > label_name[assign(&ast::LinkItem::label)] > -(kw("bits") > prim::count[set_bits]) > ';'];
+    ':' > label_name[assign(&ast::LinkItem::label)] > -(kw("bits") > prim::count[set_bits]) > end_of_item<link_item_class>];
 const auto broadcast_item_def = annotated[kw("broadcast") > agent_name[assign(&ast::BroadcastItem::from)] > lit("->") >
                                 agent_list[assign(&ast::BroadcastItem::to)] > ':' >
                                 label_name[assign(&ast::BroadcastItem::label)] >
-                                -(kw("bits") > prim::count[set_bits]) > ';'];
+                                -(kw("bits") > prim::count[set_bits]) > end_of_item<broadcast_item_class>];
 const auto couple_item_def = annotated[kw("couple") > agent_list[assign(&ast::CoupleItem::agents)] > kw("through") >
-                             object_name[assign(&ast::CoupleItem::object)] > ';'];
+                             object_name[assign(&ast::CoupleItem::object)] > end_of_item<couple_item_class>];
 const auto protocol_item_def = agent_item[set_val] | uses_item[set_val] | link_item[set_val] |
                                broadcast_item[set_val] | couple_item[set_val];
 
@@ -270,7 +276,7 @@ const auto push_rebind = [](auto& ctx) {
 const auto protocol_block = lit('{') > *recovering[protocol_item[push_item]] >
                             named(lit('}'), "a protocol item (agent, uses, link, broadcast, couple) or '}'");
 const auto protocol_alias = lit('=') > protocol_name[set_base] > kw("with") > rebind[push_rebind] >
-                            *(',' > rebind[push_rebind]) > ';';
+                            *(',' > rebind[push_rebind]) > end_of<protocol_decl_class>;
 const auto protocol_decl_def = annotated[kw("protocol") > protocol_name[assign(&protocol_parts::name)] >
                                named(protocol_block | protocol_alias, "'{' or '='")];
 
@@ -350,7 +356,7 @@ const auto simulation_tail = span_of[lit('~')][set_simulation] > side_name[assig
                              -(lit('{') > *recovering[scenario_entry[append(&ast::ClaimDecl::overrides)]] > scenario_end);
 const auto set_claim_negated = [](auto& ctx) { x3::_val(ctx).negated = true; };
 const auto claim_decl_def = annotated[kw("claim") > -kw("not")[set_claim_negated] > side_name[assign(&ast::ClaimDecl::lhs)] >
-                            named(reduction_tail | simulation_tail, "a relation ('<=', '=', '>=' or '~')") > ';'];
+                            named(reduction_tail | simulation_tail, "a relation ('<=', '=', '>=' or '~')") > end_of<claim_decl_class>];
 
 const auto set_protocol = [](auto& ctx) {
   protocol_parts& parts = x3::_attr(ctx);

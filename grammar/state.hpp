@@ -30,6 +30,7 @@ struct parse_state {
   std::string construct_;  // set by the innermost named rule an expectation failure passes through
   diag::Diagnostics* diags_ = nullptr;  // where errors recovered inside a block are reported
   std::size_t errors_ = 0;              // syntax errors so far in this file
+  const char* statement_ = nullptr;     // where the current top-level statement starts
 
   /// True when another nesting level would exceed max_nesting_depth or max_stack_bytes.
   bool too_deep(std::uintptr_t here) const {

@@ -32,7 +32,8 @@ claim many <= host-11000;
 claim not many <=0 bare-11000;
 )";
 
-double seconds_to_decide(const driver::CheckedProgram& p, std::size_t claim) {
+// Seconds to decide claim `claim` and compute its R*; adds the search nodes spent to `nodes`.
+double seconds_to_decide(const driver::CheckedProgram& p, std::size_t claim, std::uint64_t& nodes) {
   const elab::Claim& c = p.model.claims.at(claim);
   const auto start = std::chrono::steady_clock::now();
   const prover::ClaimResult r = prover::decide_claim(p.model.resources, p.model.skills, driver::statement_of(c),
@@ -41,6 +42,7 @@ double seconds_to_decide(const driver::CheckedProgram& p, std::size_t claim) {
                                                                 *p.model.side(c.rhs), prover::ProverOptions{});
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!r.as_written || !r.kernel.accepted() || !least.least.complete) std::abort();
+  nodes += r.nodes + least.nodes;
   return s;
 }
 
@@ -48,11 +50,15 @@ double seconds_to_decide(const driver::CheckedProgram& p, std::size_t claim) {
 void array_of_1_vs_11000(benchmark::State& state) {
   const driver::CheckedProgram p = driver::load_text("array.iinv", array_spec);
   double one = 0, many = 0;
+  std::uint64_t nodes_one = 0, nodes_many = 0;
   for (auto _ : state) {
-    one += seconds_to_decide(p, 0) + seconds_to_decide(p, 1);
-    many += seconds_to_decide(p, 2) + seconds_to_decide(p, 3);
+    one += seconds_to_decide(p, 0, nodes_one) + seconds_to_decide(p, 1, nodes_one);
+    many += seconds_to_decide(p, 2, nodes_many) + seconds_to_decide(p, 3, nodes_many);
   }
+  const auto per_iteration = [&](std::uint64_t n) { return static_cast<double>(n) / static_cast<double>(state.iterations()); };
   state.counters["ratio_11000_to_1"] = many / one;
+  state.counters["nodes_1"] = per_iteration(nodes_one);
+  state.counters["nodes_11000"] = per_iteration(nodes_many);
   state.counters["ratio_target_below"] = 2;
 }
 BENCHMARK(array_of_1_vs_11000)->Unit(benchmark::kMicrosecond);

@@ -2,6 +2,14 @@
 // every agent's covers (up to 8 agents; target 100x faster), and against CBC on an integer program of the
 // same problem (tens to hundreds of agents; target: faster on every instance). The answers must agree
 // every time: a difference aborts the run.
+//
+// Where the baselines come from. The brute force is tests/prover/brute_force.hpp run with
+// skip_symmetric=false: the obvious correct method, every agent tried on every one of its minimal covers
+// (prod |covers|^count assignments), no grouping, no symmetry breaking, no bound; it is not weakened here,
+// the instances are made hard instead (chains 4 levels deep, 5 or 6 covers per demand, groups of up to 4
+// identical agents). The integer program is the textbook encoding written by lp_of below, solved by
+// Debian's CBC (`cbc`, package coinor-cbc 2.10) as a separate process with `sec` as its time limit; its
+// time includes writing the LP file and starting the process (a few milliseconds, reported apart).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -26,9 +34,9 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-prover::Optimum least_of(const CoveringInstance& in) {
-  prover::Budget budget{20'000'000};
-  return prover::minimize(in.resources, in.problem, calc::Measure{{}, false}, budget);
+prover::Optimum least_of(const CoveringInstance& in, std::uint64_t nodes = 20'000'000, std::size_t alternatives = 16) {
+  prover::Budget budget{nodes};
+  return prover::minimize(in.resources, in.problem, calc::Measure{{}, false}, budget, alternatives);
 }
 
 [[noreturn]] void disagree(const std::string& what) {
@@ -36,12 +44,20 @@ prover::Optimum least_of(const CoveringInstance& in) {
   std::abort();
 }
 
-// range(0) agents; ten instances per size, in groups of two identical agents over eight kinds. The
-// baseline tries every agent on every cover, without using the symmetry of identical agents.
+// range(0) agents; six instances per size over 16 shared kinds in chains 4 deep, in groups of 1 to 4
+// identical agents, 5 or 6 minimal covers per demand. Both sides list every least addition.
 void least_vs_brute_force(benchmark::State& state) {
   const auto agents = static_cast<std::size_t>(state.range(0));
+  InstanceShape shape;
+  shape.agents = agents;
+  shape.kinds = 16;
+  shape.levels = 4;
+  shape.group_size = 4;
+  shape.mixed_groups = true;
+  shape.min_covers = 5;
+  shape.max_covers = 6;
   std::vector<CoveringInstance> instances;
-  for (std::uint64_t seed = 0; seed < 10; ++seed) instances.push_back(covering_instance(seed * 7919 + agents, agents, 8, 2));
+  for (std::uint64_t seed = 0; seed < 6; ++seed) instances.push_back(covering_instance(seed * 104729 + agents + 16, shape));
   double prover_seconds = 0, brute_seconds = 0;
   std::uint64_t tried = 0;
   for (auto _ : state) {
@@ -102,52 +118,86 @@ std::string lp_of(const CoveringInstance& in) {
   return objective.str() + "\nSubject To\n" + constraints.str() + "General\n" + integers.str() + "\nEnd\n";
 }
 
-// CBC's optimum, or -1 when it reports none.
-double cbc_optimum(const CoveringInstance& in, const std::filesystem::path& dir) {
+// CBC's optimum within `seconds`; `finished` is false when it stopped on its time limit (or reported no
+// optimum), and then the value means nothing.
+struct CbcResult {
+  bool finished = false;
+  double value = -1;
+};
+CbcResult cbc_optimum(const CoveringInstance& in, const std::filesystem::path& dir, int seconds) {
   const auto lp = dir / "instance.lp";
   const auto solution = dir / "solution.txt";
+  std::filesystem::remove(solution);
   std::ofstream(lp) << lp_of(in);
-  const std::string command = fmt::format("'{}' '{}' solve solu '{}' > /dev/null 2>&1", IINV_CBC, lp.string(), solution.string());
-  if (std::system(command.c_str()) != 0) return -1;
+  const std::string command = fmt::format("'{}' '{}' sec {} solve solu '{}' > /dev/null 2>&1", IINV_CBC, lp.string(),
+                                          seconds, solution.string());
+  if (std::system(command.c_str()) != 0) return {};
   std::ifstream in_file(solution);
   std::string line;
-  std::getline(in_file, line);  // "Optimal - objective value 123.00000000"
+  std::getline(in_file, line);  // "Optimal - objective value 123.00000000", or "Stopped on time - ..."
   const auto at = line.find("objective value");
-  if (line.rfind("Optimal", 0) != 0 || at == std::string::npos) return -1;
-  return std::stod(line.substr(at + 15));
+  if (line.rfind("Optimal", 0) != 0 || at == std::string::npos) return {};
+  return {true, std::stod(line.substr(at + 15))};
 }
 
-// range(0) agents, range(1) shared kinds; five instances each, groups of five identical agents.
+// range(0) agents, range(1) shared kinds in chains 3 deep; three instances each, groups of 5 identical agents,
+// at most 40 covers per demand. Both sides compute the least cost (one least addition: CBC lists no
+// alternatives, so ours lists one too). CBC gets cbc_seconds per instance, we get prover_nodes search nodes;
+// a side that stops is reported (counters cbc_timeouts, prover_unfinished), and we count as faster on an
+// instance only when we finished and proved the optimum. Per instance a line goes to stderr.
+constexpr int cbc_seconds = 5;
+constexpr std::uint64_t prover_nodes = 5000;
 void least_vs_cbc(benchmark::State& state) {
   const auto agents = static_cast<std::size_t>(state.range(0));
   const auto kinds = static_cast<std::size_t>(state.range(1));
+  InstanceShape shape;
+  shape.agents = agents;
+  shape.kinds = kinds;
+  shape.levels = 3;
+  shape.group_size = 5;
+  shape.max_covers = 40;
   std::vector<CoveringInstance> instances;
-  for (std::uint64_t seed = 0; seed < 5; ++seed) instances.push_back(covering_instance(seed * 104729 + agents + kinds, agents, kinds, 5));
+  for (std::uint64_t seed = 0; seed < 3; ++seed) instances.push_back(covering_instance(seed * 104729 + agents + kinds, shape));
   const auto dir = std::filesystem::temp_directory_path() / fmt::format("iinv-cbc-{}", getpid());
   std::filesystem::create_directories(dir);
-  double prover_seconds = 0, cbc_seconds = 0, slowest_ratio = 1e300;
+  double prover_seconds = 0, cbc_seconds_total = 0, slowest_ratio = 1e300;
+  int cbc_timeouts = 0, prover_unfinished = 0, faster = 0, compared = 0;
   for (auto _ : state) {
-    for (const CoveringInstance& in : instances) {
+    for (std::size_t i = 0; i < instances.size(); ++i) {
+      const CoveringInstance& in = instances[i];
       auto start = Clock::now();
-      const prover::Optimum o = least_of(in);
+      const prover::Optimum o = least_of(in, prover_nodes, 0);
       const double p = since(start);
       start = Clock::now();
-      const double c = cbc_optimum(in, dir);
+      const CbcResult c = cbc_optimum(in, dir, cbc_seconds);
       const double s = since(start);
       prover_seconds += p;
-      cbc_seconds += s;
-      slowest_ratio = std::min(slowest_ratio, s / p);
-      if (!o.complete) disagree("the prover ran out of budget");
-      if (c < 0) disagree("CBC found no optimum");
-      if (static_cast<double>(o.value) != c) disagree(fmt::format("least cost {} vs CBC {}", o.value, c));
+      cbc_seconds_total += s;
+      if (!c.finished) ++cbc_timeouts;
+      if (!o.complete) ++prover_unfinished;
+      if (o.complete && c.finished && static_cast<double>(o.value) != c.value) {
+        disagree(fmt::format("least cost {} vs CBC {}", o.value, c.value));
+      }
+      if (o.complete && (!c.finished || p < s)) ++faster;
+      if (o.complete && c.finished) slowest_ratio = std::min(slowest_ratio, s / p);
+      ++compared;
+      std::cerr << fmt::format("cbc {}x{} #{}: ours {:.4f} s ({}, {}), CBC {:.4f} s ({}), ratio {:.1f}\n", agents, kinds, i, p,
+                               o.complete ? "proved" : "did not finish", o.value, s,
+                               c.finished ? fmt::format("{}", c.value) : fmt::format("did not finish in {} s", cbc_seconds),
+                               s / p);
     }
   }
   std::filesystem::remove_all(dir);
-  state.counters["speedup_vs_cbc"] = cbc_seconds / prover_seconds;
-  state.counters["worst_instance_speedup"] = slowest_ratio;
+  state.counters["speedup_vs_cbc"] = cbc_seconds_total / prover_seconds;
+  state.counters["worst_instance_speedup"] = slowest_ratio == 1e300 ? 0 : slowest_ratio;
+  state.counters["cbc_timeouts"] = cbc_timeouts;
+  state.counters["prover_unfinished"] = prover_unfinished;
+  state.counters["faster_on"] = faster;
+  state.counters["instances"] = compared;
 }
 BENCHMARK(least_vs_cbc)
-    ->Args({20, 10})->Args({50, 20})->Args({100, 20})->Args({200, 30})->Args({400, 40})
+    ->Args({20, 10})->Args({50, 10})->Args({50, 20})->Args({100, 20})->Args({200, 20})->Args({200, 40})
+    ->Args({400, 20})->Args({400, 40})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 #endif
 

@@ -1,7 +1,8 @@
 // Parse+check throughput on a large generated spec (target: at least 10 MB of spec text a second).
 #include <benchmark/benchmark.h>
 
-#include <chrono>
+#include <ctime>
+#include <string>
 
 #include "driver/check.hpp"
 #include "large_spec.hpp"
@@ -9,36 +10,50 @@
 namespace iinv::bench {
 namespace {
 
+// What `iinv check` does with one file: load, elaborate, decide every claim, the kernel re-checking every
+// certificate. Returns an error message, or empty when every claim came out as written.
+std::string check_once(const std::string& text, std::size_t& claims) {
+  driver::CheckedProgram p = driver::load_text("large.iinv", text);
+  if (p.input_errors()) return "the generated spec has input errors";
+  driver::decide_all(p, prover::ProverOptions{});
+  claims = p.claims.size();
+  // Every claim of the generator comes out as written (large_spec.cpp), and every certificate passes
+  // the kernel: anything else means the check did other work than `iinv check` would.
+  for (const driver::CheckedClaim& c : p.claims) {
+    if (!c.result.kernel.accepted()) return "kernel rejected: " + c.source->text;
+    if (!c.result.as_written) return "not as written: " + c.source->text;
+  }
+  benchmark::DoNotOptimize(p);
+  return {};
+}
+
 void parse_and_check(benchmark::State& state) {
   const std::string text = large_spec(static_cast<std::size_t>(state.range(0)));
-  std::size_t claims = 0, not_as_written = 0;
+  std::size_t claims = 0;
+  // One untimed pass first. The first pass of a process pays for the kernel mapping a fresh heap (on the
+  // 2-core VM this was measured on, a page fault costs ~9 us and the first pass at 4 MB spent a third of
+  // its time in them), and the later ones reuse the pages malloc kept. Without it the 1 MB case averaged
+  // five passes, one of them cold, while the 4 MB case (one pass takes more than min_time) was all cold:
+  // the curve looked steeper than the algorithms are. first_pass_MB_per_s reports the cold pass.
+  // CPU time, as the benchmark's own rate (the machine is shared: wall time says more about the others).
+  const std::clock_t cold_start = std::clock();
+  if (std::string error = check_once(text, claims); !error.empty()) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  const double cold_seconds = static_cast<double>(std::clock() - cold_start) / CLOCKS_PER_SEC;
   for (auto _ : state) {
-    driver::CheckedProgram p = driver::load_text("large.iinv", text);
-    if (p.input_errors()) {
-      state.SkipWithError("the generated spec has input errors");
+    if (std::string error = check_once(text, claims); !error.empty()) {
+      state.SkipWithError(error.c_str());
       return;
     }
-    driver::decide_all(p, prover::ProverOptions{});
-    claims = p.claims.size();
-    not_as_written = 0;
-    // The generator's claims are random: whether each comes out as written does not change the work done,
-    // but every certificate must pass the kernel.
-    for (const driver::CheckedClaim& c : p.claims) {
-      if (!c.result.kernel.accepted()) {
-        state.SkipWithError(("kernel rejected: " + c.source->text).c_str());
-        return;
-      }
-      if (!c.result.as_written) ++not_as_written;
-    }
-    benchmark::DoNotOptimize(p);
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
   state.counters["claims"] = static_cast<double>(claims);
-  state.counters["not_as_written"] = static_cast<double>(not_as_written);
+  state.counters["first_pass_MB_per_s"] = static_cast<double>(text.size()) / 1048576.0 / cold_seconds;
   state.counters["MB_per_s_target"] = 10;
 }
 BENCHMARK(parse_and_check)->Arg(1 << 20)->Arg(4 << 20)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace iinv::bench
-

@@ -13,7 +13,8 @@ AgentIo::AgentIo(std::string agent_name, PlanarWorld& world, RobotId robot, Chan
       channel_(channel),
       random_(seed),
       odometry_(std::in_place, world, robot, world.robot_pose(robot), odometry_spec),
-      sonar_spec_(sonar_spec) {}
+      sonar_spec_(sonar_spec),
+      previous_heading_(world.robot_pose(robot).theta) {}
 
 AgentIo::AgentIo(std::string agent_name, PlanarWorld& world, Channel& channel, std::uint64_t seed)
     : name_(std::move(agent_name)), world_(world), channel_(channel), random_(seed) {}
@@ -65,6 +66,12 @@ double AgentIo::time_since_contact() {
 int AgentIo::last_contact_mode() {
   used_.insert(used::bumper);
   return last_contact_mode_;
+}
+
+double AgentIo::turn_during_contact() {
+  used_.insert(used::bumper);
+  used_.insert(used::rotate_motor);
+  return contact_turn_;
 }
 
 double AgentIo::contact_slip_speed() {
@@ -159,16 +166,31 @@ void AgentIo::after_world_step() {
   // through the accessors is what records the resource.
   const BumperReading reading = read_bumper(world_, *robot_);
   bumper_cache_ = reading;
+  const double heading = world_.robot_pose(*robot_).theta;
+  unwrapped_heading_ += wrap_angle(heading - previous_heading_);
+  previous_heading_ = heading;
   if (reading.mode != 0) {
+    // A new episode starts after a break as long as end-of-face?'s debounce (0.1 s).
+    if (!had_contact_ || world_.time() - last_contact_time_ > 0.1) contact_onset_heading_ = unwrapped_heading_;
+    contact_turn_ = unwrapped_heading_ - contact_onset_heading_;
     had_contact_ = true;
     last_contact_mode_ = reading.mode;
     last_contact_time_ = world_.time();
   }
-  slip_speed_ = reading.mode != 0 ? reading.contact_slip_speed : 0.0;
+  // The slip sensor holds its peak for slip_hold_time: a pusher's align phases (drive unpowered for up to a
+  // control period) pause the object briefly, and a reading of that pause is not the jam that ends a step.
+  const double slip_now = reading.mode != 0 ? reading.contact_slip_speed : 0.0;
+  if (slip_now >= slip_speed_ || world_.time() - slip_peak_time_ > slip_hold_time) {
+    slip_speed_ = slip_now;
+    slip_peak_time_ = world_.time();
+  }
   const double wheel = world_.robot_wheel_speed(*robot_);
   const bool stalled = drive_in_effect_ && std::abs(commanded_speed_) > 0.0 &&
                        std::abs(wheel) < 0.2 * std::abs(commanded_speed_);
-  stall_time_ = stalled ? stall_time_ + world_.time_step() : 0.0;
+  // A step without drive command neither counts nor clears the timer: push-track alternates prim-push
+  // (0.2 s) with align (drive unpowered), and a timer cleared by every align phase never reached
+  // blocked?'s 0.3 s, so a robot pushing a jammed object never passed the token.
+  if (drive_in_effect_) stall_time_ = stalled ? stall_time_ + world_.time_step() : 0.0;
 }
 
 }  // namespace iinv::sim

@@ -75,8 +75,14 @@ class AgentIo {
   double time_since_contact();
   /// The bumper's last non-zero contact mode (0 if it never touched).
   int last_contact_mode();
-  /// Slip sensor: relative tangential speed at the contact [m/s] (0 without contact).
+  /// Steering encoder and bumper together: how far the robot has turned [rad, counter-clockwise positive]
+  /// during its current (or last) contact episode, from the contact's onset to its last touch. A robot
+  /// tracking a face turns with it, so the sign says which way the object turned under its push.
+  double turn_during_contact();
+  /// Slip sensor: relative tangential speed at the contact [m/s] (0 without contact), the peak of the
+  /// last slip_hold_time seconds.
   double contact_slip_speed();
+  static constexpr double slip_hold_time = 0.4;  ///< [s] two control periods
   /// Force sensor: how long the drive has been at its force limit while commanded [s].
   double time_at_force_limit();
 
@@ -157,6 +163,11 @@ class AgentIo {
   int last_contact_mode_ = 0;
   double last_contact_time_ = 0.0;
   double slip_speed_ = 0.0;
+  double unwrapped_heading_ = 0.0;
+  double previous_heading_ = 0.0;
+  double contact_onset_heading_ = 0.0;
+  double contact_turn_ = 0.0;
+  double slip_peak_time_ = 0.0;
   double stall_time_ = 0.0;
 };
 

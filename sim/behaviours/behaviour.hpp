@@ -45,9 +45,14 @@ struct BehaviourSettings {
   double blocked_speed_fraction = 0.2;  ///< blocked?: wheel speed below this fraction of the command ...
   double blocked_time = 0.3;            ///< [s] ... for this long
   double slip_speed = 0.005;         ///< [m/s] active-slip?: tangential contact speed threshold
+  double jam_settle_rounds = 2.0;    ///< coordinate: stationary robots' reports this many radio rounds
+                                     ///< after an activation are still about the previous turn
   double contact_break_time = 0.1;   ///< [s] end-of-face?: no contact for this long after contact
   double search_speed = 0.15;        ///< [m/s] guarded-move, spin, graze
   double spin_rate = 0.8;            ///< [rad/s] spin's turning rate while driving forward
+  double graze_angle = 0.35;         ///< [rad] (20 deg) graze's approach angle toward the face
+  double graze_back_off = 0.06;      ///< [m] graze backs off this far before turning along the face
+  double graze_miss_range = 0.4;     ///< [m] graze: sonar beyond this where the face was = face missed
   double search_timeout = 20.0;      ///< [s] guarded-move / spin / graze give up (failure)
   double goto_tolerance = 0.02;      ///< [m]
   std::uint64_t token_bits = 1;      ///< bits of one token message

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace iinv::sim {
 
@@ -163,32 +164,76 @@ class Spin : public Behaviour {
   double direction_ = 1.0;
 };
 
-// Turns 30 degrees toward the face and moves near-parallel to it until re-contact (a longer moment arm),
-// or fails when the sonar toward the face reads more than 1 m (the face was missed).
+// Re-contacts the face farther from the object's centre (a longer moment arm) after an impediment:
+// backs off, turns near-parallel to the face (graze_angle toward it) on the side away from the centre, and
+// drives until the bumper touches; then turns to face the contact. It fails when the sonar, pointed where
+// the face was, reads more than graze_miss_range (the robot passed the end of the face), or on timeout.
+// The side comes from the robot's own turn while it pushed (steering encoder): a face that turned
+// counter-clockwise under the push has the object's centre on the robot's left, so the longer arm is to the
+// right. (Turning toward the last contact mode instead grazed toward the centre: align keeps the contact in
+// mode 8, and the default side shortened the arm.)
 class Graze : public Behaviour {
  public:
   explicit Graze(const BehaviourSettings& settings) : settings_(settings), period_(settings.search_timeout) {}
   void start(AgentIo& io) override {
     period_.restart();
-    // Toward the side of the last contact (mode < 8: right, negative angles): the face lies that way.
-    // Always turning left (+30 deg) steered half the grazes away from the face.
-    const int last = io.last_contact_mode();
-    side_ = last != 0 && last < 8 ? -1.0 : 1.0;
-    target_heading_ = io.heading() + side_ * radians(30.0);
+    phase_ = Phase::back_off;
+    phase_time_ = 0.0;
+    const double turn = io.turn_during_contact();
+    side_ = turn > 0.0 ? -1.0 : 1.0;
+    face_heading_ = io.heading();
+    target_heading_ = face_heading_ + side_ * (std::numbers::pi / 2 - settings_.graze_angle);
   }
   Status tick(AgentIo& io) override {
-    if (period_.elapsed() > 0.5 && io.bumper().mode != 0) return Status::success;
-    if (period_.elapsed() > 1.0 && io.sonar(side_ * radians(60.0)) > 1.0) return Status::failure;
-    const double error = wrap_angle(target_heading_ - io.heading());
-    io.steer(4.0 * error);
-    io.drive(std::abs(error) < radians(5.0) ? settings_.search_speed : 0.0);
-    return period_.advance(io) ? Status::failure : Status::running;
+    phase_time_ += io.time_step();
+    if (period_.advance(io)) return Status::failure;
+    switch (phase_) {
+      case Phase::back_off:
+        io.drive(-settings_.search_speed);
+        io.hold_heading();
+        if (phase_time_ >= settings_.graze_back_off / settings_.search_speed) next(Phase::turn);
+        return Status::running;
+      case Phase::turn: {
+        const double error = wrap_angle(target_heading_ - io.heading());
+        io.steer(4.0 * error);
+        if (std::abs(error) < radians(3.0)) next(Phase::approach);
+        return Status::running;
+      }
+      case Phase::approach: {
+        if (io.bumper().mode != 0) {
+          next(Phase::face);
+          return Status::running;
+        }
+        const double toward_face = wrap_angle(face_heading_ - io.heading());
+        if (phase_time_ > 0.3 && io.sonar(toward_face) > settings_.graze_miss_range) return Status::failure;
+        const double error = wrap_angle(target_heading_ - io.heading());
+        io.steer(4.0 * error);
+        io.drive(settings_.search_speed);
+        return Status::running;
+      }
+      case Phase::face: {
+        const int mode = io.bumper().mode;
+        if (mode == 0) return Status::success;  // push-track's end-of-face? takes over
+        if ((mode >= 7 && mode <= 9) || phase_time_ > 1.0) return Status::success;
+        io.steer(settings_.align_gain * bumper_mode_angle(mode));
+        return Status::running;
+      }
+    }
+    return Status::failure;
   }
 
  private:
+  enum class Phase { back_off, turn, approach, face };
+  void next(Phase phase) {
+    phase_ = phase;
+    phase_time_ = 0.0;
+  }
   BehaviourSettings settings_;
   Period period_;
+  Phase phase_ = Phase::back_off;
+  double phase_time_ = 0.0;
   double side_ = 1.0;
+  double face_heading_ = 0.0;
   double target_heading_ = 0.0;
 };
 

@@ -128,36 +128,42 @@ class Signalled : public Behaviour {
   Status tick(AgentIo& io) override { return answer(io.receive("signal")); }
 };
 
-// The global controller's loop (PAPER.md §3, protocol 1): once every robot has reported (it reached its
-// contact point and feels no slip), activate the robots in schedule order, one at a time; the active
-// robot's next signal after its activation means its turn ended, and the next one is activated.
-// The order is the controller's wiring (its links, in the spec's order). State persists across the
-// repeat's restarts: the controller's program is one loop.
+// The global controller's loop (PAPER.md §3, protocol 1). Once every robot has reported (it reached its
+// contact point), it activates the robots in schedule order, one at a time. A signal from the active robot
+// means its turn ended (position termination): the next one is activated. A signal from a stationary robot
+// means the slip it sensed has stopped: the object is jammed between the robots, which ends the step, so
+// the controller signals the active robot to stop (its program pushes until schedule-done? or signalled?)
+// and waits for its reply (the link's 2 bits: activate or stop). A signal sent no later than the activation
+// predates it; stationary robots' reports within `jam_settle_rounds` radio rounds of an activation are
+// about the end of the previous turn. The order is the controller's wiring (its links, in the spec's
+// order). State persists across the repeat's restarts: the controller's program is one loop.
 class Coordinate : public Behaviour {
  public:
   explicit Coordinate(const BehaviourSettings& settings) : settings_(settings) {}
   Status tick(AgentIo& io) override {
     io.use_controller();
-    round_ = io.round();
+    const double round = io.round();
     const auto& robots = io.link_targets();
     if (robots.empty()) return Status::failure;
     while (auto message = io.receive_message("signal")) {
       reported_.insert(message->from);
-      // A signal sent within a round of the activation may predate it (the robot was reporting "no
-      // slip" while the activation was on its way): only later ones end the turn.
-      if (active_ >= 0 && message->from == robots[static_cast<std::size_t>(active_)] &&
-          message->time > activated_at_ + round_)
-        turn_over_ = true;
+      if (active_ < 0 || message->time <= activated_at_) continue;
+      if (message->from == robots[static_cast<std::size_t>(active_)]) turn_over_ = true;
+      else if (message->time > activated_at_ + settings_.jam_settle_rounds * round) jammed_ = true;
     }
     if (pending_ < 0) {
       if (active_ < 0 && reported_.size() == robots.size()) pending_ = 0;
       else if (active_ >= 0 && turn_over_) pending_ = (active_ + 1) % static_cast<int>(robots.size());
     }
-    if (pending_ >= 0 && io.send(robots[static_cast<std::size_t>(pending_)], "signal", settings_.signal_bits)) {
-      active_ = pending_;
-      pending_ = -1;
-      turn_over_ = false;
-      activated_at_ = io.last_send_time();
+    if (pending_ >= 0) {
+      if (io.send(robots[static_cast<std::size_t>(pending_)], "signal", settings_.signal_bits)) {
+        active_ = pending_;
+        pending_ = -1;
+        turn_over_ = jammed_ = stop_sent_ = false;
+        activated_at_ = io.last_send_time();
+      }
+    } else if (active_ >= 0 && jammed_ && !stop_sent_ && !turn_over_) {
+      stop_sent_ = io.send(robots[static_cast<std::size_t>(active_)], "signal", settings_.signal_bits);
     }
     return Status::success;
   }
@@ -168,8 +174,9 @@ class Coordinate : public Behaviour {
   int active_ = -1;
   int pending_ = -1;
   bool turn_over_ = false;
+  bool jammed_ = false;
+  bool stop_sent_ = false;
   double activated_at_ = 0.0;
-  double round_ = 0.2;
 };
 
 }  // namespace

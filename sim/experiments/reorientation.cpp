@@ -220,6 +220,8 @@ class ReorientationTrial::Impl {
     referee();
   }
 
+  static constexpr std::size_t running_window_factor = 4;
+
   void referee() {
     const Pose2 pose = world_->object_pose(object_);
     rotation_ += wrap_angle(pose.theta - previous_theta_);
@@ -236,14 +238,19 @@ class ReorientationTrial::Impl {
     bool all_ended = with_agents_ && !runners_.empty();
     for (auto& runner : runners_) all_ended = all_ended && runner->finished();
     outcome_.programs_ended = all_ended;
-    // Settling is judged every window / 8 against the pose one window earlier.
+    // Settling is judged every window / 8 against the pose one window earlier. While the robots still
+    // work (not stopped, programs running) a pause is not yet a limit: a robot may be grazing or spinning
+    // back to the object, so the window is running_window_factor times longer.
     const double sample_period = settings_.settle_window / 8.0;
     if (now + 1e-12 >= samples_.back().first + sample_period) {
       samples_.push_back({now, {pose.x, pose.y, rotation_}});
-      while (samples_.size() > 9) samples_.pop_front();
-      const Pose2 d = displacement_from(samples_.front().second);
+      while (samples_.size() > 8 * running_window_factor + 1) samples_.pop_front();
       const bool moved_at_all = distance({pose.x - start_.x, pose.y - start_.y, rotation_}) > 5.0 * settings_.settle_tolerance;
-      const bool window_full = now - samples_.front().first >= settings_.settle_window - 1e-9;
+      const bool robots_working = !halted_ && !all_ended;
+      const double window = settings_.settle_window * (robots_working ? running_window_factor : 1.0);
+      const std::size_t back = std::min<std::size_t>(samples_.size() - 1, robots_working ? 8 * running_window_factor : 8);
+      const Pose2 d = displacement_from(samples_[samples_.size() - 1 - back].second);
+      const bool window_full = now - samples_[samples_.size() - 1 - back].first >= window - 1e-9;
       if (window_full && distance(d) < settings_.settle_tolerance && (halted_ || all_ended || moved_at_all)) {
         outcome_.converged = true;
         finished_ = true;

@@ -32,7 +32,10 @@ class CoverEnumerator {
                   const ResourceCounts* allowed, std::size_t cap)
       : resources_(resources), demands_(std::move(shared_demands)), allowed_(allowed), cap_(cap) {}
 
-  void run() { extend({}); }
+  void run() {
+    std::vector<ResourceId> chosen;
+    extend(chosen);
+  }
 
   std::set<std::vector<ResourceId>> found;
   bool capped = false;
@@ -60,22 +63,24 @@ class CoverEnumerator {
     return true;
   }
 
-  void extend(std::vector<ResourceId> chosen) {
+  // Backtracking on one vector: a copy per branch was most of the allocations of a check.
+  void extend(std::vector<ResourceId>& chosen) {
     if (capped) return;
     auto next = std::find_if(demands_.begin(), demands_.end(), [&](ResourceId d) { return !served(chosen, d); });
     if (next == demands_.end()) {
-      std::sort(chosen.begin(), chosen.end());
-      if (minimal(chosen)) {
-        found.insert(chosen);
+      std::vector<ResourceId> set = chosen;
+      std::sort(set.begin(), set.end());
+      if (minimal(set)) {
+        found.insert(std::move(set));
         if (found.size() >= cap_) capped = true;
       }
       return;
     }
     for (ResourceId s : resources_.servers_of(*next)) {
       if (!usable(s)) continue;
-      auto more = chosen;
-      more.push_back(s);
-      extend(std::move(more));
+      chosen.push_back(s);
+      extend(chosen);
+      chosen.pop_back();
     }
   }
 
@@ -132,14 +137,21 @@ SignatureCover signature_cover(const ResourceTable& resources, const Demand& dem
     std::sort(names.begin(), names.end());
     return std::make_tuple(total_cost(resources, c), total_count(c), names);
   };
-  for (const Cover& c : list.covers) {
-    if (!out.cover || key(c) < key(*out.cover)) out.cover = c;
+  // Each key once (it copies names): the first least key wins, as a strict `<` scan would pick it.
+  using Key = decltype(key(Cover{}));
+  std::vector<Key> keys;
+  keys.reserve(list.covers.size());
+  for (const Cover& c : list.covers) keys.push_back(key(c));
+  std::size_t best = keys.size();
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (best == keys.size() || keys[i] < keys[best]) best = i;
   }
-  if (out.cover) {
-    const auto best = key(*out.cover);
-    for (const Cover& c : list.covers) {
-      if (c != *out.cover && std::get<0>(key(c)) == std::get<0>(best) && std::get<1>(key(c)) == std::get<1>(best)) {
-        out.tied.push_back(c);
+  if (best < keys.size()) {
+    out.cover = list.covers[best];
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (list.covers[i] != *out.cover && std::get<0>(keys[i]) == std::get<0>(keys[best]) &&
+          std::get<1>(keys[i]) == std::get<1>(keys[best])) {
+        out.tied.push_back(list.covers[i]);
       }
     }
   }

@@ -66,6 +66,11 @@ class DenseCovering {
   std::uint64_t lower_bound(const PartialAssignment& partial) const;
   std::uint64_t value(const Assignment& x) const;
   const CoveringProblem& problem() const { return problem_; }
+  /// Counts in `range` of cover `cover` of `group` at which an instance type of that cover runs out of room
+  /// (B's spare instances plus unspent extra, given the other decided low ends): where the bound's slope in
+  /// that count changes. Search hints only; nothing is proved with them.
+  std::vector<std::uint64_t> breakpoints(const PartialAssignment& partial, std::size_t group, std::size_t cover,
+                                         CountInterval range) const;
 
  private:
   struct Entry {
@@ -73,6 +78,13 @@ class DenseCovering {
     std::int64_t count;
   };
   std::int64_t measure_of(const std::vector<std::array<std::int64_t, 2>>& used) const;
+  std::int64_t counting_bound(const PartialAssignment& partial) const;
+  std::int64_t priced(const PartialAssignment& partial, const std::vector<std::int64_t>& price,
+                      std::vector<std::array<std::int64_t, 2>>* units) const;
+  std::int64_t price_bound(const PartialAssignment& partial, std::vector<std::int64_t>& price, int iterations) const;
+  static constexpr std::int64_t price_scale = 1024;
+  static constexpr int root_iterations = 500;
+  static constexpr int node_iterations = 40;
   std::int64_t class_increment(const std::vector<std::array<std::int64_t, 2>>& used, int pool,
                                const std::vector<std::vector<Entry>>& group_covers,
                                const std::vector<std::size_t>& class_covers, const std::vector<std::int64_t>& common,
@@ -83,6 +95,7 @@ class DenseCovering {
   std::vector<std::int64_t> weight_;
   std::vector<std::int64_t> extra_;
   std::vector<std::vector<std::vector<Entry>>> covers_;  // group -> cover -> entries
+  std::vector<std::int64_t> root_price_;  // the price bound's prices with nothing decided: every node starts there
 };
 
 }  // namespace iinv::calc

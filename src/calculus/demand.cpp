@@ -5,20 +5,36 @@
 
 namespace iinv::calc {
 
+namespace {
+
+// The two laws in place: the evaluator folds every child into one demand instead of copying it per child.
+void add_sequence(Demand& into, const Demand& b) {
+  for (const auto& [id, n] : b.units) {
+    std::uint64_t& slot = into.units[id];
+    slot = std::max(slot, n);
+  }
+  into.mechanics.insert(b.mechanics.begin(), b.mechanics.end());
+}
+
+void add_parallel(const ResourceTable& resources, Demand& into, const Demand& b) {
+  for (const auto& [id, n] : b.units) {
+    std::uint64_t& slot = into.units[id];
+    slot = resources[id].exclusive ? slot + n : std::max(slot, n);
+  }
+  into.mechanics.insert(b.mechanics.begin(), b.mechanics.end());
+}
+
+}  // namespace
+
 Demand sequence_demand(const Demand& a, const Demand& b) {
   Demand out = a;
-  for (const auto& [id, n] : b.units) out.units[id] = std::max(out.units[id], n);
-  out.mechanics.insert(b.mechanics.begin(), b.mechanics.end());
+  add_sequence(out, b);
   return out;
 }
 
 Demand parallel_demand(const ResourceTable& resources, const Demand& a, const Demand& b) {
   Demand out = a;
-  for (const auto& [id, n] : b.units) {
-    std::uint64_t& slot = out.units[id];
-    slot = resources[id].exclusive ? slot + n : std::max(slot, n);
-  }
-  out.mechanics.insert(b.mechanics.begin(), b.mechanics.end());
+  add_parallel(resources, out, b);
   return out;
 }
 
@@ -36,18 +52,21 @@ class Evaluator {
       case Program::Op::skill: return named(p.skill, depth);
       case Program::Op::sequence: {
         Demand d;
-        for (const Program& c : p.children) d = sequence_demand(d, eval(c, depth + 1));
+        for (const Program& c : p.children) add_sequence(d, eval(c, depth + 1));
         record(p, depth, "';' takes the pointwise max", d);
         return d;
       }
       case Program::Op::parallel: {
         Demand d;
-        for (const Program& c : p.children) d = parallel_demand(resources_, d, eval(c, depth + 1));
+        for (const Program& c : p.children) add_parallel(resources_, d, eval(c, depth + 1));
         record(p, depth, "'|' adds exclusive resources, shares the rest", d);
         return d;
       }
       case Program::Op::until: {
-        Demand d = parallel_demand(resources_, eval(p.children.at(0), depth + 1), condition(p.condition, depth + 1));
+        // The condition first: the order the trace (and so every proof) has always shown.
+        const Demand monitored = condition(p.condition, depth + 1);
+        Demand d = eval(p.children.at(0), depth + 1);
+        add_parallel(resources_, d, monitored);
         record(p, depth, "'a until c' is 'a | c'", d);
         return d;
       }
@@ -58,7 +77,7 @@ class Evaluator {
       }
       case Program::Op::if_then_else: {
         Demand d = condition(p.condition, depth + 1);
-        for (const Program& c : p.children) d = sequence_demand(d, eval(c, depth + 1));
+        for (const Program& c : p.children) add_sequence(d, eval(c, depth + 1));
         record(p, depth, "'if c then a else b' is the max of c, a, b", d);
         return d;
       }
@@ -71,7 +90,7 @@ class Evaluator {
   Demand condition(const Condition& c, int depth) {
     Demand d;
     for (const auto& conj : c.any_of_all) {
-      for (const Predicate& pr : conj) d = parallel_demand(resources_, d, named(pr.skill, depth));
+      for (const Predicate& pr : conj) add_parallel(resources_, d, named(pr.skill, depth));
     }
     return d;
   }
@@ -79,12 +98,17 @@ class Evaluator {
   Demand named(SkillId id, int depth) {
     // Each skill's demand on this body is derived once: skills reused by others (s2 = s1 | s1, s1 = s0 | s0)
     // would otherwise cost exponential time.
-    if (auto it = memo_.find(id); it != memo_.end()) {
+    auto it = std::lower_bound(memo_.begin(), memo_.end(), id,
+                               [](const std::pair<SkillId, Demand>& m, SkillId s) { return m.first < s; });
+    if (it != memo_.end() && it->first == id) {
       record_named(id, depth, "as derived above", it->second);
       return it->second;
     }
     Demand d = derive(id, depth);
-    memo_.emplace(id, d);
+    // derive() may have added entries: find the place again.
+    it = std::lower_bound(memo_.begin(), memo_.end(), id,
+                          [](const std::pair<SkillId, Demand>& m, SkillId s) { return m.first < s; });
+    memo_.emplace(it, id, d);
     return d;
   }
 
@@ -125,7 +149,7 @@ class Evaluator {
   const SkillTable& skills_;
   const ResourceCounts& body_;
   std::vector<DemandStep>* trace_;
-  std::map<SkillId, Demand> memo_;
+  std::vector<std::pair<SkillId, Demand>> memo_;  // sorted by id; a program reaches a few skills
 };
 
 }  // namespace

@@ -30,31 +30,39 @@ ResourceId ResourceTable::add(Resource r) {
 
 void ResourceTable::close() {
   const std::size_t n = resources_.size();
-  // Sparse: most resources provide nothing, and a spec may declare thousands.
-  closure_.assign(n, {});
+  // Sparse: most resources provide nothing, and a spec may declare thousands. One flat array (closure_ids_,
+  // each resource's part sorted) instead of a vector per resource: certificates build small tables often.
+  closure_begin_.assign(n + 1, 0);
+  closure_ids_.clear();
   std::vector<std::size_t> seen_in(n, SIZE_MAX);
+  std::vector<ResourceId> stack;
   // Depth-first search from every resource along `provides`; cycles are harmless (LANGUAGE.md §3).
   for (std::size_t start = 0; start < n; ++start) {
-    std::vector<ResourceId> stack{static_cast<ResourceId>(start)};
+    const std::size_t first = closure_ids_.size();
+    stack.assign(1, static_cast<ResourceId>(start));
     while (!stack.empty()) {
       const ResourceId r = stack.back();
       stack.pop_back();
       if (seen_in[r] == start) continue;
       seen_in[r] = start;
-      closure_[start].push_back(r);
+      closure_ids_.push_back(r);
       for (ResourceId p : resources_[r].provides) stack.push_back(p);
     }
-    std::sort(closure_[start].begin(), closure_[start].end());
+    std::sort(closure_ids_.begin() + static_cast<std::ptrdiff_t>(first), closure_ids_.end());
+    closure_begin_[start + 1] = closure_ids_.size();
   }
   servers_.assign(n, {});
   for (std::size_t s = 0; s < n; ++s) {
-    for (ResourceId d : closure_[s]) servers_[d].push_back(static_cast<ResourceId>(s));
+    for (std::size_t i = closure_begin_[s]; i < closure_begin_[s + 1]; ++i) {
+      servers_[closure_ids_[i]].push_back(static_cast<ResourceId>(s));
+    }
   }
 }
 
 bool ResourceTable::serves(ResourceId server, ResourceId demanded) const {
-  const std::vector<ResourceId>& c = closure_[server];
-  return std::binary_search(c.begin(), c.end(), demanded);
+  const auto first = closure_ids_.begin() + static_cast<std::ptrdiff_t>(closure_begin_[server]);
+  const auto last = closure_ids_.begin() + static_cast<std::ptrdiff_t>(closure_begin_[server + 1]);
+  return std::binary_search(first, last, demanded);
 }
 
 std::optional<ResourceId> ResourceTable::find(const std::string& name) const {

@@ -6,9 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "calculus/counts.hpp"
+
 namespace iinv::calc {
 
-using ResourceId = std::uint32_t;
 using SkillId = std::uint32_t;
 
 enum class Kind { sensor, effector, state, computation, communication, clock, mechanics };
@@ -27,8 +28,7 @@ struct Resource {
   std::optional<SkillId> realizes;      // mechanics only
 };
 
-/// A multiset of resources: id -> number of instances (or units of demand). Zero counts are not stored.
-using ResourceCounts = std::map<ResourceId, std::uint64_t>;
+// ResourceCounts (counts.hpp): id -> number of instances (or units of demand). Zero counts are not stored.
 
 /// All resources of a program, with the reflexive-transitive closure of `provides`.
 class ResourceTable {
@@ -52,7 +52,9 @@ class ResourceTable {
  private:
   std::vector<Resource> resources_;
   std::map<std::string, ResourceId> by_name_;
-  std::vector<std::vector<ResourceId>> closure_;  // sorted: what each resource serves (itself included)
+  // What resource r serves (itself included), sorted: closure_ids_[closure_begin_[r] .. closure_begin_[r + 1]).
+  std::vector<std::size_t> closure_begin_;
+  std::vector<ResourceId> closure_ids_;
   std::vector<std::vector<ResourceId>> servers_;
 };
 

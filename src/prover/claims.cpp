@@ -69,7 +69,8 @@ DirectionResult search_direction(const calc::ResourceTable& resources, const cal
       }
     }
   }
-  nodes += budget.nodes_used + least_budget.nodes_used;
+  d.nodes = budget.nodes_used + least_budget.nodes_used;
+  nodes += d.nodes;
   return d;
 }
 

@@ -36,6 +36,7 @@ struct DirectionResult {
   std::size_t minimal_tree_nodes = 0;
   bool unknown = false;
   std::string unknown_reason;
+  std::uint64_t nodes = 0;             // search nodes spent on this direction
 };
 
 struct ClaimResult {

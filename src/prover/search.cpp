@@ -58,19 +58,6 @@ Assignment complete_assignment(const calc::CoveringProblem& p, const PartialAssi
   return x;
 }
 
-// Splits a range into children: every value when few, else two halves (so a pruned half is one leaf).
-std::vector<CountInterval> split(CountInterval r) {
-  std::vector<CountInterval> out;
-  if (r.hi - r.lo < 8) {
-    for (std::uint64_t v = r.lo; v <= r.hi; ++v) out.push_back({v, v});
-  } else {
-    const std::uint64_t mid = r.lo + (r.hi - r.lo) / 2;
-    out.push_back({r.lo, mid});
-    out.push_back({mid + 1, r.hi});
-  }
-  return out;
-}
-
 void set_variable(PartialAssignment& partial, const Variable& v, CountInterval value) {
   if (v.refine) partial[v.group][v.cover] = value;
   else partial[v.group].push_back(value);
@@ -79,6 +66,45 @@ void set_variable(PartialAssignment& partial, const Variable& v, CountInterval v
 void unset_variable(PartialAssignment& partial, const Variable& v) {
   if (v.refine) partial[v.group][v.cover] = v.range;
   else partial[v.group].pop_back();
+}
+
+// Cuts a count's range into children, in increasing order (the order the kernel checks them in). A few
+// values: each alone. A count decided for the first time: the count the counting bound likes best among
+// the range's ends and its breakpoints (where a type the cover uses runs out of room; the bound is linear
+// in the count between them), alone, and the counts below and above it, which the bound usually prunes at
+// once; so an 11,000-element array takes as many nodes as one element. A range that survives such a cut
+// is halved, so no range is ever walked one count at a time. `preferred` is the child to try first.
+std::vector<CountInterval> split(const DenseCovering& dense, PartialAssignment& partial, const Variable& v,
+                                 std::size_t& preferred) {
+  const CountInterval r = v.range;
+  preferred = 0;
+  std::vector<CountInterval> out;
+  if (r.hi - r.lo < 8) {
+    for (std::uint64_t x = r.lo; x <= r.hi; ++x) out.push_back({x, x});
+    return out;
+  }
+  if (v.refine) {
+    const std::uint64_t mid = r.lo + (r.hi - r.lo) / 2;
+    return {{r.lo, mid}, {mid + 1, r.hi}};
+  }
+  std::vector<std::uint64_t> candidates = dense.breakpoints(partial, v.group, v.cover, r);
+  candidates.push_back(r.lo);
+  candidates.push_back(r.hi);
+  std::uint64_t best = r.hi, best_bound = std::numeric_limits<std::uint64_t>::max();
+  for (std::uint64_t x : candidates) {
+    set_variable(partial, v, {x, x});
+    const std::uint64_t bound = dense.lower_bound(partial);
+    unset_variable(partial, v);
+    if (bound < best_bound || (bound == best_bound && x > best)) {
+      best_bound = bound;
+      best = x;
+    }
+  }
+  if (best > r.lo) out.push_back({r.lo, best - 1});
+  preferred = out.size();
+  out.push_back({best, best});
+  if (best < r.hi) out.push_back({best + 1, r.hi});
+  return out;
 }
 
 class LowerBoundSearch {
@@ -120,12 +146,18 @@ class LowerBoundSearch {
     node.leaf = false;
     node.group = v.group;
     node.cover = v.cover;
-    for (CountInterval child : split(v.range)) {
+    // The preferred child first (an installation is found sooner), stored back in increasing order.
+    std::size_t preferred = 0;
+    std::vector<CountInterval> cut = split(dense_, partial, v, preferred);
+    std::rotate(cut.begin(), cut.begin() + static_cast<std::ptrdiff_t>(preferred), cut.begin() + static_cast<std::ptrdiff_t>(preferred) + 1);
+    for (CountInterval child : cut) {
       set_variable(partial, v, child);
       node.children.push_back(calc::BoundChild{child, explore(partial)});
       unset_variable(partial, v);
       if (found_ || stopped_) break;
     }
+    std::sort(node.children.begin(), node.children.end(),
+              [](const calc::BoundChild& a, const calc::BoundChild& b) { return a.range.lo < b.range.lo; });
     return node;
   }
 
@@ -229,7 +261,8 @@ class Minimizer {
     }
     // Most promising child first: lower bound, ties by larger counts (fills earlier covers).
     std::vector<std::pair<std::uint64_t, CountInterval>> children;
-    for (CountInterval child : split(v.range)) {
+    std::size_t preferred = 0;
+    for (CountInterval child : split(dense_, partial, v, preferred)) {
       set_variable(partial, v, child);
       children.emplace_back(dense_.lower_bound(partial), child);
       unset_variable(partial, v);

@@ -14,29 +14,81 @@ TEST(Errors, SeveralErrorsInOneFileAreAllReported) {
       "resource a : ;\n"                      // 1: no kind, col 14
       "resource b : sensor;\n"                // 2: fine
       "skill repeat uses b;\n"                // 3: reserved word, col 7
-      "robot R has b\n"                       // 4: lost its `;`, seen at `claim` on line 5
-      "claim x <= y;\n"                       // 5: fine, recovery stops before `claim`
+      "robot R has b\n"                       // 4: lost its `;` (after col 13), kept
+      "claim x <= y;\n"                       // 5: fine
       "protocol p { agent r : R runs ; }\n"   // 6: no program, col 31; `p` is kept, without the item
       "skill ok uses b;\n");                  // 7: fine
   EXPECT_EQ(p->messages(),
             "1:14: expected a resource kind in the resource declaration, found `;` [E0001]\n"
             "3:7: `repeat` is a reserved word and cannot be used as a skill name in the skill declaration "
             "[E0002]\n"
-            "5:1: expected ';' after the robot declaration, found the reserved word `claim` [E0001]\n"
+            "4:14: expected ';' after the robot declaration, found the reserved word `claim` [E0001]\n"
             "6:31: expected a program in the agent item, found `;` [E0001]\n");
-  ASSERT_EQ(p->file.declarations.size(), 4u);
+  ASSERT_EQ(p->file.declarations.size(), 5u);
   EXPECT_EQ(p->get<ast::ResourceDecl>(0).name.text, "b");
-  EXPECT_EQ(p->get<ast::ClaimDecl>(1).lhs.text, "x");
-  EXPECT_TRUE(p->get<ast::ProtocolDecl>(2).items.empty());
-  EXPECT_EQ(p->get<ast::SkillDecl>(3).name.text, "ok");
+  EXPECT_EQ(p->get<ast::RobotDecl>(1).name.text, "R");
+  EXPECT_EQ(p->get<ast::ClaimDecl>(2).lhs.text, "x");
+  EXPECT_TRUE(p->get<ast::ProtocolDecl>(3).items.empty());
+  EXPECT_EQ(p->get<ast::SkillDecl>(4).name.text, "ok");
 }
 
 TEST(Errors, MissingSemicolonNamesTheStatement) {
   auto p = parse_text("resource a : sensor\nresource b : sensor;");
+  // At the end of `sensor` (line 1, columns 14-19), where the ';' belongs.
   EXPECT_EQ(p->messages(),
-            "2:1: expected ';' after the resource declaration, found the reserved word `resource` [E0001]\n");
+            "1:20: expected ';' after the resource declaration, found the reserved word `resource` [E0001]\n");
+  ASSERT_EQ(p->file.declarations.size(), 2u);
+  EXPECT_EQ(p->get<ast::ResourceDecl>(0).name.text, "a");
+  EXPECT_EQ(p->get<ast::ResourceDecl>(1).name.text, "b");
+}
+
+// Regression: a declaration that lost its ';' was dropped, so every later use of its name was reported
+// as unknown. It is kept now, and the one error points where the ';' belongs, with a help line.
+TEST(Errors, MissingSemicolonBeforeADeclarationKeepsTheDeclaration) {
+  auto p = parse_text(
+      "resource motor : effector   # the drive\n"  // `effector` ends at column 25
+      "robot r has motor;\n"
+      "skill go uses motor\n"                     // `motor` ends at column 19
+      "claim go <= go");                          // end of file: `go` ends at column 15
+  EXPECT_EQ(p->messages(),
+            "1:26: expected ';' after the resource declaration, found the reserved word `robot` [E0001]\n"
+            "3:20: expected ';' after the skill declaration, found the reserved word `claim` [E0001]\n"
+            "4:15: expected ';' after the claim, found end of file [E0001]\n");
+  ASSERT_EQ(p->diags.items().size(), 3u);
+  EXPECT_EQ(p->diags.items()[0].help.value_or(""), "add ';' after `effector`");
+  EXPECT_EQ(p->diags.items()[1].help.value_or(""), "add ';' after `motor`");
+  EXPECT_EQ(p->diags.items()[2].help.value_or(""), "add ';' after `go`");
+  EXPECT_EQ(p->text(p->diags.items()[0].span), "");  // a point: between `effector` and the comment
+  ASSERT_EQ(p->file.declarations.size(), 4u);
+  EXPECT_EQ(p->get<ast::ResourceDecl>(0).kind.text, "effector");
+  EXPECT_EQ(p->get<ast::RobotDecl>(1).name.text, "r");
+  EXPECT_EQ(p->get<ast::SkillDecl>(2).uses.size(), 1u);
+  EXPECT_EQ(p->get<ast::ClaimDecl>(3).rhs.text, "go");
+}
+
+TEST(Errors, MissingSemicolonInAProtocolKeepsTheItem) {
+  auto p = parse_text(
+      "protocol p {\n"
+      "  agent a : R runs x\n"    // before `link`: column 21
+      "  link a -> b : l bits 2\n"  // before `}`: column 25
+      "}\n"
+      "protocol q = p with a : S\n"  // before `claim`: column 26
+      "claim q <= p;");
+  EXPECT_EQ(p->messages(),
+            "2:21: expected ';' after the agent item, found the reserved word `link` [E0001]\n"
+            "3:25: expected ';' after the link, found `}` [E0001]\n"
+            "5:26: expected ';' after the protocol declaration, found the reserved word `claim` [E0001]\n");
+  ASSERT_EQ(p->file.declarations.size(), 3u);
+  EXPECT_EQ(p->get<ast::ProtocolDecl>(0).items.size(), 2u);
+  EXPECT_EQ(p->get<ast::ProtocolAlias>(1).rebinds.size(), 1u);
+}
+
+TEST(Errors, MissingSemicolonBeforeAnythingElseStillFails) {
+  // `b` may be a misspelt keyword or a stray word: nothing says the statement ended, so it is dropped.
+  auto p = parse_text("robot r has a b;\nskill s uses a;");
+  EXPECT_EQ(p->messages(), "1:15: expected ';' after the robot declaration, found `b` [E0001]\n");
   ASSERT_EQ(p->file.declarations.size(), 1u);
-  EXPECT_EQ(p->get<ast::ResourceDecl>(0).name.text, "b");
+  EXPECT_EQ(p->get<ast::SkillDecl>(0).name.text, "s");
 }
 
 TEST(Errors, RecoveryInsideABlockSkipsOneItem) {

@@ -105,6 +105,27 @@ TEST(Reorientation, LocalOfflineConformsAndReachesTheGoal) {
   }
 }
 
+// Each of the four protocols of specs/reorientation.iinv, run as written, turns the couch to its goal.
+// Expected counts: the measured run of 2026-12-13 (docs/simulator.md, "Measured"), trials 0-3 of seed 1:
+// local-offline 4/4, global-offline 3/4 (trial 0 stops at 81 deg), synch-online 4/4, asynch-online 4/4.
+// The test asks for at least 3 of 4 each, so one behaviour change that costs a trial still passes, two fail.
+TEST(Reorientation, EveryProtocolReachesTheGoal) {
+  auto spec = load_spec(reorientation_spec);
+  ASSERT_TRUE(spec->ok);
+  for (const char* protocol : {"local-offline", "global-offline", "synch-online", "asynch-online"}) {
+    diag::Diagnostics diags;
+    auto settings = scenario_settings(*spec, "couch", {}, diags);
+    ASSERT_TRUE(settings);
+    settings->trials = 4;
+    CampaignOptions options;
+    options.threads = 2;
+    auto campaign = run_campaign(*spec, protocol, *settings, options, diags, {});
+    ASSERT_TRUE(campaign) << protocol;
+    EXPECT_TRUE(campaign->violations.empty()) << protocol << ": " << campaign->violations.front();
+    EXPECT_GE(campaign->reached_goal, 3U) << protocol;
+  }
+}
+
 // Deterministic for any thread count: trial i depends on (seed, i) only.
 TEST(Reorientation, SameResultsForOneAndTwoThreads) {
   auto spec = load_spec(reorientation_spec);
