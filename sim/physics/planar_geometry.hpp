@@ -15,7 +15,9 @@ inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
 inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
 inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+// Not std::hypot: its overflow-safe scaling made it 28% of a reorientation trial (perf, inside the floor
+// friction solver), and planar velocities, impulses and lengths are nowhere near overflow.
+inline double norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 /// `a` turned by `angle` counter-clockwise.
 inline Vec2 rotate(Vec2 a, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
