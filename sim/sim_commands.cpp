@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "sim/commands/box_carriers.hpp"
 #include "sim/commands/command_io.hpp"
 #include "sim/commands/results_merge.hpp"
 #include "sim/commands/spec_commands.hpp"
@@ -25,7 +26,8 @@ struct CommonOptions {
   std::string shard = "0/1";
   std::uint64_t seed = 1;
   int runs = 5;
-  bool flat_pusher = false;
+  std::string file;
+  std::string protocol = "pusher-steerer";
   double scurve_radius = 1.5;
   std::string plot;  ///< arc: the table as a picture (.svg or .png)
 };
@@ -36,12 +38,15 @@ void add_common(CLI::App* command, CommonOptions& options) {
   command->add_option("--shard", options.shard, "run shard k/N of the trials");
   command->add_option("--seed", options.seed, "base seed");
   command->add_option("--runs", options.runs, "runs per case")->check(CLI::Range(1, 100000));
-  command->add_flag("--flat-pusher", options.flat_pusher, "Camel (flat bumper) as Pusher instead of Lily");
+  command->add_option("-f,--file", options.file, "spec file (specs/cornell.iinv has the paper's pairs)")->required();
+  command->add_option("protocol", options.protocol,
+                      "two-agent protocol: agent 0 pushes, agent 1 steers (default pusher-steerer; "
+                      "pusher-steerer-camel for the flat bumper)");
 }
 
 nlohmann::json arc_campaign(const CommonOptions& options) {
-  PusherSteererSettings settings;
-  settings.flat_pusher = options.flat_pusher;
+  const BoxCarriers carriers = load_box_carriers(options.file, options.protocol);
+  const PusherSteererSettings settings;
   const auto boxes = paper_arc_boxes();
   const auto radii = paper_arc_radii();
   const std::uint64_t per_case = static_cast<std::uint64_t>(options.runs);
@@ -50,12 +55,12 @@ nlohmann::json arc_campaign(const CommonOptions& options) {
       total, options.threads, trial_shard(options.shard),
       [&](std::uint64_t trial) {
         const std::uint64_t case_index = trial / per_case;
-        return run_arc_trial(settings, boxes[case_index / radii.size()], radii[case_index % radii.size()],
+        return run_arc_trial(carriers.binding, settings, boxes[case_index / radii.size()], radii[case_index % radii.size()],
                              trial_seed(options.seed, trial));
       },
       progress_line(total, "arc"));
   nlohmann::json json{{"format", "iinv-sim-arc"}, {"version", 1}, {"seed", options.seed},
-                      {"runs", options.runs}, {"pusher", options.flat_pusher ? "Camel" : "Lily"},
+                      {"runs", options.runs}, {"protocol", options.protocol},
                       {"trial_count", total}, {"trials", nlohmann::json::array()}};
   for (const auto& [trial, result] : results) {
     const std::uint64_t case_index = trial / per_case;
@@ -93,8 +98,8 @@ void register_sim_commands(CLI::App& sim_app) {
   add_common(scurve, *options);
   scurve->add_option("--radius", options->scurve_radius, "semicircle radius [m]");
   scurve->callback([options] {
-    PusherSteererSettings settings;
-    settings.flat_pusher = options->flat_pusher;
+    const BoxCarriers carriers = load_box_carriers(options->file, options->protocol);
+    const PusherSteererSettings settings;
     const int ranges[3][2] = {{3, 13}, {4, 12}, {5, 11}};
     const std::uint64_t total = 3 * static_cast<std::uint64_t>(options->runs);
     const double radius = options->scurve_radius;
@@ -102,12 +107,12 @@ void register_sim_commands(CLI::App& sim_app) {
         total, options->threads, trial_shard(options->shard),
         [&](std::uint64_t trial) {
           const auto& range = ranges[trial / static_cast<std::uint64_t>(options->runs)];
-          return run_scurve_trial(settings, paper_arc_boxes()[0], radius, range[0], range[1],
+          return run_scurve_trial(carriers.binding, settings, paper_arc_boxes()[0], radius, range[0], range[1],
                                   trial_seed(options->seed, trial));
         },
         progress_line(total, "scurve"));
     nlohmann::json json{{"format", "iinv-sim-scurve"}, {"version", 1}, {"seed", options->seed}, {"runs", options->runs},
-                        {"pusher", options->flat_pusher ? "Camel" : "Lily"}, {"radius_m", radius},
+                        {"protocol", options->protocol}, {"radius_m", radius},
                         {"trial_count", total}, {"trials", nlohmann::json::array()}};
     for (const auto& [trial, result] : results) {
       const auto& range = ranges[trial / static_cast<std::uint64_t>(options->runs)];

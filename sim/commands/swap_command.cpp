@@ -1,14 +1,11 @@
 #include "sim/commands/swap_command.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <iostream>
 
 #include <fmt/format.h>
 
-#include "calculus/signature.hpp"
-#include "sim/commands/campaign.hpp"
+#include "sim/commands/box_carriers.hpp"
 #include "sim/commands/command_io.hpp"
 #include "sim/commands/pusher_steerer_tables.hpp"
 #include "sim/experiments/back_and_fill.hpp"
@@ -46,35 +43,14 @@ std::string swap_table(const nlohmann::json& json) {
 }
 
 void run_swap(const SwapOptions& options) {
-  auto spec = load_spec(options.file);
-  if (!spec->ok) {
-    diag::print_all(std::cerr, spec->sources, spec->diags, isatty(STDERR_FILENO) != 0);
-    throw CLI::RuntimeError(2);
-  }
-  diag::Diagnostics diags;
-  const calc::Protocol* protocol = spec->model.protocol(options.protocol);
-  const BehaviourRegistry registry = standard_behaviours();
-  if (!protocol) {
-    std::cerr << "error: no protocol named '" << options.protocol << "' in " << options.file << "\n";
-    throw CLI::RuntimeError(2);
-  }
-  const auto binding = bind_protocol(*protocol, spec->model.skills, spec->model.resources, registry, diags, {});
-  if (!binding) {
-    diag::print_all(std::cerr, spec->sources, diags, isatty(STDERR_FILENO) != 0);
-    throw CLI::RuntimeError(2);
-  }
-  if (protocol->agents.size() != 2 || binding->body_count != 2) {
-    std::cerr << "error: protocol '" << options.protocol << "' must have exactly two agents with bodies to carry a box\n";
-    throw CLI::RuntimeError(2);
-  }
-  const calc::Signature signature = calc::signature(spec->model.resources, spec->model.skills, *protocol);
+  const BoxCarriers carriers = load_box_carriers(options.file, options.protocol);
   BackAndFillSettings settings;
   settings.legs = options.legs;
   settings.leg_time = options.leg_time;
   const auto total = static_cast<std::uint64_t>(options.runs);
   const auto results = run_trials<BackAndFillResult>(
       total, options.threads, trial_shard(options.shard),
-      [&](std::uint64_t trial) { return run_back_and_fill_trial(*binding, signature, settings, trial_seed(options.seed, trial)); },
+      [&](std::uint64_t trial) { return run_back_and_fill_trial(carriers.binding, carriers.signature, settings, trial_seed(options.seed, trial)); },
       progress_line(total, "swap"));
   nlohmann::json json{{"format", "iinv-sim-swap"}, {"version", 1}, {"protocol", options.protocol},
                       {"seed", options.seed}, {"runs", options.runs}, {"legs", options.legs},

@@ -17,30 +17,6 @@ namespace iinv::sim {
 
 namespace {
 
-// The programs of LANGUAGE.md §1's pusher-steerer protocol, as the elaborator would produce them:
-// skills 0 prim-push, 1 align, 2 steer, 3 Pusher = prim-push | align (composite).
-struct PusherSteererPrograms {
-  std::vector<SkillView> skills;
-  calc::Program pusher_body;
-  calc::Program pusher;   // repeat Pusher
-  calc::Program steerer;  // repeat steer
-
-  PusherSteererPrograms() {
-    calc::Program prim_push{calc::Program::Op::skill, 0, {}, {}, {}};
-    calc::Program align{calc::Program::Op::skill, 1, {}, {}, {}};
-    calc::Program steer{calc::Program::Op::skill, 2, {}, {}, {}};
-    pusher_body = {calc::Program::Op::parallel, 0, {}, {prim_push, align}, {}};
-    calc::Program pusher_skill{calc::Program::Op::skill, 3, {}, {}, {}};
-    pusher = {calc::Program::Op::repeat, 0, {}, {pusher_skill}, {}};
-    steerer = {calc::Program::Op::repeat, 0, {}, {steer}, {}};
-    skills = {{"prim-push", false, nullptr}, {"align", false, nullptr}, {"steer", false, nullptr},
-              {"Pusher", true, &pusher_body}};
-  }
-  SkillLookup lookup() const {
-    return [this](calc::SkillId id) { return skills.at(id); };
-  }
-};
-
 struct Scene {
   std::unique_ptr<PlanarWorld> world;
   ObjectId box = 0;
@@ -55,7 +31,9 @@ struct Scene {
 // the box (-x), so the box pushes it backwards along its heading.
 void build_scene(Scene& scene, const PusherSteererSettings& settings, const ArcBox& box_size,
                  std::function<double(double)> curvature, int good_low, int good_high, std::uint64_t seed,
-                 const PusherSteererPrograms& programs, const BehaviourRegistry& registry) {
+                 const ProtocolBinding& binding, const BehaviourRegistry& registry) {
+  // A Pusher whose body's mechanics realize align has a flat bumper (Camel's line contact).
+  const bool flat_pusher = binding.mechanics_skills[0].count("align") != 0;
   Random random(seed);
   scene.world = std::make_unique<PlanarWorld>(settings.time_step);
   BoxSpec box;
@@ -66,24 +44,25 @@ void build_scene(Scene& scene, const PusherSteererSettings& settings, const ArcB
   box.contact_friction = random.uniform(settings.contact_friction_low, settings.contact_friction_high);
   scene.box = scene.world->add_box(box, {0, 0, 0});
   RobotSpec pusher;
-  pusher.name = settings.flat_pusher ? "Camel" : "Lily";
-  pusher.bumper = settings.flat_pusher ? BumperShape::flat : BumperShape::semicircular;
-  const double pusher_reach = pusher.radius + (settings.flat_pusher ? pusher.flat_bumper_thickness / 2.0 + pusher.radius * 0.0 : 0.0);
-  const double pusher_x = -box.width / 2.0 - (settings.flat_pusher ? pusher.radius / 2.0 + pusher.flat_bumper_thickness : pusher_reach) - 0.002;
+  pusher.name = binding.protocol->agents[0].robot;
+  pusher.bumper = flat_pusher ? BumperShape::flat : BumperShape::semicircular;
+  const double pusher_reach = pusher.radius + (flat_pusher ? pusher.flat_bumper_thickness / 2.0 + pusher.radius * 0.0 : 0.0);
+  const double pusher_x = -box.width / 2.0 - (flat_pusher ? pusher.radius / 2.0 + pusher.flat_bumper_thickness : pusher_reach) - 0.002;
   scene.pusher = scene.world->add_robot(
-      pusher, {settings.flat_pusher ? pusher_x - pusher.radius / 2.0 + 0.0 : pusher_x,
+      pusher, {flat_pusher ? pusher_x - pusher.radius / 2.0 + 0.0 : pusher_x,
                random.uniform(-settings.start_offset, settings.start_offset),
                random.uniform(-settings.start_heading_noise, settings.start_heading_noise)});
   RobotSpec steerer;
-  steerer.name = "Tommy";
+  steerer.name = binding.protocol->agents[1].robot;
   steerer.rolling_resistance = settings.steerer_backdrive_force;
   const double steerer_x = box.width / 2.0 + steerer.radius + 0.002;
   scene.steerer = scene.world->add_robot(
       steerer, {steerer_x, 0.0, std::numbers::pi + random.uniform(-settings.start_heading_noise, settings.start_heading_noise)});
   scene.steerer_start = {steerer_x, 0.0};
 
-  scene.pusher_io = std::make_unique<AgentIo>("pusher", *scene.world, scene.pusher, scene.channel, splitmix64(seed ^ 1));
-  scene.steerer_io = std::make_unique<AgentIo>("steerer", *scene.world, scene.steerer, scene.channel, splitmix64(seed ^ 2));
+  const auto& agents = binding.protocol->agents;
+  scene.pusher_io = std::make_unique<AgentIo>(agents[0].name, *scene.world, scene.pusher, scene.channel, splitmix64(seed ^ 1));
+  scene.steerer_io = std::make_unique<AgentIo>(agents[1].name, *scene.world, scene.steerer, scene.channel, splitmix64(seed ^ 2));
   PathInfo path;
   path.curvature = std::move(curvature);
   path.length = 1e9;
@@ -91,10 +70,9 @@ void build_scene(Scene& scene, const PusherSteererSettings& settings, const ArcB
   path.good_mode_low = good_low;
   path.good_mode_high = good_high;
   scene.steerer_io->set_path(path);
-  const std::set<std::string> camel_mechanics{"align"};
-  scene.pusher_runner = std::make_unique<ProgramRunner>(programs.pusher, programs.lookup(), registry,
-                                                        settings.flat_pusher ? camel_mechanics : std::set<std::string>{});
-  scene.steerer_runner = std::make_unique<ProgramRunner>(programs.steerer, programs.lookup(), registry);
+  const SkillLookup skills = skill_lookup(*binding.skills);
+  scene.pusher_runner = std::make_unique<ProgramRunner>(agents[0].program, skills, registry, binding.mechanics_skills[0]);
+  scene.steerer_runner = std::make_unique<ProgramRunner>(agents[1].program, skills, registry, binding.mechanics_skills[1]);
 }
 
 void step_scene(Scene& scene) {
@@ -119,13 +97,13 @@ void record(const Scene& scene, const PusherSteererSettings& settings, std::vect
 
 }  // namespace
 
-ArcResult run_arc_trial(const PusherSteererSettings& settings, const ArcBox& box, double radius, std::uint64_t seed) {
-  const PusherSteererPrograms programs;
+ArcResult run_arc_trial(const ProtocolBinding& binding, const PusherSteererSettings& settings, const ArcBox& box,
+                        double radius, std::uint64_t seed) {
   BehaviourSettings behaviour_settings;
   behaviour_settings.push_speed = settings.push_speed;
   const BehaviourRegistry registry = standard_behaviours(behaviour_settings);
   Scene scene;
-  build_scene(scene, settings, box, [radius](double) { return 1.0 / radius; }, 1, 15, seed, programs, registry);
+  build_scene(scene, settings, box, [radius](double) { return 1.0 / radius; }, 1, 15, seed, binding, registry);
   // Counter-clockwise: the circle's centre is R to the left of the Steerer's start, whose motion is +x.
   const Vec2 centre{scene.steerer_start.x, scene.steerer_start.y + radius};
   ContactReferee referee(scene.steerer, settings.steerer_contact_timeout, scene.pusher, settings.pusher_contact_timeout);
@@ -157,9 +135,8 @@ ArcResult run_arc_trial(const PusherSteererSettings& settings, const ArcBox& box
   return result;
 }
 
-SCurveResult run_scurve_trial(const PusherSteererSettings& settings, const ArcBox& box, double radius,
-                              int good_mode_low, int good_mode_high, std::uint64_t seed) {
-  const PusherSteererPrograms programs;
+SCurveResult run_scurve_trial(const ProtocolBinding& binding, const PusherSteererSettings& settings, const ArcBox& box,
+                              double radius, int good_mode_low, int good_mode_high, std::uint64_t seed) {
   BehaviourSettings behaviour_settings;
   behaviour_settings.push_speed = settings.push_speed;
   const BehaviourRegistry registry = standard_behaviours(behaviour_settings);
@@ -168,7 +145,7 @@ SCurveResult run_scurve_trial(const PusherSteererSettings& settings, const ArcBo
   // Alternating counter-clockwise and clockwise semicircles of the Steerer's own arc length.
   build_scene(scene, settings, box,
               [radius, semicircle](double s) { return (static_cast<long>(s / semicircle) % 2 == 0 ? 1.0 : -1.0) / radius; },
-              good_mode_low, good_mode_high, seed, programs, registry);
+              good_mode_low, good_mode_high, seed, binding, registry);
   ContactReferee referee(scene.steerer, settings.steerer_contact_timeout, scene.pusher, settings.pusher_contact_timeout);
   SCurveResult result;
   const double goal_distance = std::min(4.0 * semicircle, 9.0);

@@ -1,13 +1,15 @@
 #pragma once
-/// Pusher/Steerer (PAPER.md §4): a box carried between a Pusher (Lily: prim-push | align; or Camel with a
-/// flat bumper: prim-push, align by mechanics) and a Steerer (steer along an a priori path, drive
-/// unpowered), both running their spec programs through ProgramRunner, with no messages between them.
-/// Experiments: arc endurance and the S-curve with contact-mode restriction.
+/// Pusher/Steerer (PAPER.md §4): a box carried between a Pusher and a Steerer running the programs of a
+/// two-agent spec protocol (specs/cornell.iinv's pusher-steerer: Lily runs `repeat Pusher`, Tommy
+/// `repeat steer`; pusher-steerer-camel: Camel, whose flat bumper realizes align, so its Pusher aligns by
+/// mechanics) through ProgramRunner, with no messages between them. Agent 0 pushes from behind, agent 1
+/// steers in front. Experiments: arc endurance and the S-curve with contact-mode restriction.
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "sim/physics/body_specs.hpp"
+#include "sim/experiments/reorientation.hpp"
 #include "sim/physics/planar_geometry.hpp"
 
 namespace iinv::sim {
@@ -22,7 +24,6 @@ struct ArcBox {
 struct PusherSteererSettings {
   double time_step = 0.002;                     ///< [s]
   double push_speed = 0.2;                      ///< [m/s]
-  bool flat_pusher = false;                     ///< Camel instead of Lily as Pusher
   double floor_friction_low = 0.30, floor_friction_high = 0.40;      ///< box-floor mu, uniform per run
   double contact_friction_low = 0.6, contact_friction_high = 0.8;  ///< box-bumper (rubber) mu, uniform per run
   double start_offset = 0.01;                   ///< [m] Pusher's lateral start offset, uniform +-
@@ -53,8 +54,9 @@ struct ArcResult {
   std::vector<TrajectorySample> trajectory;
 };
 
-/// One arc-endurance run: counter-clockwise circle of `radius` [m].
-ArcResult run_arc_trial(const PusherSteererSettings& settings, const ArcBox& box, double radius, std::uint64_t seed);
+/// One arc-endurance run of a bound two-agent protocol: counter-clockwise circle of `radius` [m].
+ArcResult run_arc_trial(const ProtocolBinding& binding, const PusherSteererSettings& settings, const ArcBox& box,
+                        double radius, std::uint64_t seed);
 
 struct SCurveResult {
   bool completed = false;        ///< four semicircles or 9 m before control was lost
@@ -64,8 +66,8 @@ struct SCurveResult {
 };
 
 /// One S-curve run: alternating semicircles of `radius`, following the arc only in modes [low, high].
-SCurveResult run_scurve_trial(const PusherSteererSettings& settings, const ArcBox& box, double radius,
-                              int good_mode_low, int good_mode_high, std::uint64_t seed);
+SCurveResult run_scurve_trial(const ProtocolBinding& binding, const PusherSteererSettings& settings, const ArcBox& box,
+                              double radius, int good_mode_low, int good_mode_high, std::uint64_t seed);
 
 /// The paper's boxes: 51x58 cm 3 kg, 35x23 cm 2 kg, 33x58 cm 4 kg.
 std::vector<ArcBox> paper_arc_boxes();

@@ -1,6 +1,8 @@
 // The interpreter of calc::Program: control flow, predicates, missing behaviours, token messages.
 #include <gtest/gtest.h>
 
+#include "cornell_pair.hpp"
+
 #include <numbers>
 
 #include "sim/experiments/pusher_steerer.hpp"
@@ -92,7 +94,7 @@ TEST(ProgramRunner, TokensGoThroughTheCountingChannel) {
 // the circle of radius R (kinematics); 1 % odometry noise and the servo's lag keep it within 10 cm.
 TEST(PusherSteerer, SteererTracesItsCircle) {
   PusherSteererSettings settings;
-  const ArcResult result = run_arc_trial(settings, paper_arc_boxes()[0], 1.0, 3);
+  const ArcResult result = run_arc_trial(cornell_pair(), settings, paper_arc_boxes()[0], 1.0, 3);
   EXPECT_GT(result.degrees, 10.0);
   EXPECT_LT(result.steerer_radius_error, 0.10);
 }

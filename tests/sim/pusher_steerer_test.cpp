@@ -4,6 +4,7 @@
 
 #include "sim/experiments/pusher_steerer.hpp"
 #include "sim/physics/random.hpp"
+#include "cornell_pair.hpp"
 
 namespace iinv::sim {
 namespace {
@@ -15,7 +16,7 @@ ArcResult arc(double steerer_backdrive, double cap) {
   PusherSteererSettings settings;
   settings.steerer_backdrive_force = steerer_backdrive;
   settings.cap_degrees = cap;
-  return run_arc_trial(settings, paper_arc_boxes()[0], 1.0, trial_seed(1, 0));
+  return run_arc_trial(cornell_pair(), settings, paper_arc_boxes()[0], 1.0, trial_seed(1, 0));
 }
 
 TEST(PusherSteererArc, SteererWithGearedBackdriveCarriesBoxHalfACircle) {

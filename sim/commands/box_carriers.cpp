@@ -1,0 +1,41 @@
+#include "sim/commands/box_carriers.hpp"
+
+#include <unistd.h>
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+namespace iinv::sim {
+
+BoxCarriers load_box_carriers(const std::string& file, const std::string& protocol_name) {
+  BoxCarriers carriers;
+  carriers.spec = load_spec(file);
+  LoadedSpec& spec = *carriers.spec;
+  const bool colour = isatty(STDERR_FILENO) != 0;
+  if (!spec.ok) {
+    diag::print_all(std::cerr, spec.sources, spec.diags, colour);
+    throw CLI::RuntimeError(2);
+  }
+  const calc::Protocol* protocol = spec.model.protocol(protocol_name);
+  if (!protocol) {
+    std::cerr << "error: no protocol named '" << protocol_name << "' in " << file << "\n";
+    throw CLI::RuntimeError(2);
+  }
+  diag::Diagnostics diags;
+  auto binding = bind_protocol(*protocol, spec.model.skills, spec.model.resources, standard_behaviours(), diags, {});
+  if (!binding) {
+    diag::print_all(std::cerr, spec.sources, diags, colour);
+    throw CLI::RuntimeError(2);
+  }
+  if (protocol->agents.size() != 2 || binding->body_count != 2) {
+    std::cerr << "error: protocol '" << protocol_name
+              << "' must have exactly two agents with bodies to carry a box (agent 0 behind, agent 1 in front)\n";
+    throw CLI::RuntimeError(2);
+  }
+  carriers.binding = *binding;
+  carriers.signature = calc::signature(spec.model.resources, spec.model.skills, *protocol);
+  return carriers;
+}
+
+}  // namespace iinv::sim
