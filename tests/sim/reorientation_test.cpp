@@ -83,19 +83,24 @@ TEST(Reorientation, UndeclaredMessagesFailTheRun) {
   EXPECT_TRUE(message_violation);
 }
 
+// Trials 0-3 of the couch scenario (seed 1) on two threads.
+std::optional<Campaign> four_couch_trials(const LoadedSpec& spec, const std::string& protocol) {
+  diag::Diagnostics diags;
+  auto settings = scenario_settings(spec, "couch", {}, diags);
+  if (!settings) return std::nullopt;
+  settings->trials = 4;
+  CampaignOptions options;
+  options.threads = 2;
+  return run_campaign(spec, protocol, *settings, options, diags, {});
+}
+
 // local-offline from reorientation.iinv conforms to its signature, and the experimenter stops it within
 // goal-tolerance (3 deg) of the 90-degree goal, so every final rotation lies in 90 +- 3 deg plus what the
 // object slides after the stop (allow 2 deg more).
 TEST(Reorientation, LocalOfflineConformsAndReachesTheGoal) {
   auto spec = load_spec(reorientation_spec);
   ASSERT_TRUE(spec->ok);
-  diag::Diagnostics diags;
-  auto settings = scenario_settings(*spec, "couch", {}, diags);
-  ASSERT_TRUE(settings);
-  settings->trials = 4;
-  CampaignOptions options;
-  options.threads = 2;
-  auto campaign = run_campaign(*spec, "local-offline", *settings, options, diags, {});
+  auto campaign = four_couch_trials(*spec, "local-offline");
   ASSERT_TRUE(campaign);
   EXPECT_TRUE(campaign->violations.empty()) << campaign->violations.front();
   EXPECT_EQ(campaign->reached_goal, 4U);
@@ -113,13 +118,7 @@ TEST(Reorientation, EveryProtocolReachesTheGoal) {
   auto spec = load_spec(reorientation_spec);
   ASSERT_TRUE(spec->ok);
   for (const char* protocol : {"local-offline", "global-offline", "synch-online", "asynch-online"}) {
-    diag::Diagnostics diags;
-    auto settings = scenario_settings(*spec, "couch", {}, diags);
-    ASSERT_TRUE(settings);
-    settings->trials = 4;
-    CampaignOptions options;
-    options.threads = 2;
-    auto campaign = run_campaign(*spec, protocol, *settings, options, diags, {});
+    auto campaign = four_couch_trials(*spec, protocol);
     ASSERT_TRUE(campaign) << protocol;
     EXPECT_TRUE(campaign->violations.empty()) << protocol << ": " << campaign->violations.front();
     EXPECT_GE(campaign->reached_goal, 3U) << protocol;
