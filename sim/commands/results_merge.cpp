@@ -61,12 +61,11 @@ std::uint64_t violation_trial(const std::string& violation) {
   return std::stoull(violation.substr(violation.find(' ') + 1));
 }
 
-// One protocol's results (the `side`th of each part) merged and summarised again.
-nlohmann::json merged_campaign(const std::vector<ResultsPart>& parts, const char* key, std::size_t side,
+// One protocol's results (at `where` in each part: /result, or /results/0 and /results/1) merged and
+// summarised again.
+nlohmann::json merged_campaign(const std::vector<ResultsPart>& parts, const nlohmann::json::json_pointer& where,
                                const ScenarioSettings& settings) {
-  auto campaign_of = [&](const ResultsPart& part) -> const nlohmann::json& {
-    return side == 0 && std::string(key) == "result" ? part.json.at(key) : part.json.at(key).at(side);
-  };
+  auto campaign_of = [&](const ResultsPart& part) -> const nlohmann::json& { return part.json.at(where); };
   const std::string protocol = campaign_of(parts.front()).at("protocol").get<std::string>();
   std::vector<const nlohmann::json*> lists;
   std::vector<std::string> violations;
@@ -111,11 +110,11 @@ MergedResults merge_checked(const std::vector<ResultsPart>& parts) {
   const ScenarioSettings settings = settings_from_json(header.at("settings"));
   merged.json["shard"] = "0/1";
   if (format == "iinv-sim-run") {
-    merged.json["result"] = merged_campaign(parts, "result", 0, settings);
+    merged.json["result"] = merged_campaign(parts, nlohmann::json::json_pointer("/result"), settings);
     return merged;
   }
-  const nlohmann::json a = merged_campaign(parts, "results", 0, settings);
-  const nlohmann::json b = merged_campaign(parts, "results", 1, settings);
+  const nlohmann::json a = merged_campaign(parts, nlohmann::json::json_pointer("/results/0"), settings);
+  const nlohmann::json b = merged_campaign(parts, nlohmann::json::json_pointer("/results/1"), settings);
   const EquivalenceResult result =
       compare_configurations(configurations_from_trials(a.at("trials")), configurations_from_trials(b.at("trials")), settings);
   merged.json["results"] = {a, b};
