@@ -7,6 +7,7 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)                # LP duals for the prover's price bound
 if(IINV_BUILD_SIM)
   pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 endif()

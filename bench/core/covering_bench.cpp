@@ -9,9 +9,12 @@
 // the instances are made hard instead (chains 4 levels deep, 5 or 6 covers per demand, groups of up to 4
 // identical agents). The integer program is the textbook encoding written by lp_of below, solved by
 // Debian's CBC (`cbc`, package coinor-cbc 2.10) as a separate process with `sec` as its time limit; its
-// time includes writing the LP file and starting the process (a few milliseconds, reported apart).
+// time includes writing the LP file and starting the process. That start-up is measured in the same run
+// (the median of five solves of a one-variable program) and a second set of ratios subtracts it, so the
+// comparison is also made against CBC's solving alone.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +22,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <vector>
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -140,6 +144,22 @@ CbcResult cbc_optimum(const CoveringInstance& in, const std::filesystem::path& d
   return {true, std::stod(line.substr(at + 15))};
 }
 
+// CBC's fixed cost per call: writing a file, starting the process, reading its answer. The median of five
+// solves of a program with one variable and one row.
+double cbc_startup_seconds(const std::filesystem::path& dir) {
+  const auto lp = dir / "trivial.lp";
+  std::ofstream(lp) << "Minimize\n obj: 2 x\nSubject To\n c: x >= 1\nGeneral\n x\nEnd\n";
+  std::vector<double> times;
+  for (int i = 0; i < 5; ++i) {
+    const auto start = Clock::now();
+    const std::string command = fmt::format("'{}' '{}' solve > /dev/null 2>&1", IINV_CBC, lp.string());
+    if (std::system(command.c_str()) != 0) return 0;
+    times.push_back(since(start));
+  }
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
 // range(0) agents, range(1) shared kinds in chains 3 deep; three instances each, groups of 5 identical agents,
 // at most 40 covers per demand. Both sides compute the least cost (one least addition: CBC lists no
 // alternatives, so ours lists one too). CBC gets cbc_seconds per instance, we get prover_nodes search nodes;
@@ -160,7 +180,8 @@ void least_vs_cbc(benchmark::State& state) {
   for (std::uint64_t seed = 0; seed < 3; ++seed) instances.push_back(covering_instance(seed * 104729 + agents + kinds, shape));
   const auto dir = std::filesystem::temp_directory_path() / fmt::format("iinv-cbc-{}", getpid());
   std::filesystem::create_directories(dir);
-  double prover_seconds = 0, cbc_seconds_total = 0, slowest_ratio = 1e300;
+  const double startup = cbc_startup_seconds(dir);
+  double prover_seconds = 0, cbc_seconds_total = 0, slowest_ratio = 1e300, slowest_net_ratio = 1e300;
   int cbc_timeouts = 0, prover_unfinished = 0, faster = 0, compared = 0;
   for (auto _ : state) {
     for (std::size_t i = 0; i < instances.size(); ++i) {
@@ -179,17 +200,23 @@ void least_vs_cbc(benchmark::State& state) {
         disagree(fmt::format("least cost {} vs CBC {}", o.value, c.value));
       }
       if (o.complete && (!c.finished || p < s)) ++faster;
-      if (o.complete && c.finished) slowest_ratio = std::min(slowest_ratio, s / p);
+      const double net = std::max(0.0, s - startup);
+      if (o.complete && c.finished) {
+        slowest_ratio = std::min(slowest_ratio, s / p);
+        slowest_net_ratio = std::min(slowest_net_ratio, net / p);
+      }
       ++compared;
-      std::cerr << fmt::format("cbc {}x{} #{}: ours {:.4f} s ({}, {}), CBC {:.4f} s ({}), ratio {:.1f}\n", agents, kinds, i, p,
-                               o.complete ? "proved" : "did not finish", o.value, s,
+      std::cerr << fmt::format("cbc {}x{} #{}: ours {:.4f} s ({}, {}), CBC {:.4f} s ({}), ratio {:.1f}, net of CBC's {:.4f} s start-up {:.1f}\n",
+                               agents, kinds, i, p, o.complete ? "proved" : "did not finish", o.value, s,
                                c.finished ? fmt::format("{}", c.value) : fmt::format("did not finish in {} s", cbc_seconds),
-                               s / p);
+                               s / p, startup, net / p);
     }
   }
   std::filesystem::remove_all(dir);
   state.counters["speedup_vs_cbc"] = cbc_seconds_total / prover_seconds;
   state.counters["worst_instance_speedup"] = slowest_ratio == 1e300 ? 0 : slowest_ratio;
+  state.counters["worst_speedup_net_of_startup"] = slowest_net_ratio == 1e300 ? 0 : slowest_net_ratio;
+  state.counters["cbc_startup_ms"] = startup * 1e3;
   state.counters["cbc_timeouts"] = cbc_timeouts;
   state.counters["prover_unfinished"] = prover_unfinished;
   state.counters["faster_on"] = faster;

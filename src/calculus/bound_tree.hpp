@@ -1,6 +1,7 @@
 #pragma once
 /// Lower-bound trees (LANGUAGE.md §7): a case split over how many agents of a group take a cover,
-/// whose leaves carry bounds recomputed by counting. The prover builds them; the kernel checks them.
+/// whose leaves carry bounds the kernel recomputes by counting and pricing. The prover builds them; the
+/// kernel checks them.
 #include <cstdint>
 #include <vector>
 
@@ -11,9 +12,11 @@ namespace iinv::calc {
 struct BoundChild;
 
 struct BoundNode {
-  /// A leaf claims DenseCovering::lower_bound(state) >= the tree's threshold; `bound` is that value.
+  /// A leaf claims DenseCovering::lower_bound(state, prices) >= the tree's threshold; `bound` is at most
+  /// that value. `prices` (numerators over price_scale) come from the prover's LP; empty for counting alone.
   bool leaf = true;
   std::uint64_t bound = 0;
+  ResourceCounts prices;
   /// An inner node splits the count of agents of `group` that take cover `cover`.
   std::size_t group = 0;
   std::size_t cover = 0;

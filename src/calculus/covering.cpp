@@ -106,7 +106,13 @@ DenseCovering::DenseCovering(const ResourceTable& resources, const CoveringProbl
     }
   }
   std::size_t next = 0;
-  for (auto& [id, slot] : index) slot = next++;
+  for (auto& [id, slot] : index) {
+    slot = next++;
+    types_.push_back(id);
+    if (type_of_.size() <= id) type_of_.resize(id + 1, static_cast<std::size_t>(-1));
+    type_of_[id] = slot;
+  }
+  unit_weights_ = measure.unit_weights;
   available_.assign(next, {0, 0});
   weight_.assign(next, 0);
   extra_.assign(next, 0);
@@ -128,12 +134,10 @@ DenseCovering::DenseCovering(const ResourceTable& resources, const CoveringProbl
     }
     covers_.push_back(std::move(group_covers));
   }
-  // The price bound serves the least-cost measure (R*, `minimal`); "does R suffice?" keeps the counting
-  // bound alone for now, so its trees keep the shape the kernel's tests pin down.
-  if (!measure.unit_weights) {
-    root_price_.assign(next, 0);
-    price_bound(PartialAssignment(problem.groups.size()), root_price_, root_iterations);
-  }
+}
+
+std::int64_t DenseCovering::free_supply(std::size_t type) const {
+  return available_[type][0] + available_[type][1] + extra_[type];
 }
 
 std::int64_t DenseCovering::measure_of(const std::vector<std::array<std::int64_t, 2>>& used) const {

@@ -56,16 +56,36 @@ std::uint64_t measure_value(const ResourceTable& resources, const Measure& m, co
 /// True when every group's counts are complete and add up.
 bool assignment_shape_ok(const CoveringProblem& p, const Assignment& x);
 
+/// Prices of the price bound are whole multiples of 1/price_scale, so its value is exact and the kernel
+/// recomputes the very number the prover states.
+inline constexpr std::int64_t price_scale = std::int64_t{1} << 20;
+
 /// Dense form of a problem and a measure, for fast bounds. Types are the resources any cover names.
 class DenseCovering {
  public:
   DenseCovering(const ResourceTable& resources, const CoveringProblem& problem, const Measure& measure);
 
-  /// A lower bound on the measure of every complete assignment that agrees with `partial`
-  /// (exact when `partial` fixes every count). See covering.cpp for the argument.
-  std::uint64_t lower_bound(const PartialAssignment& partial) const;
+  /// A lower bound on the measure of every complete assignment that agrees with `partial`: the larger of
+  /// the counting bound (exact when `partial` fixes every count; see covering.cpp) and the price bound at
+  /// `prices` (numerators over price_scale; see covering_price_bound.cpp). Any prices within
+  /// price_limits() give a true bound, so the prover may find them however it likes.
+  std::uint64_t lower_bound(const PartialAssignment& partial, const ResourceCounts& prices = {}) const;
+  /// Why `prices` cannot serve the price bound (a type no cover names, or a price above its weight), or "".
+  std::string price_error(const ResourceCounts& prices) const;
   std::uint64_t value(const Assignment& x) const;
   const CoveringProblem& problem() const { return problem_; }
+  bool unit_weights() const { return unit_weights_; }
+
+  /// The dense view, for the prover's LP relaxation. Types are numbered 0..types().size()-1.
+  struct Entry {
+    std::size_t type;
+    std::int64_t count;
+  };
+  const std::vector<ResourceId>& types() const { return types_; }
+  const std::vector<Entry>& cover_entries(std::size_t group, std::size_t cover) const { return covers_[group][cover]; }
+  /// Instances of a type that cost nothing: B's in both pools, plus the measure's extra.
+  std::int64_t free_supply(std::size_t type) const;
+  std::int64_t weight(std::size_t type) const { return weight_[type]; }
   /// Counts in `range` of cover `cover` of `group` at which an instance type of that cover runs out of room
   /// (B's spare instances plus unspent extra, given the other decided low ends): where the bound's slope in
   /// that count changes. Search hints only; nothing is proved with them.
@@ -73,18 +93,9 @@ class DenseCovering {
                                          CountInterval range) const;
 
  private:
-  struct Entry {
-    std::size_t type;
-    std::int64_t count;
-  };
   std::int64_t measure_of(const std::vector<std::array<std::int64_t, 2>>& used) const;
   std::int64_t counting_bound(const PartialAssignment& partial) const;
-  std::int64_t priced(const PartialAssignment& partial, const std::vector<std::int64_t>& price,
-                      std::vector<std::array<std::int64_t, 2>>* units) const;
-  std::int64_t price_bound(const PartialAssignment& partial, std::vector<std::int64_t>& price, int iterations) const;
-  static constexpr std::int64_t price_scale = 1024;
-  static constexpr int root_iterations = 500;
-  static constexpr int node_iterations = 40;
+  std::int64_t priced_bound(const PartialAssignment& partial, const ResourceCounts& prices) const;
   std::int64_t class_increment(const std::vector<std::array<std::int64_t, 2>>& used, int pool,
                                const std::vector<std::vector<Entry>>& group_covers,
                                const std::vector<std::size_t>& class_covers, const std::vector<std::int64_t>& common,
@@ -95,7 +106,9 @@ class DenseCovering {
   std::vector<std::int64_t> weight_;
   std::vector<std::int64_t> extra_;
   std::vector<std::vector<std::vector<Entry>>> covers_;  // group -> cover -> entries
-  std::vector<std::int64_t> root_price_;  // the price bound's prices with nothing decided: every node starts there
+  std::vector<ResourceId> types_;
+  std::vector<std::size_t> type_of_;  // ResourceId -> dense type, or npos
+  bool unit_weights_ = false;
 };
 
 }  // namespace iinv::calc

@@ -11,7 +11,8 @@
 
 namespace iinv::kernel {
 
-inline constexpr int certificate_version = 1;
+/// Version 2 added prices to lower-bound leaves (numerators over calc::price_scale).
+inline constexpr int certificate_version = 2;
 
 enum class Relation { reduces, equivalent, reduced_by };
 

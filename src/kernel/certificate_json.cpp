@@ -3,6 +3,8 @@
 #include <functional>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 namespace iinv::kernel {
 
 using nlohmann::json;
@@ -82,11 +84,15 @@ json condition_to_json(const calc::SkillTable& skills, const calc::Condition& c)
   return any;
 }
 
-json tree_to_json(const calc::BoundNode& n) {
-  if (n.leaf) return {{"bound", n.bound}};
+json tree_to_json(const calc::ResourceTable& r, const calc::BoundNode& n) {
+  if (n.leaf) {
+    json leaf{{"bound", n.bound}};
+    if (!n.prices.empty()) leaf["prices"] = counts_to_json(r, n.prices);
+    return leaf;
+  }
   json children = json::array();
   for (const auto& c : n.children) {
-    children.push_back(json{{"lo", c.range.lo}, {"hi", c.range.hi}, {"node", tree_to_json(c.node)}});
+    children.push_back(json{{"lo", c.range.lo}, {"hi", c.range.hi}, {"node", tree_to_json(r, c.node)}});
   }
   return {{"group", n.group}, {"cover", n.cover}, {"children", std::move(children)}};
 }
@@ -94,7 +100,7 @@ json tree_to_json(const calc::BoundNode& n) {
 json tree_evidence_to_json(const calc::ResourceTable& r, const TreeEvidence& t) {
   return {{"measure", {{"extra", counts_to_json(r, t.measure.extra)}, {"weights", t.measure.unit_weights ? "unit" : "cost"}}},
           {"threshold", t.threshold},
-          {"tree", tree_to_json(t.tree)}};
+          {"tree", tree_to_json(r, t.tree)}};
 }
 
 json assignment_to_json(const calc::Assignment& x) { return x; }
@@ -104,7 +110,10 @@ class Reader {
   Certificate read(const json& j) {
     if (read_string(field(j, "format", "$"), "$.format") != "iinv-certificate") fail("$.format", "not an iinv certificate");
     const std::uint64_t version = read_uint(field(j, "version", "$"), "$.version");
-    if (version != static_cast<std::uint64_t>(certificate_version)) fail("$.version", "unsupported version");
+    // Version 1 leaves have no prices; they are checked by counting alone.
+    if (version < 1 || version > static_cast<std::uint64_t>(certificate_version)) {
+      fail("$.version", fmt::format("unsupported version (this kernel reads 1 to {})", certificate_version));
+    }
     read_resources(read_array(field(j, "resources", "$"), "$.resources"));
     read_skills(read_array(field(j, "skills", "$"), "$.skills"));
     for (const json& p : read_array(field(j, "protocols", "$"), "$.protocols")) cert_.protocols.push_back(read_protocol(p));
@@ -301,6 +310,7 @@ class Reader {
     calc::BoundNode n;
     if (j.is_object() && j.contains("bound")) {
       n.bound = read_uint(j["bound"], where + ".bound");
+      if (j.contains("prices")) n.prices = counts(j["prices"], where + ".prices");
       return n;
     }
     n.leaf = false;

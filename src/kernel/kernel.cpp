@@ -25,7 +25,7 @@ const char* rejection_name(Rejection r) {
     case Rejection::installation_invalid: return "installation invalid";
     case Rejection::demand_unserved: return "a unit of demand is left unserved";
     case Rejection::channel_invalid: return "channel matching invalid";
-    case Rejection::bound_false: return "a stated bound is not what counting gives";
+    case Rejection::bound_false: return "a stated bound is more than counting and pricing give";
     case Rejection::bound_too_low: return "a bound does not exceed what the claim allows";
     case Rejection::tree_incomplete: return "a case split misses or overlaps cases";
     case Rejection::tree_too_large: return "lower-bound tree past its size cap";
@@ -57,12 +57,17 @@ class TreeChecker {
   void check(const BoundNode& node, PartialAssignment& partial, const std::string& path) {
     if (++visited_ > cap_) throw Failure{Rejection::tree_too_large, path};
     if (node.leaf) {
-      const std::uint64_t recomputed = dense_.lower_bound(partial);
-      if (recomputed != node.bound) {
-        throw Failure{Rejection::bound_false, fmt::format("{}: states {}, counting gives {}", path, node.bound, recomputed)};
+      // Any prices within the weights give a true bound, so the kernel only evaluates them.
+      if (const std::string bad = dense_.price_error(node.prices); !bad.empty()) {
+        throw Failure{Rejection::bound_false, fmt::format("{}: {}", path, bad)};
       }
-      if (recomputed < threshold_) {
-        throw Failure{Rejection::bound_too_low, fmt::format("{}: bound {} < {}", path, recomputed, threshold_)};
+      const std::uint64_t recomputed = dense_.lower_bound(partial, node.prices);
+      if (node.bound > recomputed) {
+        throw Failure{Rejection::bound_false,
+                      fmt::format("{}: states {}, counting and pricing give {}", path, node.bound, recomputed)};
+      }
+      if (node.bound < threshold_) {
+        throw Failure{Rejection::bound_too_low, fmt::format("{}: bound {} < {}", path, node.bound, threshold_)};
       }
       return;
     }

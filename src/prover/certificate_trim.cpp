@@ -89,6 +89,16 @@ void renumber(calc::Program& p, const Numbering& skill_map) {
   for (calc::Program& c : p.children) renumber(c, skill_map);
 }
 
+void renumber(calc::BoundNode& n, const Numbering& resource_map) {
+  n.prices = renumber(n.prices, resource_map);
+  for (calc::BoundChild& c : n.children) renumber(c.node, resource_map);
+}
+
+void renumber(kernel::TreeEvidence& t, const Numbering& resource_map) {
+  t.measure.extra = renumber(t.measure.extra, resource_map);
+  renumber(t.tree, resource_map);
+}
+
 }  // namespace
 
 void trim_to_reach(kernel::Certificate& cert, const calc::ResourceTable& full_resources,
@@ -130,9 +140,9 @@ void trim_to_reach(kernel::Certificate& cert, const calc::ResourceTable& full_re
       for (calc::Cover& c : g.covers) c = renumber(c, rmap);
     }
     for (std::optional<kernel::TreeEvidence>* t : {&d.infeasible, &d.no_cheaper}) {
-      if (*t) (*t)->measure.extra = renumber((*t)->measure.extra, rmap);
+      if (*t) renumber(**t, rmap);
     }
-    for (kernel::TreeEvidence& t : d.no_smaller) t.measure.extra = renumber(t.measure.extra, rmap);
+    for (kernel::TreeEvidence& t : d.no_smaller) renumber(t, rmap);
   }
   cert.resources = std::move(resources);
   cert.skills = std::move(skills);

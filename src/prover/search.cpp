@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <set>
+
+#include "prover/branching.hpp"
+#include "prover/lp_relaxation.hpp"
 
 namespace iinv::prover {
 
@@ -14,106 +18,69 @@ using calc::PartialAssignment;
 
 namespace {
 
-// The next count to decide: refine a group's open interval first, else the next cover of the first
-// group that still has a choice. Returns false when every count is fixed.
-struct Variable {
-  std::size_t group = 0;
-  std::size_t cover = 0;
-  CountInterval range;
-  bool refine = false;
+// A node's bound, the prices that give it (for the certificate's leaf), and the LP's counts, which guide
+// the cut and the rounding. Least-cost measures use the LP; "does R suffice?" keeps the counting bound and
+// its cuts, whose small trees the kernel's tests pin down.
+struct NodeBound {
+  std::uint64_t bound = 0;
+  calc::ResourceCounts prices;
+  std::vector<std::vector<double>> x;  // empty without the LP
 };
 
-bool next_variable(const calc::CoveringProblem& p, const PartialAssignment& partial, Variable& v) {
-  for (std::size_t g = 0; g < p.groups.size(); ++g) {
-    const auto& d = partial[g];
-    if (!d.empty() && d.back().lo != d.back().hi) {
-      v = {g, d.size() - 1, d.back(), true};
-      return true;
-    }
+class Bounder {
+ public:
+  explicit Bounder(const DenseCovering& dense) : dense_(dense) {
+    if (!dense.unit_weights()) lp_.emplace(dense);
   }
-  for (std::size_t g = 0; g < p.groups.size(); ++g) {
-    const auto& d = partial[g];
-    if (d.size() + 1 < p.groups[g].covers.size()) {
-      std::uint64_t used = 0;
-      for (const CountInterval& c : d) used += c.lo;
-      const std::uint64_t rest = p.groups[g].count >= used ? p.groups[g].count - used : 0;
-      v = {g, d.size(), {0, rest}, false};
-      return true;
+
+  NodeBound evaluate(const PartialAssignment& partial) {
+    NodeBound out;
+    if (lp_) {
+      LpSolution s = lp_->solve(partial);
+      if (s.solved) {
+        out.prices = std::move(s.prices);
+        out.x = std::move(s.x);
+      }
     }
-  }
-  return false;
-}
-
-Assignment complete_assignment(const calc::CoveringProblem& p, const PartialAssignment& partial) {
-  Assignment x(p.groups.size());
-  for (std::size_t g = 0; g < p.groups.size(); ++g) {
-    x[g].assign(p.groups[g].covers.size(), 0);
-    std::uint64_t used = 0;
-    for (std::size_t c = 0; c < partial[g].size(); ++c) {
-      x[g][c] = partial[g][c].lo;
-      used += partial[g][c].lo;
-    }
-    if (!x[g].empty()) x[g].back() = p.groups[g].count - used;
-  }
-  return x;
-}
-
-void set_variable(PartialAssignment& partial, const Variable& v, CountInterval value) {
-  if (v.refine) partial[v.group][v.cover] = value;
-  else partial[v.group].push_back(value);
-}
-
-void unset_variable(PartialAssignment& partial, const Variable& v) {
-  if (v.refine) partial[v.group][v.cover] = v.range;
-  else partial[v.group].pop_back();
-}
-
-// Cuts a count's range into children, in increasing order (the order the kernel checks them in). A few
-// values: each alone. A count decided for the first time: the count the counting bound likes best among
-// the range's ends and its breakpoints (where a type the cover uses runs out of room; the bound is linear
-// in the count between them), alone, and the counts below and above it, which the bound usually prunes at
-// once; so an 11,000-element array takes as many nodes as one element. A range that survives such a cut
-// is halved, so no range is ever walked one count at a time. `preferred` is the child to try first.
-std::vector<CountInterval> split(const DenseCovering& dense, PartialAssignment& partial, const Variable& v,
-                                 std::size_t& preferred) {
-  const CountInterval r = v.range;
-  preferred = 0;
-  std::vector<CountInterval> out;
-  if (r.hi - r.lo < 8) {
-    for (std::uint64_t x = r.lo; x <= r.hi; ++x) out.push_back({x, x});
+    out.bound = dense_.lower_bound(partial, out.prices);
     return out;
   }
-  if (v.refine) {
-    const std::uint64_t mid = r.lo + (r.hi - r.lo) / 2;
-    return {{r.lo, mid}, {mid + 1, r.hi}};
+
+  bool cut(PartialAssignment& partial, const NodeBound& at, Cut& cut) const {
+    return at.x.empty() ? counting_cut(dense_, partial, cut) : lp_cut(dense_.problem(), partial, at.x, cut);
   }
-  std::vector<std::uint64_t> candidates = dense.breakpoints(partial, v.group, v.cover, r);
-  candidates.push_back(r.lo);
-  candidates.push_back(r.hi);
-  std::uint64_t best = r.hi, best_bound = std::numeric_limits<std::uint64_t>::max();
-  for (std::uint64_t x : candidates) {
-    set_variable(partial, v, {x, x});
-    const std::uint64_t bound = dense.lower_bound(partial);
-    unset_variable(partial, v);
-    if (bound < best_bound || (bound == best_bound && x > best)) {
-      best_bound = bound;
-      best = x;
-    }
+
+  /// The LP's counts rounded into a complete assignment that agrees with `partial`, if they round to one.
+  std::optional<Assignment> rounding(const PartialAssignment& partial, const NodeBound& at) const {
+    if (at.x.empty()) return std::nullopt;
+    Assignment x = round_to_assignment(dense_.problem(), partial, at.x);
+    if (!calc::assignment_shape_ok(dense_.problem(), x)) return std::nullopt;
+    return x;
   }
-  if (best > r.lo) out.push_back({r.lo, best - 1});
-  preferred = out.size();
-  out.push_back({best, best});
-  if (best < r.hi) out.push_back({best + 1, r.hi});
-  return out;
+
+  const DenseCovering& dense() const { return dense_; }
+
+ private:
+  const DenseCovering& dense_;
+  std::optional<LpRelaxation> lp_;
+};
+
+// The cut's children in the order to explore them: the preferred child first (an installation or a
+// better incumbent is found sooner), then the rest in increasing order.
+std::vector<CountInterval> exploration_order(const Cut& cut) {
+  std::vector<CountInterval> order = cut.children;
+  const auto p = static_cast<std::ptrdiff_t>(cut.preferred);
+  std::rotate(order.begin(), order.begin() + p, order.begin() + p + 1);
+  return order;
 }
 
 class LowerBoundSearch {
  public:
   LowerBoundSearch(const DenseCovering& dense, std::uint64_t threshold, Budget& budget, std::size_t cap)
-      : dense_(dense), threshold_(threshold), budget_(budget), cap_(cap) {}
+      : bounder_(dense), threshold_(threshold), budget_(budget), cap_(cap) {}
 
   LowerBoundProof run() {
-    PartialAssignment partial(dense_.problem().groups.size());
+    PartialAssignment partial(bounder_.dense().problem().groups.size());
     LowerBoundProof out;
     out.tree = explore(partial);
     if (found_) {
@@ -135,33 +102,41 @@ class LowerBoundSearch {
       stopped_ = true;
       return node;
     }
-    node.bound = dense_.lower_bound(partial);
-    if (node.bound >= threshold_) return node;
-    Variable v;
-    if (!next_variable(dense_.problem(), partial, v)) {
+    const DenseCovering& dense = bounder_.dense();
+    NodeBound at = bounder_.evaluate(partial);
+    node.bound = at.bound;
+    if (node.bound >= threshold_) {
+      // A leaf carries its prices only when counting alone falls short: certificates stay small.
+      if (dense.lower_bound(partial) < node.bound) node.prices = std::move(at.prices);
+      return node;
+    }
+    if (auto x = bounder_.rounding(partial, at); x && dense.value(*x) < threshold_) {
       found_ = true;
-      counterexample_ = complete_assignment(dense_.problem(), partial);
+      counterexample_ = std::move(*x);
+      return node;
+    }
+    Cut cut;
+    if (!bounder_.cut(partial, at, cut)) {
+      found_ = true;
+      counterexample_ = complete_assignment(dense.problem(), partial);
       return node;
     }
     node.leaf = false;
-    node.group = v.group;
-    node.cover = v.cover;
-    // The preferred child first (an installation is found sooner), stored back in increasing order.
-    std::size_t preferred = 0;
-    std::vector<CountInterval> cut = split(dense_, partial, v, preferred);
-    std::rotate(cut.begin(), cut.begin() + static_cast<std::ptrdiff_t>(preferred), cut.begin() + static_cast<std::ptrdiff_t>(preferred) + 1);
-    for (CountInterval child : cut) {
-      set_variable(partial, v, child);
+    node.group = cut.variable.group;
+    node.cover = cut.variable.cover;
+    for (CountInterval child : exploration_order(cut)) {
+      set_variable(partial, cut.variable, child);
       node.children.push_back(calc::BoundChild{child, explore(partial)});
-      unset_variable(partial, v);
+      unset_variable(partial, cut.variable);
       if (found_ || stopped_) break;
     }
+    // Stored in increasing order, as the kernel checks them.
     std::sort(node.children.begin(), node.children.end(),
               [](const calc::BoundChild& a, const calc::BoundChild& b) { return a.range.lo < b.range.lo; });
     return node;
   }
 
-  const DenseCovering& dense_;
+  Bounder bounder_;
   std::uint64_t threshold_;
   Budget& budget_;
   std::size_t cap_;
@@ -195,14 +170,15 @@ Assignment greedy(const DenseCovering& dense) {
 class Minimizer {
  public:
   Minimizer(const calc::ResourceTable& resources, const DenseCovering& dense, Budget& budget, std::size_t cap)
-      : resources_(resources), dense_(dense), budget_(budget), cap_(cap) {}
+      : resources_(resources), bounder_(dense), budget_(budget), cap_(cap) {}
 
   Optimum run() {
     Optimum out;
-    best_witness_ = greedy(dense_);
-    best_ = dense_.value(best_witness_);
+    const DenseCovering& dense = bounder_.dense();
+    best_witness_ = greedy(dense);
+    best_ = dense.value(best_witness_);
     record(best_witness_, best_);
-    PartialAssignment partial(dense_.problem().groups.size());
+    PartialAssignment partial(dense.problem().groups.size());
     if (!trivially_optimal()) explore(partial);
     out.complete = !budget_.exhausted;
     out.value = best_;
@@ -231,7 +207,7 @@ class Minimizer {
   }
 
   calc::ResourceCounts additions_of(const Assignment& x) const {
-    return calc::without_mechanics(resources_, calc::additions_needed(dense_.problem(), x));
+    return calc::without_mechanics(resources_, calc::additions_needed(bounder_.dense().problem(), x));
   }
 
   void record(const Assignment& x, std::uint64_t value) {
@@ -252,34 +228,26 @@ class Minimizer {
 
   void explore(PartialAssignment& partial) {
     if (!budget_.spend() || trivially_optimal()) return;
-    const std::uint64_t bound = dense_.lower_bound(partial);
-    if (prune(bound)) return;
-    Variable v;
-    if (!next_variable(dense_.problem(), partial, v)) {
-      record(complete_assignment(dense_.problem(), partial), bound);
+    const DenseCovering& dense = bounder_.dense();
+    const NodeBound at = bounder_.evaluate(partial);
+    if (prune(at.bound)) return;
+    if (auto x = bounder_.rounding(partial, at)) record(*x, dense.value(*x));
+    if (prune(at.bound)) return;
+    Cut cut;
+    if (!bounder_.cut(partial, at, cut)) {
+      record(complete_assignment(dense.problem(), partial), at.bound);
       return;
     }
-    // Most promising child first: lower bound, ties by larger counts (fills earlier covers).
-    std::vector<std::pair<std::uint64_t, CountInterval>> children;
-    std::size_t preferred = 0;
-    for (CountInterval child : split(dense_, partial, v, preferred)) {
-      set_variable(partial, v, child);
-      children.emplace_back(dense_.lower_bound(partial), child);
-      unset_variable(partial, v);
-    }
-    std::stable_sort(children.begin(), children.end(), [](const auto& a, const auto& b) {
-      return a.first != b.first ? a.first < b.first : a.second.lo > b.second.lo;
-    });
-    for (const auto& [child_bound, child] : children) {
-      if (prune(child_bound) || budget_.exhausted) continue;
-      set_variable(partial, v, child);
+    for (CountInterval child : exploration_order(cut)) {
+      if (budget_.exhausted || trivially_optimal()) return;
+      set_variable(partial, cut.variable, child);
       explore(partial);
-      unset_variable(partial, v);
+      unset_variable(partial, cut.variable);
     }
   }
 
   const calc::ResourceTable& resources_;
-  const DenseCovering& dense_;
+  Bounder bounder_;
   Budget& budget_;
   std::size_t cap_;
   std::uint64_t best_ = std::numeric_limits<std::uint64_t>::max();

@@ -206,6 +206,47 @@ TEST_F(KernelTest, AnExclusiveDemandCountedByTheRootBound) {
   EXPECT_EQ(tree, (json{{"bound", 1}}));
 }
 
+// `two <= one + q minimal` needs a tree for "no addition cheaper than q's cost 1 serves". Two agents need
+// an `s` (or a `p` or `q`, each providing it) and B has one `p`, so every completion buys one: the LP
+// relaxation's value is 1, and its dual prices make the root a leaf with bound 1. Counting alone gives 0
+// there (each group sees the free `p`; see above), so the leaf must carry its prices.
+json& no_cheaper_tree(json& cert) { return cert["directions"][0]["no_cheaper"]["tree"]; }
+
+TEST_F(KernelTest, TheNoCheaperTreeIsOneLeafWithPrices) {
+  json cert = certificate(2);
+  const json& tree = no_cheaper_tree(cert);
+  ASSERT_TRUE(tree.contains("bound")) << tree.dump();
+  EXPECT_EQ(tree["bound"].get<std::uint64_t>(), 1u);
+  ASSERT_TRUE(tree.contains("prices"));
+  EXPECT_FALSE(tree["prices"].empty());
+}
+
+TEST_F(KernelTest, PricesRemovedLeaveCountingAloneShort) {
+  json cert = certificate(2);
+  no_cheaper_tree(cert).erase("prices");
+  EXPECT_EQ(check_json(cert).rejection, Rejection::bound_false);
+}
+
+TEST_F(KernelTest, APriceAboveItsCostIsRefused) {
+  // A price above a type's cost would overstate the bound (weak duality needs 0 <= price <= cost);
+  // 2^20 is a price of exactly 1, the cost of every resource here.
+  json cert = certificate(2);
+  json& prices = no_cheaper_tree(cert)["prices"];
+  prices[prices.begin().key()] = (std::uint64_t{1} << 20) + 1;
+  const KernelResult r = check_json(cert);
+  EXPECT_EQ(r.rejection, Rejection::bound_false);
+  EXPECT_NE(r.detail.find("price"), std::string::npos) << r.detail;
+}
+
+TEST_F(KernelTest, VersionOneCertificatesAreStillRead) {
+  // The refutation's tree uses counting alone, so it reads the same in version 1 (no prices).
+  json cert = certificate(0);
+  cert["version"] = 1;
+  EXPECT_EQ(check_json(cert).rejection, Rejection::none);
+  cert["version"] = 3;
+  EXPECT_EQ(check_json(cert).rejection, Rejection::malformed);
+}
+
 TEST_F(KernelTest, MalformedJsonIsNamedNotThrown) {
   EXPECT_EQ(check_json(json::object()).rejection, Rejection::malformed);
   json cert = certificate(1);

@@ -100,6 +100,16 @@ json* first_leaf(json& node) {
   return &node;
 }
 
+// The first leaf that carries prices, depth first.
+json* priced_leaf(json& node) {
+  if (node.contains("bound")) return node.contains("prices") ? &node : nullptr;
+  if (!node.contains("children")) return nullptr;
+  for (json& child : node["children"]) {
+    if (json* leaf = priced_leaf(child["node"])) return leaf;
+  }
+  return nullptr;
+}
+
 json* first_tree(json& direction) {
   for (const char* key : {"infeasible", "no_cheaper"}) {
     if (direction.contains(key)) return &direction[key]["tree"];
@@ -153,6 +163,12 @@ RC_GTEST_PROP(Certificates, EveryMutatedCertificateIsRejected, ()) {
       RC_ASSERT(leaf != nullptr);
       (*leaf)["bound"] = (*leaf)["bound"].get<std::uint64_t>() + 1;
       RC_ASSERT(check_json(leafed).rejection == Rejection::bound_false);
+      // The prover keeps a leaf's prices only when counting alone falls short, so without them it fails.
+      json unpriced = with_tree;
+      if (json* priced = priced_leaf(*first_tree(unpriced["directions"][0]))) {
+        priced->erase("prices");
+        RC_ASSERT(check_json(unpriced).rejection == Rejection::bound_false);
+      }
       if (tree->contains("children")) {
         json dropped = with_tree;
         (*first_tree(dropped["directions"][0]))["children"].erase((*tree)["children"].size() - 1);

@@ -1,0 +1,134 @@
+#include "prover/lp_relaxation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <ClpSimplex.hpp>
+#include <CoinPackedMatrix.hpp>
+
+namespace iinv::prover {
+
+// Columns: x[g][c], agents of group g on cover c, then z[t], the instances of type t bought beyond the
+// free supply. Rows: each group's counts add up to its agents; each type's usage (both pools) minus z[t]
+// stays within its free supply. Minimising sum weight[t] * z[t] relaxes the measure; the rows' duals are
+// the prices whose price bound equals the LP optimum (Lagrangian duality).
+LpRelaxation::LpRelaxation(const calc::DenseCovering& dense) : dense_(dense), model_(std::make_unique<ClpSimplex>()) {
+  const calc::CoveringProblem& p = dense.problem();
+  const auto groups = static_cast<int>(p.groups.size());
+  const auto types = static_cast<int>(dense.types().size());
+  int columns = 0;
+  for (const calc::DemandGroup& g : p.groups) {
+    first_column_.push_back(columns);
+    columns += static_cast<int>(g.covers.size());
+  }
+  CoinPackedMatrix matrix(true, 0, 0);  // column-ordered
+  matrix.setDimensions(groups + types, 0);
+  std::vector<double> lower, upper, cost;
+  for (int g = 0; g < groups; ++g) {
+    for (std::size_t c = 0; c < p.groups[g].covers.size(); ++c) {
+      std::vector<int> rows{g};
+      std::vector<double> values{1.0};
+      for (const calc::DenseCovering::Entry& e : dense.cover_entries(g, c)) {
+        rows.push_back(groups + static_cast<int>(e.type));
+        values.push_back(static_cast<double>(e.count));
+      }
+      matrix.appendCol(static_cast<int>(rows.size()), rows.data(), values.data());
+      lower.push_back(0);
+      upper.push_back(static_cast<double>(p.groups[g].count));
+      cost.push_back(0);
+    }
+  }
+  for (int t = 0; t < types; ++t) {
+    const int row = groups + t;
+    const double minus_one = -1.0;
+    matrix.appendCol(1, &row, &minus_one);
+    lower.push_back(0);
+    upper.push_back(COIN_DBL_MAX);
+    cost.push_back(static_cast<double>(dense.weight(t)));
+  }
+  std::vector<double> row_lower, row_upper;
+  for (const calc::DemandGroup& g : p.groups) {
+    row_lower.push_back(static_cast<double>(g.count));
+    row_upper.push_back(static_cast<double>(g.count));
+  }
+  for (int t = 0; t < types; ++t) {
+    row_lower.push_back(-COIN_DBL_MAX);
+    row_upper.push_back(static_cast<double>(dense.free_supply(t)));
+  }
+  model_->setLogLevel(0);
+  model_->loadProblem(matrix, lower.data(), upper.data(), cost.data(), row_lower.data(), row_upper.data());
+}
+
+LpRelaxation::~LpRelaxation() = default;
+
+LpSolution LpRelaxation::solve(const calc::PartialAssignment& partial) {
+  const calc::CoveringProblem& p = dense_.problem();
+  for (std::size_t g = 0; g < p.groups.size(); ++g) {
+    const auto& decided = partial[g];
+    for (std::size_t c = 0; c < p.groups[g].covers.size(); ++c) {
+      const int column = first_column_[g] + static_cast<int>(c);
+      if (c < decided.size()) {
+        model_->setColumnBounds(column, static_cast<double>(decided[c].lo), static_cast<double>(decided[c].hi));
+      } else {
+        model_->setColumnBounds(column, 0, static_cast<double>(p.groups[g].count));
+      }
+    }
+  }
+  model_->dual();
+  LpSolution out;
+  if (!model_->isProvenOptimal()) return out;
+  out.solved = true;
+  const double* dual = model_->dualRowSolution();
+  const double* primal = model_->primalColumnSolution();
+  const auto groups = p.groups.size();
+  for (std::size_t t = 0; t < dense_.types().size(); ++t) {
+    // CLP's dual of a <= row in a minimisation is <= 0: raising the supply lowers the cost.
+    const double price = -dual[groups + t] * static_cast<double>(calc::price_scale);
+    const auto limit = dense_.weight(t) * calc::price_scale;
+    const auto numerator = std::clamp<std::int64_t>(std::llround(price), 0, limit);
+    if (numerator > 0) out.prices[dense_.types()[t]] = static_cast<std::uint64_t>(numerator);
+  }
+  out.x.resize(groups);
+  for (std::size_t g = 0; g < groups; ++g) {
+    out.x[g].assign(primal + first_column_[g], primal + first_column_[g] + p.groups[g].covers.size());
+  }
+  return out;
+}
+
+}  // namespace iinv::prover
+
+namespace iinv::prover {
+
+calc::Assignment round_to_assignment(const calc::CoveringProblem& problem, const calc::PartialAssignment& partial,
+                                     const std::vector<std::vector<double>>& x) {
+  calc::Assignment out(problem.groups.size());
+  for (std::size_t g = 0; g < problem.groups.size(); ++g) {
+    const std::size_t covers = problem.groups[g].covers.size();
+    const std::uint64_t n = problem.groups[g].count;
+    std::vector<calc::CountInterval> range(covers, calc::CountInterval{0, n});
+    for (std::size_t c = 0; c < partial[g].size() && c < covers; ++c) range[c] = partial[g][c];
+    out[g].assign(covers, 0);
+    std::uint64_t sum = 0;
+    for (std::size_t c = 0; c < covers; ++c) {
+      const double v = std::clamp(x[g][c], static_cast<double>(range[c].lo), static_cast<double>(range[c].hi));
+      out[g][c] = static_cast<std::uint64_t>(std::llround(v));
+      sum += out[g][c];
+    }
+    // Moves one agent at a time; the LP's counts add up to n, so only a few move.
+    auto shortfall = [&](std::size_t c) { return x[g][c] - static_cast<double>(out[g][c]); };
+    while (sum != n && covers > 0) {
+      std::size_t pick = covers;
+      for (std::size_t c = 0; c < covers; ++c) {
+        const bool can = sum < n ? out[g][c] < range[c].hi : out[g][c] > range[c].lo;
+        if (!can) continue;
+        if (pick == covers || (sum < n ? shortfall(c) > shortfall(pick) : shortfall(c) < shortfall(pick))) pick = c;
+      }
+      if (pick == covers) break;  // the intervals cannot add up (no completion): leave it to the caller
+      if (sum < n) ++out[g][pick], ++sum;
+      else --out[g][pick], --sum;
+    }
+  }
+  return out;
+}
+
+}  // namespace iinv::prover
