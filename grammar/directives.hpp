@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "grammar/broken.hpp"
 #include "grammar/primitives.hpp"
 #include "grammar/recovery.hpp"
 #include "grammar/state.hpp"
@@ -116,14 +117,23 @@ struct recovering_directive : x3::unary_parser<Subject, recovering_directive<Sub
     try {
       return this->subject.parse(first, last, context, rcontext, attr);
     } catch (const x3::expectation_failure<It>& failure) {
+      note_broken_agents(st, start, failure.where(), last);
       first = recover_item(start, report_expectation(*st.diags_, st, failure.where(), last, failure.which()), last);
     } catch (const nesting_too_deep& too_deep) {
+      note_broken_agents(st, start, too_deep.where, last);
       report_too_deep(*st.diags_, st, too_deep.where, last);
       first = recover_item(start, too_deep.where, last);
     }
     st.construct_.clear();
     ++st.errors_;
     return first != start;  // no progress would loop the enclosing `*`; let the block report instead
+  }
+
+ private:
+  // A dropped agent item's names stay declared in its protocol (parse() moves them there), so links and
+  // couplings that name them raise no "unknown agent" errors after the real one.
+  static void note_broken_agents(parse_state& st, const char* item, const char* error, const char* last) {
+    for (ast::Name& n : broken_agents(st, item, error, last)) st.broken_agents_.push_back(std::move(n));
   }
 };
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "grammar/broken.hpp"
 #include "grammar/lexical.hpp"
 #include "grammar/recovery.hpp"
 #include "grammar/rules_def.hpp"
@@ -13,6 +14,17 @@ namespace iinv::grammar {
 namespace rules {
 BOOST_SPIRIT_INSTANTIATE(declaration_type, iterator_type, context_type)
 }  // namespace rules
+
+namespace {
+
+// A statement dropped at `error` keeps what it had declared, so elab reports its uses as nothing more.
+void keep_broken(ast::File& result, const parse_state& state, const char* statement, const char* error,
+                 const char* end) {
+  if (auto broken = broken_declaration(state, statement, error, end)) result.broken.push_back(std::move(*broken));
+  if (auto import = broken_import(state, statement, error, end)) result.broken_imports.push_back(std::move(*import));
+}
+
+}  // namespace
 
 ast::File parse(const diag::SourceManager& sources, diag::FileId file, diag::Diagnostics& diags) {
   const std::string& text = sources.file(file).text();
@@ -40,18 +52,24 @@ ast::File parse(const diag::SourceManager& sources, diag::FileId file, diag::Dia
     state.statement_ = statement;
     state.construct_.clear();
     state.depth_ = 0;
+    state.broken_agents_.clear();
     try {
       ast::Declaration declaration;
       const auto parser = x3::with<state_tag>(state)[grammar::declaration()];
       if (x3::phrase_parse(it, end, parser, prim::trivia, declaration)) {
+        if (auto* protocol = std::get_if<ast::ProtocolDecl>(&declaration)) {
+          protocol->broken_agents = std::move(state.broken_agents_);
+        }
         result.declarations.push_back(std::move(declaration));
         continue;
       }
       report_no_declaration(diags, state, statement, end);
       it = recover(statement, statement, end);
     } catch (const x3::expectation_failure<iterator_type>& failure) {
+      keep_broken(result, state, statement, failure.where(), end);
       it = recover(statement, report_expectation(diags, state, failure.where(), end, failure.which()), end);
     } catch (const nesting_too_deep& too_deep) {
+      keep_broken(result, state, statement, too_deep.where, end);
       report_too_deep(diags, state, too_deep.where, end);
       it = recover(statement, too_deep.where, end);
     }

@@ -3,7 +3,9 @@
 /// innermost construct an error happened in (for messages).
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "ast/names.hpp"
 #include "diag/diagnostics.hpp"
 #include "diag/source_file.hpp"
 
@@ -31,6 +33,7 @@ struct parse_state {
   diag::Diagnostics* diags_ = nullptr;  // where errors recovered inside a block are reported
   std::size_t errors_ = 0;              // syntax errors so far in this file
   const char* statement_ = nullptr;     // where the current top-level statement starts
+  std::vector<ast::Name> broken_agents_;  // agents of the current statement's items dropped after their names
 
   /// True when another nesting level would exceed max_nesting_depth or max_stack_bytes.
   bool too_deep(std::uintptr_t here) const {

@@ -5,6 +5,7 @@
 #include <variant>
 #include <vector>
 
+#include "ast/broken.hpp"
 #include "ast/names.hpp"
 #include "ast/program.hpp"
 
@@ -97,6 +98,7 @@ using ProtocolItem = std::variant<AgentItem, UsesItem, LinkItem, BroadcastItem, 
 struct ProtocolDecl {
   Name name;
   std::vector<ProtocolItem> items;
+  std::vector<Name> broken_agents;  // agents of items dropped by error recovery after their names were read
   Span span;
 };
 
@@ -168,6 +170,8 @@ using Declaration = std::variant<Import, ResourceDecl, RobotDecl, SkillDecl, Pro
 struct File {
   diag::FileId file = 0;
   std::vector<Declaration> declarations;
+  std::vector<BrokenDecl> broken;       // declarations dropped after their name was read
+  std::vector<Import> broken_imports;   // imports dropped after their path was read: still followed
 };
 
 }  // namespace iinv::ast

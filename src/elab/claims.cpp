@@ -11,6 +11,11 @@ namespace {
 bool side_exists(Context& ctx, const ast::Name& n) {
   if (ctx.model.protocol(n.text) || ctx.model.skills.find(n.text)) return true;
   auto it = ctx.names.find(n.text);
+  if (it != ctx.names.end() && (it->second.kind == DeclKind::skill || it->second.kind == DeclKind::protocol)) {
+    // Declared as a side can be but not elaborated (broken, or a re-binding that failed with its own error).
+    ++ctx.passed_over;
+    return false;
+  }
   if (it != ctx.names.end()) {
     diag::Diagnostic& d = ctx.diags.error(n.span, "E0601",
                                           fmt::format("'{}' is a {}; a claim compares skills or protocols", n.text,

@@ -1,5 +1,6 @@
 #include "elab/loader.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -52,11 +53,17 @@ class Loader {
     chain_.push_back(canonical);
     const diag::FileId id = sources_.add(display, std::move(text));
     ast::File file = grammar::parse(sources_, id, diags_);
+    // An import with a syntax error after its path (already reported) is followed all the same, so the
+    // names it brings in are declared and their uses raise no follow-on "unknown name" errors. In source
+    // order with the others, so "first declared" stays the first in reading order.
+    std::vector<const ast::Import*> imports;
     for (const ast::Declaration& d : file.declarations) {
-      const auto* imp = std::get_if<ast::Import>(&d);
-      if (!imp) continue;
-      follow(*imp, canonical.parent_path(), fs::path(display).parent_path());
+      if (const auto* imp = std::get_if<ast::Import>(&d)) imports.push_back(imp);
     }
+    for (const ast::Import& imp : file.broken_imports) imports.push_back(&imp);
+    std::stable_sort(imports.begin(), imports.end(),
+                     [](const ast::Import* a, const ast::Import* b) { return a->span.begin < b->span.begin; });
+    for (const ast::Import* imp : imports) follow(*imp, canonical.parent_path(), fs::path(display).parent_path());
     chain_.pop_back();
     state_[canonical] = State::done;
     out_.files.push_back(std::move(file));

@@ -12,6 +12,9 @@ constexpr int max_depth = 512;
 std::optional<calc::SkillId> resolve(Context& ctx, const ast::Name& name) {
   auto id = ctx.model.skills.find(name.text);
   if (!id) unknown_name(ctx, name, DeclKind::skill, "E0410");
+  // A skill whose own body lost a broken part: counted like a broken name, so that what runs this
+  // program is not checked against a demand that is only partly known.
+  if (id && is_incomplete(ctx, name.text)) ++ctx.passed_over;
   return id;
 }
 

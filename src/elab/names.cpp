@@ -1,4 +1,6 @@
 // Pass 1: every declared name, once in the whole program; a repeat shows both places.
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "diag/edit_distance.hpp"
@@ -26,8 +28,16 @@ std::vector<std::string> names_of(const Context& ctx, DeclKind kind) {
   return out;
 }
 
+bool is_incomplete(const Context& ctx, const std::string& name) { return ctx.incomplete.count(name) > 0; }
+
 void unknown_name(Context& ctx, const ast::Name& name, DeclKind kind, const char* code) {
   auto it = ctx.names.find(name.text);
+  if (it != ctx.names.end() && it->second.kind == kind) {
+    // Declared as what is wanted but not elaborated: broken (a syntax error), or a re-binding that failed
+    // with an error of its own. Reporting this use again would be a follow-on error.
+    ++ctx.passed_over;
+    return;
+  }
   if (it != ctx.names.end()) {
     diag::Diagnostic& d = ctx.diags.error(name.span, code,
                                           fmt::format("'{}' is a {}, not a {}", name.text,
@@ -57,26 +67,59 @@ constexpr std::optional<DeclKind> kind_of() {
   else return std::nullopt;
 }
 
+DeclKind kind_of(ast::BrokenDecl::Kind k) {
+  switch (k) {
+    case ast::BrokenDecl::Kind::resource: return DeclKind::resource;
+    case ast::BrokenDecl::Kind::robot: return DeclKind::robot;
+    case ast::BrokenDecl::Kind::skill: return DeclKind::skill;
+    case ast::BrokenDecl::Kind::protocol: return DeclKind::protocol;
+    case ast::BrokenDecl::Kind::part: return DeclKind::part;
+    case ast::BrokenDecl::Kind::scenario: return DeclKind::scenario;
+  }
+  return DeclKind::resource;
+}
+
+struct Entry {
+  const ast::Name* name;
+  Declared declared;
+};
+
+// A file's declarations and broken declarations, merged in reading order.
+std::vector<Entry> entries_of(const ast::File& file) {
+  std::vector<Entry> out;
+  for (const ast::Declaration& d : file.declarations) {
+    std::visit(
+        [&](const auto& decl) {
+          using T = std::decay_t<decltype(decl)>;
+          if constexpr (kind_of<T>().has_value()) {
+            out.push_back({&decl.name, Declared{*kind_of<T>(), decl.name.span, &decl, false}});
+          }
+        },
+        d);
+  }
+  for (const ast::BrokenDecl& b : file.broken) {
+    out.push_back({&b.name, Declared{kind_of(b.kind), b.name.span, nullptr, true}});
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Entry& a, const Entry& b) { return a.name->span.begin < b.name->span.begin; });
+  return out;
+}
+
 }  // namespace
 
 void collect_names(Context& ctx) {
-  // In file order over all kinds, so "first declared" is the earlier one in reading order.
+  // In file order over all kinds, so "first declared" is the earlier one in reading order. A broken
+  // declaration takes part: its name is declared (its uses are not "unknown"), and a second declaration
+  // of it is a mistake of its own, which fixing the syntax error would not fix.
   for (const ast::File& file : ctx.program.files) {
-    for (const ast::Declaration& d : file.declarations) {
-      std::visit(
-          [&](const auto& decl) {
-            using T = std::decay_t<decltype(decl)>;
-            if constexpr (kind_of<T>().has_value()) {
-              auto [it, inserted] = ctx.names.emplace(decl.name.text, Declared{*kind_of<T>(), decl.name.span, &decl});
-              if (inserted) return;
-              diag::Diagnostic& diag = ctx.diags.error(
-                  decl.name.span, "E0201",
-                  fmt::format("'{}' is declared twice (first as a {})", decl.name.text, decl_kind_name(it->second.kind)));
-              diag.notes.push_back(diag::Note{it->second.span, "first declared here"});
-              diag.help = "rename one of them: resources, robots, skills, protocols, parts and scenarios share one namespace";
-            }
-          },
-          d);
+    for (const Entry& e : entries_of(file)) {
+      auto [it, inserted] = ctx.names.emplace(e.name->text, e.declared);
+      if (inserted) continue;
+      diag::Diagnostic& diag = ctx.diags.error(
+          e.name->span, "E0201",
+          fmt::format("'{}' is declared twice (first as a {})", e.name->text, decl_kind_name(it->second.kind)));
+      diag.notes.push_back(diag::Note{it->second.span, "first declared here"});
+      diag.help = "rename one of them: resources, robots, skills, protocols, parts and scenarios share one namespace";
     }
   }
 }

@@ -1,6 +1,7 @@
 #pragma once
 /// The elaboration passes and the context they share (internal to elab).
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,8 @@ const char* decl_kind_name(DeclKind k);
 struct Declared {
   DeclKind kind;
   diag::Span span;
-  const void* node;  // the AST declaration
+  const void* node;     // the AST declaration; null for a broken one
+  bool broken = false;  // dropped by the parser after its name (ast::BrokenDecl): declared, not elaborated
 };
 
 struct Context {
@@ -24,11 +26,25 @@ struct Context {
   diag::Diagnostics& diags;
   Model model;
   std::map<std::string, Declared> names;
+  /// Uses of names declared but not elaborated (broken, or failed with an error of their own) that
+  /// unknown_name passed over. A pass compares it before and after a declaration to learn that the
+  /// declaration is incomplete.
+  std::size_t passed_over = 0;
+  /// Names (and `PROTOCOL/AGENT` keys) elaborated with a part missing for such a reason: checks that need
+  /// the whole (an agent's demand against its robot) are skipped, as their errors would be follow-ons.
+  std::set<std::string> incomplete;
+  /// Per protocol (and re-binding), agents whose items the parser dropped after their names.
+  std::map<std::string, std::set<std::string>> broken_agents;
 };
+
+/// True when `name` was elaborated without some part (see Context::incomplete).
+bool is_incomplete(const Context& ctx, const std::string& name);
 
 /// All names of one kind, for "did you mean".
 std::vector<std::string> names_of(const Context& ctx, DeclKind kind);
-/// Reports an unknown name, with a suggestion among `kind`'s names and a word about other kinds.
+/// Reports an unknown name, with a suggestion among `kind`'s names and a word about other kinds. A name
+/// declared as `kind` but not elaborated (broken, or failed with its own error) is passed over silently
+/// (and counted in Context::passed_over): its one error has been reported where it is declared.
 void unknown_name(Context& ctx, const ast::Name& name, DeclKind kind, const char* code);
 
 void collect_names(Context& ctx);

@@ -12,6 +12,9 @@ namespace iinv::elab {
 
 namespace {
 
+// The Context::incomplete key of an agent whose program is incomplete: `/` cannot occur in a name.
+std::string agent_key(const std::string& protocol, const std::string& agent) { return protocol + "/" + agent; }
+
 struct AgentInfo {
   std::size_t index;
   diag::Span span;
@@ -23,12 +26,16 @@ class ProtocolBuilder {
 
   calc::Protocol build() {
     protocol_.name = decl_.name.text;
+    const std::size_t passed_over = ctx_.passed_over;
+    std::set<std::string>& broken = ctx_.broken_agents[decl_.name.text];
+    for (const ast::Name& n : decl_.broken_agents) broken.insert(n.text);
     for (const ast::ProtocolItem& item : decl_.items) {
       if (const auto* a = std::get_if<ast::AgentItem>(&item)) add_agents(*a);
     }
     for (const ast::ProtocolItem& item : decl_.items) {
       std::visit([&](const auto& i) { add_item(i); }, item);
     }
+    if (ctx_.passed_over != passed_over || !broken.empty()) ctx_.incomplete.insert(decl_.name.text);
     return std::move(protocol_);
   }
 
@@ -38,7 +45,12 @@ class ProtocolBuilder {
   void add_agents(const ast::AgentItem& item) {
     auto robot = ctx_.model.robots.find(item.robot.text);
     if (robot == ctx_.model.robots.end()) unknown_name(ctx_, item.robot, DeclKind::robot, "E0511");
+    const std::size_t passed_over = ctx_.passed_over;
     const calc::Program program = lower_program(ctx_, item.program);
+    // A broken skill leaves the demand only partly known, a broken resource the robot's inventory:
+    // checking one against the other would report follow-on errors, so these agents are not checked.
+    const bool program_whole = ctx_.passed_over == passed_over;
+    const bool whole = program_whole && !is_incomplete(ctx_, item.robot.text);
     for (const ast::AgentName& n : item.names) {
       if (auto prev = agents_.find(n.name.text); prev != agents_.end()) {
         diag::Diagnostic& d = ctx_.diags.error(n.name.span, "E0512",
@@ -59,8 +71,9 @@ class ProtocolBuilder {
       if (robot != ctx_.model.robots.end()) agent.inventory = robot->second.inventory;
       agent.program = program;
       agents_.emplace(agent.name, AgentInfo{protocol_.agents.size(), n.name.span});
+      if (!program_whole) ctx_.incomplete.insert(agent_key(decl_.name.text, agent.name));
       protocol_.agents.push_back(std::move(agent));
-      if (robot != ctx_.model.robots.end()) check_demand(protocol_.agents.back(), n.name.span);
+      if (robot != ctx_.model.robots.end() && whole) check_demand(protocol_.agents.back(), n.name.span);
     }
   }
 
@@ -90,10 +103,15 @@ class ProtocolBuilder {
   const AgentInfo* endpoint(const ast::Name& n) {
     auto it = agents_.find(n.text);
     if (it != agents_.end()) return &it->second;
+    if (ctx_.broken_agents[decl_.name.text].count(n.text) > 0) {
+      ++ctx_.passed_over;  // its agent item had a syntax error, reported there
+      return nullptr;
+    }
     diag::Diagnostic& d = ctx_.diags.error(n.span, "E0521",
                                            fmt::format("unknown agent '{}' in protocol '{}'", n.text, decl_.name.text));
     std::vector<std::string> names;
     for (const auto& [name, info] : agents_) names.push_back(name);
+    for (const std::string& name : ctx_.broken_agents[decl_.name.text]) names.push_back(name);
     if (auto s = diag::closest_name(n.text, names)) d.message += fmt::format("; did you mean '{}'?", *s);
     d.help = "channels and couplings connect agents declared in the same protocol";
     return nullptr;
@@ -182,12 +200,24 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
   }
   calc::Protocol p = *base;
   p.name = alias.name.text;
+  const std::size_t passed_over = ctx.passed_over;
+  const std::set<std::string> broken = ctx.broken_agents[alias.base.text];
+  ctx.broken_agents[alias.name.text] = broken;
+  for (const calc::Agent& a : p.agents) {  // an agent's program stays as incomplete as in the base
+    if (is_incomplete(ctx, agent_key(alias.base.text, a.name))) {
+      ctx.incomplete.insert(agent_key(p.name, a.name));
+    }
+  }
   for (const auto& rebinding : alias.rebinds) {
     // Named references, not structured bindings: clang 14 cannot capture those in the lambda below.
     const ast::Name& agent_name = rebinding.first;
     const ast::Name& robot_name = rebinding.second;
     auto agent = std::find_if(p.agents.begin(), p.agents.end(), [&](const calc::Agent& a) { return a.name == agent_name.text; });
     if (agent == p.agents.end()) {
+      if (broken.count(agent_name.text) > 0) {
+        ++ctx.passed_over;  // the base's agent item had a syntax error, reported there
+        continue;
+      }
       ctx.diags.error(agent_name.span, "E0532",
                       fmt::format("protocol '{}' has no agent '{}'", alias.base.text, agent_name.text));
       continue;
@@ -199,6 +229,11 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
     }
     agent->robot = robot_name.text;
     agent->inventory = robot->second.inventory;
+    // As in a block: a demand or inventory only partly known is not checked.
+    if (is_incomplete(ctx, robot_name.text) || is_incomplete(ctx, agent_key(p.name, agent->name))) {
+      ctx.incomplete.insert(p.name);
+      continue;
+    }
     const calc::Demand d = calc::peak_demand(ctx.model.resources, ctx.model.skills, agent->program, agent->inventory);
     const calc::SignatureCover cover = calc::signature_cover(ctx.model.resources, d, agent->inventory);
     for (calc::ResourceId missing : cover.missing) {
@@ -207,6 +242,7 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
                                   robot_name.text, ctx.model.resources[missing].name));
     }
   }
+  if (ctx.passed_over != passed_over || is_incomplete(ctx, alias.base.text)) ctx.incomplete.insert(p.name);
   add_protocol(ctx, std::move(p), alias.name.span);
 }
 

@@ -81,7 +81,10 @@ void elaborate_resources(Context& ctx) {
       for (const ast::Name& p : r.provides.front()) {
         auto id = table.find(p.text);
         if (!id) {
+          const std::size_t passed_over = ctx.passed_over;
           unknown_name(ctx, p, DeclKind::resource, "E0306");
+          // What it provides is not all known: a robot carrying it may serve more than elab can see.
+          if (ctx.passed_over != passed_over) ctx.incomplete.insert(r.name.text);
           continue;
         }
         const calc::Resource& target = table[*id];

@@ -9,18 +9,22 @@ void elaborate_robots(Context& ctx) {
   for_each_decl<ast::RobotDecl>(ctx, [&](const ast::RobotDecl& r) {
     if (ctx.names.at(r.name.text).node != &r) return;
     Robot robot{r.name.text, {}, r.name.span};
+    const std::size_t passed_over = ctx.passed_over;
     for (const ast::CountedName& item : r.inventory) {
       auto id = ctx.model.resources.find(item.name.text);
       if (!id) {
         unknown_name(ctx, item.name, DeclKind::resource, "E0501");
         continue;
       }
+      if (is_incomplete(ctx, item.name.text)) ctx.incomplete.insert(r.name.text);
       if (item.count == 0) {
         ctx.diags.error(item.span, "E0502", "a robot carries at least one instance of what it lists");
         continue;
       }
       robot.inventory[*id] += item.count;
     }
+    // A robot with a broken resource on it serves demands elab cannot see: agents on it are not checked.
+    if (ctx.passed_over != passed_over) ctx.incomplete.insert(r.name.text);
     ctx.model.robots.emplace(robot.name, std::move(robot));
   });
 }

@@ -49,6 +49,57 @@ void check_cycles(Context& ctx, const std::vector<const ast::SkillDecl*>& decls)
   for (calc::SkillId id : to_break) ctx.model.skills.at(id).body = calc::Program{};
 }
 
+void resolve_uses(Context& ctx, const ast::SkillDecl& s, calc::Skill& skill) {
+  const calc::ResourceTable& resources = ctx.model.resources;
+  for (const ast::CountedName& u : s.uses) {
+    auto id = resources.find(u.name.text);
+    if (!id) {
+      unknown_name(ctx, u.name, DeclKind::resource, "E0401");
+      continue;
+    }
+    if (u.count > 1 && !resources[*id].exclusive) {
+      ctx.diags.error(u.span, "E0402",
+                      fmt::format("'{}' is shared: one instance serves every use on its body, so '{} {}' means nothing",
+                                  u.name.text, u.count, u.name.text))
+          .help = fmt::format("declare distinct resources (e.g. 'front-{0}' and 'rear-{0}') or make '{0}' exclusive",
+                              u.name.text);
+      continue;
+    }
+    if (u.count == 0) {
+      ctx.diags.error(u.span, "E0404", "a skill uses at least one instance of a resource");
+      continue;
+    }
+    skill.uses[*id] += u.count;
+  }
+}
+
+bool refers_to_incomplete(const Context& ctx, const calc::Program& p) {
+  const calc::SkillTable& skills = ctx.model.skills;
+  if (p.op == calc::Program::Op::skill && is_incomplete(ctx, skills[p.skill].name)) return true;
+  for (const auto& conj : p.condition.any_of_all) {
+    for (const calc::Predicate& pr : conj) {
+      if (is_incomplete(ctx, skills[pr.skill].name)) return true;
+    }
+  }
+  for (const calc::Program& c : p.children) {
+    if (refers_to_incomplete(ctx, c)) return true;
+  }
+  return false;
+}
+
+// A composite skill built on an incomplete one is incomplete too, in whatever order they are declared.
+void propagate_incomplete(Context& ctx) {
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (calc::SkillId id = 0; id < ctx.model.skills.size(); ++id) {
+      const calc::Skill& s = ctx.model.skills[id];
+      if (!s.composite || is_incomplete(ctx, s.name) || !refers_to_incomplete(ctx, s.body)) continue;
+      ctx.incomplete.insert(s.name);
+      changed = true;
+    }
+  }
+}
+
 }  // namespace
 
 void elaborate_skills(Context& ctx) {
@@ -67,30 +118,14 @@ void elaborate_skills(Context& ctx) {
   for (std::size_t i = 0; i < decls.size(); ++i) {
     const ast::SkillDecl& s = *decls[i];
     calc::Skill& skill = ctx.model.skills.at(static_cast<calc::SkillId>(i));
+    // A skill that names a broken resource or skill has a demand elab only partly knows.
+    const std::size_t passed_over = ctx.passed_over;
     if (s.composite) {
       skill.body = lower_program(ctx, s.body);
-      continue;
+    } else {
+      resolve_uses(ctx, s, skill);
     }
-    for (const ast::CountedName& u : s.uses) {
-      auto id = resources.find(u.name.text);
-      if (!id) {
-        unknown_name(ctx, u.name, DeclKind::resource, "E0401");
-        continue;
-      }
-      if (u.count > 1 && !resources[*id].exclusive) {
-        ctx.diags.error(u.span, "E0402",
-                        fmt::format("'{}' is shared: one instance serves every use on its body, so '{} {}' means nothing",
-                                    u.name.text, u.count, u.name.text))
-            .help = fmt::format("declare distinct resources (e.g. 'front-{0}' and 'rear-{0}') or make '{0}' exclusive",
-                                u.name.text);
-        continue;
-      }
-      if (u.count == 0) {
-        ctx.diags.error(u.span, "E0404", "a skill uses at least one instance of a resource");
-        continue;
-      }
-      skill.uses[*id] += u.count;
-    }
+    if (ctx.passed_over != passed_over) ctx.incomplete.insert(s.name.text);
   }
   // Now skills exist: resolve `realizes`, then close the `provides` relation.
   for_each_decl<ast::ResourceDecl>(ctx, [&](const ast::ResourceDecl& r) {
@@ -99,13 +134,16 @@ void elaborate_skills(Context& ctx) {
     if (!rid || resources[*rid].kind != calc::Kind::mechanics) return;
     auto sid = ctx.model.skills.find(r.realizes.front().text);
     if (!sid) {
+      const std::size_t passed_over = ctx.passed_over;
       unknown_name(ctx, r.realizes.front(), DeclKind::skill, "E0308");
+      if (ctx.passed_over != passed_over) ctx.incomplete.insert(r.name.text);  // it realizes a broken skill
       return;
     }
     ctx.model.resources.at(*rid).realizes = *sid;
   });
   ctx.model.resources.close();
   check_cycles(ctx, decls);
+  propagate_incomplete(ctx);
 }
 
 }  // namespace iinv::elab
