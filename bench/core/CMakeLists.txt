@@ -2,7 +2,11 @@
 # force and against CBC (an integer-programming encoding of the same problem). Each reports its ratio.
 iinv_add_bench(core_bench SOURCES main.cpp instances.cpp large_spec.cpp throughput_bench.cpp array_bench.cpp covering_bench.cpp LIBS iinv_driver)
 target_include_directories(core_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
-find_program(IINV_CBC cbc)
-if(IINV_CBC)
-  target_compile_definitions(core_bench PRIVATE IINV_CBC="${IINV_CBC}")
+# CBC (coinor-libcbc-dev) runs in this process, so its time is its solve alone.
+pkg_check_modules(CBC IMPORTED_TARGET cbc osi-clp)
+if(CBC_FOUND)
+  target_link_libraries(core_bench PRIVATE PkgConfig::CBC)
+  target_compile_definitions(core_bench PRIVATE IINV_HAVE_CBC=1)
+else()
+  target_compile_definitions(core_bench PRIVATE IINV_HAVE_CBC=0)
 endif()

@@ -8,10 +8,10 @@
 // (prod |covers|^count assignments), no grouping, no symmetry breaking, no bound; it is not weakened here,
 // the instances are made hard instead (chains 4 levels deep, 5 or 6 covers per demand, groups of up to 4
 // identical agents). The integer program is the textbook encoding written by lp_of below, solved by
-// Debian's CBC (`cbc`, package coinor-cbc 2.10) as a separate process with `sec` as its time limit; its
-// time includes writing the LP file and starting the process. That start-up is measured in the same run
-// (the median of five solves of a one-variable program) and a second set of ratios subtracts it, so the
-// comparison is also made against CBC's solving alone.
+// Debian's CBC 2.10 (coinor-libcbc-dev) in this process, through the same entry point as the `cbc`
+// command (CbcMain1: presolve, cuts, heuristics) with `-sec` as its time limit. Its time counts the solve
+// alone: the LP file is written and read before the clock starts, so no process start-up or parsing is
+// charged to CBC.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -27,6 +27,11 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#if IINV_HAVE_CBC
+#include <CbcModel.hpp>
+#include <OsiClpSolverInterface.hpp>
+#endif
+
 #include "instances.hpp"
 #include "prover/brute_force.hpp"
 #include "prover/search.hpp"
@@ -38,9 +43,12 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-prover::Optimum least_of(const CoveringInstance& in, std::uint64_t nodes = 20'000'000, std::size_t alternatives = 16) {
+prover::Optimum least_of(const CoveringInstance& in, std::uint64_t nodes = 20'000'000, std::size_t alternatives = 16,
+                         std::uint64_t* nodes_used = nullptr) {
   prover::Budget budget{nodes};
-  return prover::minimize(in.resources, in.problem, calc::Measure{{}, false}, budget, alternatives);
+  prover::Optimum o = prover::minimize(in.resources, in.problem, calc::Measure{{}, false}, budget, alternatives);
+  if (nodes_used) *nodes_used = budget.nodes_used;
+  return o;
 }
 
 [[noreturn]] void disagree(const std::string& what) {
@@ -84,7 +92,7 @@ void least_vs_brute_force(benchmark::State& state) {
 }
 BENCHMARK(least_vs_brute_force)->DenseRange(2, 8, 2)->Unit(benchmark::kMillisecond);
 
-#ifdef IINV_CBC
+#if IINV_HAVE_CBC
 // The same problem as an integer program: x[g][c] agents of group g on cover c (they add up to the
 // group's count), m[t][p] instances of type t missing in pool p (at least usage minus B's), minimise
 // sum of cost * m.
@@ -122,42 +130,30 @@ std::string lp_of(const CoveringInstance& in) {
   return objective.str() + "\nSubject To\n" + constraints.str() + "General\n" + integers.str() + "\nEnd\n";
 }
 
-// CBC's optimum within `seconds`; `finished` is false when it stopped on its time limit (or reported no
-// optimum), and then the value means nothing.
+// CBC's optimum within `seconds`; `finished` is false when it stopped on its time limit (or proved no
+// optimum), and then the value means nothing. `seconds_taken` is CbcMain0 and CbcMain1 alone.
 struct CbcResult {
   bool finished = false;
   double value = -1;
+  double seconds_taken = 0;
 };
 CbcResult cbc_optimum(const CoveringInstance& in, const std::filesystem::path& dir, int seconds) {
   const auto lp = dir / "instance.lp";
-  const auto solution = dir / "solution.txt";
-  std::filesystem::remove(solution);
   std::ofstream(lp) << lp_of(in);
-  const std::string command = fmt::format("'{}' '{}' sec {} solve solu '{}' > /dev/null 2>&1", IINV_CBC, lp.string(),
-                                          seconds, solution.string());
-  if (std::system(command.c_str()) != 0) return {};
-  std::ifstream in_file(solution);
-  std::string line;
-  std::getline(in_file, line);  // "Optimal - objective value 123.00000000", or "Stopped on time - ..."
-  const auto at = line.find("objective value");
-  if (line.rfind("Optimal", 0) != 0 || at == std::string::npos) return {};
-  return {true, std::stod(line.substr(at + 15))};
-}
-
-// CBC's fixed cost per call: writing a file, starting the process, reading its answer. The median of five
-// solves of a program with one variable and one row.
-double cbc_startup_seconds(const std::filesystem::path& dir) {
-  const auto lp = dir / "trivial.lp";
-  std::ofstream(lp) << "Minimize\n obj: 2 x\nSubject To\n c: x >= 1\nGeneral\n x\nEnd\n";
-  std::vector<double> times;
-  for (int i = 0; i < 5; ++i) {
-    const auto start = Clock::now();
-    const std::string command = fmt::format("'{}' '{}' solve > /dev/null 2>&1", IINV_CBC, lp.string());
-    if (std::system(command.c_str()) != 0) return 0;
-    times.push_back(since(start));
-  }
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
+  OsiClpSolverInterface solver;
+  solver.messageHandler()->setLogLevel(0);
+  if (solver.readLp(lp.c_str()) != 0) return {};
+  CbcModel model(solver);
+  const std::string limit = std::to_string(seconds);
+  const char* argv[] = {"core_bench", "-log", "0", "-sec", limit.c_str(), "-solve", "-quit"};
+  const auto start = Clock::now();
+  CbcMain0(model);
+  CbcMain1(static_cast<int>(std::size(argv)), argv, model);
+  CbcResult out;
+  out.seconds_taken = since(start);
+  out.finished = model.isProvenOptimal();
+  out.value = model.getObjValue();
+  return out;
 }
 
 // range(0) agents, range(1) shared kinds in chains 3 deep; three instances each, groups of 5 identical agents,
@@ -180,18 +176,17 @@ void least_vs_cbc(benchmark::State& state) {
   for (std::uint64_t seed = 0; seed < 3; ++seed) instances.push_back(covering_instance(seed * 104729 + agents + kinds, shape));
   const auto dir = std::filesystem::temp_directory_path() / fmt::format("iinv-cbc-{}", getpid());
   std::filesystem::create_directories(dir);
-  const double startup = cbc_startup_seconds(dir);
-  double prover_seconds = 0, cbc_seconds_total = 0, slowest_ratio = 1e300, slowest_net_ratio = 1e300;
+  double prover_seconds = 0, cbc_seconds_total = 0, slowest_ratio = 1e300;
   int cbc_timeouts = 0, prover_unfinished = 0, faster = 0, compared = 0;
   for (auto _ : state) {
     for (std::size_t i = 0; i < instances.size(); ++i) {
       const CoveringInstance& in = instances[i];
       auto start = Clock::now();
-      const prover::Optimum o = least_of(in, prover_nodes, 0);
+      std::uint64_t nodes = 0;
+      const prover::Optimum o = least_of(in, prover_nodes, 0, &nodes);
       const double p = since(start);
-      start = Clock::now();
       const CbcResult c = cbc_optimum(in, dir, cbc_seconds);
-      const double s = since(start);
+      const double s = c.seconds_taken;
       prover_seconds += p;
       cbc_seconds_total += s;
       if (!c.finished) ++cbc_timeouts;
@@ -200,23 +195,19 @@ void least_vs_cbc(benchmark::State& state) {
         disagree(fmt::format("least cost {} vs CBC {}", o.value, c.value));
       }
       if (o.complete && (!c.finished || p < s)) ++faster;
-      const double net = std::max(0.0, s - startup);
-      if (o.complete && c.finished) {
-        slowest_ratio = std::min(slowest_ratio, s / p);
-        slowest_net_ratio = std::min(slowest_net_ratio, net / p);
-      }
+      if (o.complete && c.finished) slowest_ratio = std::min(slowest_ratio, s / p);
       ++compared;
-      std::cerr << fmt::format("cbc {}x{} #{}: ours {:.4f} s ({}, {}), CBC {:.4f} s ({}), ratio {:.1f}, net of CBC's {:.4f} s start-up {:.1f}\n",
-                               agents, kinds, i, p, o.complete ? "proved" : "did not finish", o.value, s,
+      std::size_t counts = 0;
+      for (const calc::DemandGroup& g : in.problem.groups) counts += g.covers.size();
+      std::cerr << fmt::format("cbc {}x{} #{} ({} cover counts): ours {:.4f} s ({}, {}, {} nodes), CBC {:.4f} s ({}), ratio {:.1f}\n",
+                               agents, kinds, i, counts, p, o.complete ? "proved" : "did not finish", o.value, nodes, s,
                                c.finished ? fmt::format("{}", c.value) : fmt::format("did not finish in {} s", cbc_seconds),
-                               s / p, startup, net / p);
+                               s / p);
     }
   }
   std::filesystem::remove_all(dir);
   state.counters["speedup_vs_cbc"] = cbc_seconds_total / prover_seconds;
   state.counters["worst_instance_speedup"] = slowest_ratio == 1e300 ? 0 : slowest_ratio;
-  state.counters["worst_speedup_net_of_startup"] = slowest_net_ratio == 1e300 ? 0 : slowest_net_ratio;
-  state.counters["cbc_startup_ms"] = startup * 1e3;
   state.counters["cbc_timeouts"] = cbc_timeouts;
   state.counters["prover_unfinished"] = prover_unfinished;
   state.counters["faster_on"] = faster;

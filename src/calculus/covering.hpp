@@ -70,6 +70,9 @@ class DenseCovering {
   /// `prices` (numerators over price_scale; see covering_price_bound.cpp). Any prices within
   /// price_limits() give a true bound, so the prover may find them however it likes.
   std::uint64_t lower_bound(const PartialAssignment& partial, const ResourceCounts& prices = {}) const;
+  /// Prices for the price bound found by `iterations` steps of a subgradient ascent from `start`: cheap,
+  /// near the LP's duals but not always at them. The prover's choice; nothing is proved with the method.
+  ResourceCounts ascent_prices(const PartialAssignment& partial, const ResourceCounts& start, int iterations) const;
   /// Why `prices` cannot serve the price bound (a type no cover names, or a price above its weight), or "".
   std::string price_error(const ResourceCounts& prices) const;
   std::uint64_t value(const Assignment& x) const;
@@ -96,6 +99,8 @@ class DenseCovering {
   std::int64_t measure_of(const std::vector<std::array<std::int64_t, 2>>& used) const;
   std::int64_t counting_bound(const PartialAssignment& partial) const;
   std::int64_t priced_bound(const PartialAssignment& partial, const ResourceCounts& prices) const;
+  std::int64_t priced_dense(const PartialAssignment& partial, const std::vector<std::int64_t>& price,
+                            std::vector<std::array<std::int64_t, 2>>* units) const;
   std::int64_t class_increment(const std::vector<std::array<std::int64_t, 2>>& used, int pool,
                                const std::vector<std::vector<Entry>>& group_covers,
                                const std::vector<std::size_t>& class_covers, const std::vector<std::int64_t>& common,

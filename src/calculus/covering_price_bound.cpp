@@ -20,7 +20,9 @@ std::string DenseCovering::price_error(const ResourceCounts& prices) const {
       return fmt::format("a price for resource #{}, which no cover uses", id);
     }
     const std::size_t t = type_of_[id];
-    if (static_cast<Wide>(numerator) > static_cast<Wide>(weight_[t]) * price_scale) {
+    // Also keeps every price within 64 bits, so the sums below cannot overflow 128.
+    if (numerator > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()) ||
+        static_cast<Wide>(numerator) > static_cast<Wide>(weight_[t]) * price_scale) {
       return fmt::format("a price of {}/{} for a type that costs {}", numerator, price_scale, weight_[t]);
     }
   }
@@ -35,17 +37,17 @@ std::string DenseCovering::price_error(const ResourceCounts& prices) const {
 //   - sum_t y_t * (available_t + extra_t),
 // and the least priced usage of a group is exact by a greedy: every decided cover at its low end, the rest
 // of the agents on the cheapest covers that still have room (an undecided cover has no limit). With the
-// LP relaxation's dual prices this is the LP bound. Returns price_scale times the bound, rounded up to a
-// whole measure; 0 when the prices are invalid (the kernel reports them through price_error).
-std::int64_t DenseCovering::priced_bound(const PartialAssignment& partial, const ResourceCounts& prices) const {
-  if (prices.empty() || !price_error(prices).empty()) return 0;
-  std::vector<Wide> price(types_.size(), 0);
-  for (const auto& [id, numerator] : prices) price[type_of_[id]] = static_cast<Wide>(numerator);
+// LP relaxation's dual prices this is the LP bound. The value is price_scale times the bound, not rounded;
+// `units`, when asked, receives the usage (per pool) of the greedy's assignment, which completes `partial`.
+std::int64_t DenseCovering::priced_dense(const PartialAssignment& partial, const std::vector<std::int64_t>& price,
+                                         std::vector<std::array<std::int64_t, 2>>* units) const {
   Wide total = 0;
-  for (std::size_t t = 0; t < price.size(); ++t) total -= price[t] * free_supply(t);
+  for (std::size_t t = 0; t < price.size(); ++t) total -= static_cast<Wide>(price[t]) * free_supply(t);
+  if (units) units->assign(price.size(), {0, 0});
   struct Open {
     Wide price;
     std::int64_t room;
+    std::size_t cover;
   };
   std::vector<Open> open;
   for (std::size_t g = 0; g < covers_.size(); ++g) {
@@ -56,8 +58,12 @@ std::int64_t DenseCovering::priced_bound(const PartialAssignment& partial, const
     const std::size_t first_undecided = std::min(decided.size(), group_covers.size());
     auto cover_price = [&](std::size_t c) {
       Wide sum = 0;
-      for (const Entry& e : group_covers[c]) sum += price[e.type] * e.count;
+      for (const Entry& e : group_covers[c]) sum += static_cast<Wide>(price[e.type]) * e.count;
       return sum;
+    };
+    auto take = [&](std::size_t c, std::int64_t agents) {
+      if (!units || agents == 0) return;
+      for (const Entry& e : group_covers[c]) (*units)[e.type][problem_.groups[g].pool] += e.count * agents;
     };
     std::int64_t left = static_cast<std::int64_t>(problem_.groups[g].count);
     open.clear();
@@ -66,29 +72,45 @@ std::int64_t DenseCovering::priced_bound(const PartialAssignment& partial, const
       const auto hi = static_cast<std::int64_t>(decided[c].hi);
       const Wide p = cover_price(c);
       total += p * lo;
+      take(c, lo);
       left -= lo;
-      if (hi > lo) open.push_back({p, hi - lo});
+      if (hi > lo) open.push_back({p, hi - lo, c});
     }
-    bool any_undecided = false;
-    Wide cheapest = 0;
+    std::size_t cheapest = group_covers.size();
+    Wide cheapest_price = 0;
     for (std::size_t c = first_undecided; c < group_covers.size(); ++c) {
       const Wide p = cover_price(c);
-      if (!any_undecided || p < cheapest) cheapest = p, any_undecided = true;
+      if (cheapest == group_covers.size() || p < cheapest_price) cheapest_price = p, cheapest = c;
     }
     if (left <= 0) continue;
-    std::sort(open.begin(), open.end(), [](const Open& a, const Open& b) { return a.price < b.price; });
+    std::sort(open.begin(), open.end(), [](const Open& a, const Open& b) {
+      return a.price != b.price ? a.price < b.price : a.cover < b.cover;
+    });
     for (const Open& o : open) {
-      if (left == 0 || (any_undecided && o.price >= cheapest)) break;
+      if (left == 0 || (cheapest < group_covers.size() && o.price >= cheapest_price)) break;
       const std::int64_t n = std::min(left, o.room);
       total += o.price * n;
+      take(o.cover, n);
       left -= n;
     }
-    if (left > 0 && any_undecided) total += cheapest * left;
+    if (left > 0 && cheapest < group_covers.size()) {
+      total += cheapest_price * left;
+      take(cheapest, left);
+    }
   }
+  constexpr auto most = std::numeric_limits<std::int64_t>::max();
+  return total > most ? most : total < -most ? -most : static_cast<std::int64_t>(total);
+}
+
+// Checked prices by resource, as a certificate states them: the bound rounded up to a whole measure, or 0
+// for prices the kernel refuses (price_error names why).
+std::int64_t DenseCovering::priced_bound(const PartialAssignment& partial, const ResourceCounts& prices) const {
+  if (prices.empty() || !price_error(prices).empty()) return 0;
+  std::vector<std::int64_t> price(types_.size(), 0);
+  for (const auto& [id, numerator] : prices) price[type_of_[id]] = static_cast<std::int64_t>(numerator);
+  const std::int64_t total = priced_dense(partial, price, nullptr);
   if (total <= 0) return 0;
-  const Wide whole = (total + price_scale - 1) / price_scale;  // the measure is a whole number
-  return whole > std::numeric_limits<std::int64_t>::max() ? std::numeric_limits<std::int64_t>::max()
-                                                          : static_cast<std::int64_t>(whole);
+  return total / price_scale + (total % price_scale != 0);  // the measure is a whole number
 }
 
 // The larger of two true bounds: the counting bound (exact when every count is fixed) and the price bound.

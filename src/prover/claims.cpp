@@ -38,14 +38,15 @@ DirectionResult search_direction(const calc::ResourceTable& resources, const cal
   d.feasibility = find_installation(resources, d.problem, extra, budget);
   if (d.feasibility.status == Feasibility::Status::budget) mark_unknown(d, "installation search");
   Budget least_budget{options.budget};
-  d.least = minimize(resources, d.problem, calc::Measure{{}, false}, least_budget, options.alternative_cap);
+  d.least = minimize(resources, d.problem, calc::Measure{{}, false}, least_budget, options.alternative_cap,
+                     options.lp_from_counts);
   d.channels = calc::match_channels(from.channels, to.channels);
   d.channels_ok = !bits || d.channels.unmatched_bits <= *bits;
 
   if (want_minimal && d.feasibility.status == Feasibility::Status::feasible) {
     const std::uint64_t cost = calc::total_cost(resources, extra);
     calc::DenseCovering dense(resources, d.problem, calc::Measure{{}, false});
-    LowerBoundProof proof = prove_lower_bound(dense, cost, budget);
+    LowerBoundProof proof = prove_lower_bound(dense, cost, budget, default_tree_cap, options.lp_from_counts);
     if (proof.status == LowerBoundProof::Status::budget) {
       mark_unknown(d, "minimality search");
     } else if (proof.status == LowerBoundProof::Status::counterexample) {
@@ -95,7 +96,8 @@ kernel::DirectionEvidence evidence_of(const calc::ResourceTable& resources, cons
       Budget budget{options.budget};
       const std::uint64_t cost = calc::total_cost(resources, d.extra);
       calc::DenseCovering dense(resources, d.problem, calc::Measure{{}, false});
-      e.no_cheaper = kernel::TreeEvidence{calc::Measure{{}, false}, cost, prove_lower_bound(dense, cost, budget).tree};
+      e.no_cheaper = kernel::TreeEvidence{calc::Measure{{}, false}, cost,
+                                          prove_lower_bound(dense, cost, budget, default_tree_cap, options.lp_from_counts).tree};
       for (const auto& [id, n] : calc::without_mechanics(resources, d.extra)) {
         if (resources[id].cost != 0) continue;
         calc::ResourceCounts less = d.extra;

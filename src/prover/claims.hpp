@@ -18,6 +18,7 @@ const char* verdict_name(Verdict v);
 struct ProverOptions {
   std::uint64_t budget = 2'000'000;       // search nodes per claim
   std::size_t alternative_cap = 16;       // least additions listed
+  std::size_t lp_from_counts = default_lp_from_counts;  // where least-cost searches switch to the LP
 };
 
 /// The search results of `from <= to + extra` (both kept alive by the owning ClaimResult).

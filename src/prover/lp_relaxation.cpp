@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include <ClpSimplex.hpp>
-#include <CoinPackedMatrix.hpp>
 
 namespace iinv::prover {
 
@@ -21,27 +20,28 @@ LpRelaxation::LpRelaxation(const calc::DenseCovering& dense) : dense_(dense), mo
     first_column_.push_back(columns);
     columns += static_cast<int>(g.covers.size());
   }
-  CoinPackedMatrix matrix(true, 0, 0);  // column-ordered
-  matrix.setDimensions(groups + types, 0);
-  std::vector<double> lower, upper, cost;
+  // Column-ordered (CSC) arrays, built in one pass.
+  std::vector<CoinBigIndex> starts{0};
+  std::vector<int> rows;
+  std::vector<double> values, lower, upper, cost;
   for (int g = 0; g < groups; ++g) {
     for (std::size_t c = 0; c < p.groups[g].covers.size(); ++c) {
-      std::vector<int> rows{g};
-      std::vector<double> values{1.0};
+      rows.push_back(g);
+      values.push_back(1.0);
       for (const calc::DenseCovering::Entry& e : dense.cover_entries(g, c)) {
         rows.push_back(groups + static_cast<int>(e.type));
         values.push_back(static_cast<double>(e.count));
       }
-      matrix.appendCol(static_cast<int>(rows.size()), rows.data(), values.data());
+      starts.push_back(static_cast<CoinBigIndex>(rows.size()));
       lower.push_back(0);
       upper.push_back(static_cast<double>(p.groups[g].count));
       cost.push_back(0);
     }
   }
   for (int t = 0; t < types; ++t) {
-    const int row = groups + t;
-    const double minus_one = -1.0;
-    matrix.appendCol(1, &row, &minus_one);
+    rows.push_back(groups + t);
+    values.push_back(-1.0);
+    starts.push_back(static_cast<CoinBigIndex>(rows.size()));
     lower.push_back(0);
     upper.push_back(COIN_DBL_MAX);
     cost.push_back(static_cast<double>(dense.weight(t)));
@@ -56,7 +56,8 @@ LpRelaxation::LpRelaxation(const calc::DenseCovering& dense) : dense_(dense), mo
     row_upper.push_back(static_cast<double>(dense.free_supply(t)));
   }
   model_->setLogLevel(0);
-  model_->loadProblem(matrix, lower.data(), upper.data(), cost.data(), row_lower.data(), row_upper.data());
+  model_->loadProblem(columns + types, groups + types, starts.data(), rows.data(), values.data(), lower.data(),
+                      upper.data(), cost.data(), row_lower.data(), row_upper.data());
 }
 
 LpRelaxation::~LpRelaxation() = default;

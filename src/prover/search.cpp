@@ -19,8 +19,11 @@ using calc::PartialAssignment;
 namespace {
 
 // A node's bound, the prices that give it (for the certificate's leaf), and the LP's counts, which guide
-// the cut and the rounding. Least-cost measures use the LP; "does R suffice?" keeps the counting bound and
-// its cuts, whose small trees the kernel's tests pin down.
+// the cut and the rounding. The cheap bounds come first: counting, then the parent's prices (valid at any
+// node, and often enough for a child that the parent's optimum does not fit). Then fresh prices: on a
+// problem with many cover counts from the LP (built on first use), on a small one from a short
+// subgradient ascent, since most claims' problems are closed before CLP could set up a model.
+// "Does R suffice?" keeps the counting bound and its cuts, whose small trees the kernel's tests pin down.
 struct NodeBound {
   std::uint64_t bound = 0;
   calc::ResourceCounts prices;
@@ -29,20 +32,37 @@ struct NodeBound {
 
 class Bounder {
  public:
-  explicit Bounder(const DenseCovering& dense) : dense_(dense) {
-    if (!dense.unit_weights()) lp_.emplace(dense);
+  Bounder(const DenseCovering& dense, std::size_t lp_from_counts) : dense_(dense) {
+    std::size_t counts = 0;
+    for (const calc::DemandGroup& g : dense.problem().groups) counts += g.covers.size();
+    use_lp_ = counts >= lp_from_counts;
   }
 
-  NodeBound evaluate(const PartialAssignment& partial) {
+  /// The node's bound; dearer bounds are tried only while the bound is below `enough`.
+  NodeBound evaluate(const PartialAssignment& partial, std::uint64_t enough, const NodeBound* parent) {
     NodeBound out;
-    if (lp_) {
-      LpSolution s = lp_->solve(partial);
-      if (s.solved) {
-        out.prices = std::move(s.prices);
-        out.x = std::move(s.x);
+    out.bound = dense_.lower_bound(partial);
+    if (out.bound >= enough || dense_.unit_weights()) return out;
+    auto consider = [&](calc::ResourceCounts prices) {
+      const std::uint64_t b = dense_.lower_bound(partial, prices);
+      if (b > out.bound) {
+        out.bound = b;
+        out.prices = std::move(prices);
       }
+      return out.bound >= enough;
+    };
+    if (parent && !parent->prices.empty() && consider(parent->prices)) return out;
+    if (!use_lp_) {
+      const bool root = !parent;
+      consider(dense_.ascent_prices(partial, root ? calc::ResourceCounts{} : parent->prices,
+                                    root ? root_iterations : node_iterations));
+      return out;
     }
-    out.bound = dense_.lower_bound(partial, out.prices);
+    if (!lp_) lp_.emplace(dense_);
+    LpSolution s = lp_->solve(partial);
+    if (!s.solved) return out;
+    consider(std::move(s.prices));
+    out.x = std::move(s.x);
     return out;
   }
 
@@ -59,9 +79,13 @@ class Bounder {
   }
 
   const DenseCovering& dense() const { return dense_; }
+  bool uses_lp() const { return use_lp_ && !dense_.unit_weights(); }
 
  private:
+  static constexpr int root_iterations = 500;
+  static constexpr int node_iterations = 40;
   const DenseCovering& dense_;
+  bool use_lp_ = false;
   std::optional<LpRelaxation> lp_;
 };
 
@@ -76,13 +100,14 @@ std::vector<CountInterval> exploration_order(const Cut& cut) {
 
 class LowerBoundSearch {
  public:
-  LowerBoundSearch(const DenseCovering& dense, std::uint64_t threshold, Budget& budget, std::size_t cap)
-      : bounder_(dense), threshold_(threshold), budget_(budget), cap_(cap) {}
+  LowerBoundSearch(const DenseCovering& dense, std::uint64_t threshold, Budget& budget, std::size_t cap,
+                   std::size_t lp_from_counts)
+      : bounder_(dense, lp_from_counts), threshold_(threshold), budget_(budget), cap_(cap) {}
 
   LowerBoundProof run() {
     PartialAssignment partial(bounder_.dense().problem().groups.size());
     LowerBoundProof out;
-    out.tree = explore(partial);
+    out.tree = explore(partial, nullptr);
     if (found_) {
       out.status = LowerBoundProof::Status::counterexample;
       out.counterexample = counterexample_;
@@ -95,7 +120,7 @@ class LowerBoundSearch {
   }
 
  private:
-  BoundNode explore(PartialAssignment& partial) {
+  BoundNode explore(PartialAssignment& partial, const NodeBound* parent) {
     BoundNode node;
     if (found_ || stopped_) return node;
     if (!budget_.spend() || ++size_ > cap_) {
@@ -103,7 +128,7 @@ class LowerBoundSearch {
       return node;
     }
     const DenseCovering& dense = bounder_.dense();
-    NodeBound at = bounder_.evaluate(partial);
+    NodeBound at = bounder_.evaluate(partial, threshold_, parent);
     node.bound = at.bound;
     if (node.bound >= threshold_) {
       // A leaf carries its prices only when counting alone falls short: certificates stay small.
@@ -126,7 +151,7 @@ class LowerBoundSearch {
     node.cover = cut.variable.cover;
     for (CountInterval child : exploration_order(cut)) {
       set_variable(partial, cut.variable, child);
-      node.children.push_back(calc::BoundChild{child, explore(partial)});
+      node.children.push_back(calc::BoundChild{child, explore(partial, &at)});
       unset_variable(partial, cut.variable);
       if (found_ || stopped_) break;
     }
@@ -169,17 +194,19 @@ Assignment greedy(const DenseCovering& dense) {
 
 class Minimizer {
  public:
-  Minimizer(const calc::ResourceTable& resources, const DenseCovering& dense, Budget& budget, std::size_t cap)
-      : resources_(resources), bounder_(dense), budget_(budget), cap_(cap) {}
+  Minimizer(const calc::ResourceTable& resources, const DenseCovering& dense, Budget& budget, std::size_t cap,
+            std::size_t lp_from_counts)
+      : resources_(resources), bounder_(dense, lp_from_counts), budget_(budget), cap_(cap) {}
 
   Optimum run() {
     Optimum out;
     const DenseCovering& dense = bounder_.dense();
-    best_witness_ = greedy(dense);
-    best_ = dense.value(best_witness_);
-    record(best_witness_, best_);
+    // The first incumbent: with the LP, the root's rounding; without it, a greedy one (the greedy costs
+    // a full evaluation per count, too much on the problems the LP serves).
+    if (!bounder_.uses_lp()) record(greedy(dense));
     PartialAssignment partial(dense.problem().groups.size());
-    if (!trivially_optimal()) explore(partial);
+    if (!trivially_optimal()) explore(partial, nullptr);
+    if (best_witness_.empty()) record(greedy(dense));  // the budget ran out before any rounding
     out.complete = !budget_.exhausted;
     out.value = best_;
     out.witness = best_witness_;
@@ -210,6 +237,7 @@ class Minimizer {
     return calc::without_mechanics(resources_, calc::additions_needed(bounder_.dense().problem(), x));
   }
 
+  void record(const Assignment& x) { record(x, bounder_.dense().value(x)); }
   void record(const Assignment& x, std::uint64_t value) {
     if (value < best_) {
       best_ = value;
@@ -224,24 +252,53 @@ class Minimizer {
   }
 
   // Ties are explored (to list every least addition) until the list is capped.
-  bool prune(std::uint64_t bound) const { return capped_ || trivially_optimal() ? bound >= best_ : bound > best_; }
+  bool prune(std::uint64_t bound) const { return bound >= enough(); }
+  std::uint64_t enough() const {
+    if (capped_ || trivially_optimal() || best_ == std::numeric_limits<std::uint64_t>::max()) return best_;
+    return best_ + 1;
+  }
 
-  void explore(PartialAssignment& partial) {
+  void explore(PartialAssignment& partial, const NodeBound* parent) {
     if (!budget_.spend() || trivially_optimal()) return;
+    explore_at(partial, bounder_.evaluate(partial, enough(), parent));
+  }
+
+  // A node whose bound is known. Children cut by the LP go nearest its value first; children cut by
+  // counting are all bounded first and go lowest bound first (ties to larger counts), which finds good
+  // incumbents soonest where no LP value points the way.
+  void explore_at(PartialAssignment& partial, const NodeBound& at) {
     const DenseCovering& dense = bounder_.dense();
-    const NodeBound at = bounder_.evaluate(partial);
     if (prune(at.bound)) return;
-    if (auto x = bounder_.rounding(partial, at)) record(*x, dense.value(*x));
+    if (auto x = bounder_.rounding(partial, at)) record(*x);
     if (prune(at.bound)) return;
     Cut cut;
     if (!bounder_.cut(partial, at, cut)) {
       record(complete_assignment(dense.problem(), partial), at.bound);
       return;
     }
-    for (CountInterval child : exploration_order(cut)) {
-      if (budget_.exhausted || trivially_optimal()) return;
+    if (!at.x.empty()) {
+      for (CountInterval child : exploration_order(cut)) {
+        if (budget_.exhausted || trivially_optimal()) return;
+        set_variable(partial, cut.variable, child);
+        explore(partial, &at);
+        unset_variable(partial, cut.variable);
+      }
+      return;
+    }
+    std::vector<std::pair<NodeBound, CountInterval>> children;
+    for (CountInterval child : cut.children) {
       set_variable(partial, cut.variable, child);
-      explore(partial);
+      children.emplace_back(bounder_.evaluate(partial, enough(), &at), child);
+      unset_variable(partial, cut.variable);
+    }
+    std::stable_sort(children.begin(), children.end(), [](const auto& a, const auto& b) {
+      return a.first.bound != b.first.bound ? a.first.bound < b.first.bound : a.second.lo > b.second.lo;
+    });
+    for (const auto& [child_bound, child] : children) {
+      if (budget_.exhausted || trivially_optimal()) return;
+      if (prune(child_bound.bound) || !budget_.spend()) continue;
+      set_variable(partial, cut.variable, child);
+      explore_at(partial, child_bound);
       unset_variable(partial, cut.variable);
     }
   }
@@ -259,14 +316,15 @@ class Minimizer {
 }  // namespace
 
 LowerBoundProof prove_lower_bound(const DenseCovering& dense, std::uint64_t threshold, Budget& budget,
-                                  std::size_t tree_cap) {
-  return LowerBoundSearch(dense, threshold, budget, tree_cap).run();
+                                  std::size_t tree_cap, std::size_t lp_from_counts) {
+  return LowerBoundSearch(dense, threshold, budget, tree_cap, lp_from_counts).run();
 }
 
 Optimum minimize(const calc::ResourceTable& resources, const calc::CoveringProblem& problem,
-                 const calc::Measure& measure, Budget& budget, std::size_t alternative_cap) {
+                 const calc::Measure& measure, Budget& budget, std::size_t alternative_cap,
+                 std::size_t lp_from_counts) {
   DenseCovering dense(resources, problem, measure);
-  return Minimizer(resources, dense, budget, alternative_cap).run();
+  return Minimizer(resources, dense, budget, alternative_cap, lp_from_counts).run();
 }
 
 Feasibility find_installation(const calc::ResourceTable& resources, const calc::CoveringProblem& problem,
@@ -274,7 +332,7 @@ Feasibility find_installation(const calc::ResourceTable& resources, const calc::
   calc::Measure m{extra, true};
   DenseCovering dense(resources, problem, m);
   Feasibility out;
-  LowerBoundProof proof = prove_lower_bound(dense, 1, budget);
+  LowerBoundProof proof = prove_lower_bound(dense, 1, budget);  // unit weights: counting alone
   switch (proof.status) {
     case LowerBoundProof::Status::counterexample:
       out.status = Feasibility::Status::feasible;

@@ -28,8 +28,15 @@ struct LowerBoundProof {
   calc::Assignment counterexample;
 };
 
+/// Least-cost searches take their prices from the LP relaxation once the problem has at least this many
+/// cover counts (all groups together), from a subgradient ascent below that (docs/calculus.md).
+inline constexpr std::size_t default_lp_from_counts = 32;
+/// Nodes a lower-bound tree may have before the search gives up (the kernel accepts up to 1,000,000).
+inline constexpr std::size_t default_tree_cap = 200'000;
+
 LowerBoundProof prove_lower_bound(const calc::DenseCovering& dense, std::uint64_t threshold, Budget& budget,
-                                  std::size_t tree_cap = 200'000);
+                                  std::size_t tree_cap = default_tree_cap,
+                                  std::size_t lp_from_counts = default_lp_from_counts);
 
 /// The least measure, one assignment achieving it, and every distinct least addition multiset
 /// (minimal under inclusion), up to `alternative_cap`.
@@ -42,7 +49,8 @@ struct Optimum {
 };
 
 Optimum minimize(const calc::ResourceTable& resources, const calc::CoveringProblem& problem,
-                 const calc::Measure& measure, Budget& budget, std::size_t alternative_cap = 16);
+                 const calc::Measure& measure, Budget& budget, std::size_t alternative_cap = 16,
+                 std::size_t lp_from_counts = default_lp_from_counts);
 
 /// A complete assignment with measure 0, if one exists (does B + extra serve A?).
 struct Feasibility {

@@ -73,13 +73,17 @@ void for_each_decided_claim(std::uint64_t seed, F f) {
   const driver::CheckedProgram p = load_random_spec(seed);
   RC_ASSERT(!p.input_errors());
   // Three of the nine ordered pairs per spec keep the suite quick; over all seeds every pair comes up.
+  // Odd seeds force the LP relaxation as the price source (lp_from_counts = 0), even seeds keep the
+  // default, which on these small problems is the subgradient ascent: both kinds of leaf prices come up.
+  prover::ProverOptions options;
+  if (seed % 2 == 1) options.lp_from_counts = 0;
   const std::vector<Pair> all = pairs(p);
   for (std::size_t k = 0; k < 3; ++k) {
     const Pair& pair = all[(seed / (k + 1) + k * 4) % all.size()];
     for (const kernel::ClaimStatement& c : claims_on(p, pair)) {
       const auto lhs = *p.model.side(c.lhs);
       const auto rhs = *p.model.side(c.rhs);
-      const prover::ClaimResult r = prover::decide_claim(p.model.resources, p.model.skills, c, lhs, rhs, prover::ProverOptions{});
+      const prover::ClaimResult r = prover::decide_claim(p.model.resources, p.model.skills, c, lhs, rhs, options);
       if (r.verdict == prover::Verdict::unknown) continue;
       f(p, r);
     }
@@ -192,13 +196,17 @@ RC_GTEST_PROP(Certificates, EveryMutatedCertificateIsRejected, ()) {
   });
 }
 
+// Both price sources: the subgradient ascent the random specs' small problems get by default, and the
+// LP relaxation, forced on with lp_from_counts = 0.
 RC_GTEST_PROP(Prover, LeastCostIsWhatBruteForceFinds, ()) {
   const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1'000'000);
   const driver::CheckedProgram p = load_random_spec(seed);
   RC_ASSERT(!p.input_errors());
+  prover::ProverOptions options;
+  options.lp_from_counts = *rc::gen::element<std::size_t>(0, prover::default_lp_from_counts);
   for (const Pair& pair : pairs(p)) {
     const prover::DirectionResult d =
-        prover::least_reduction(p.model.resources, p.model.skills, pair.from, pair.to, prover::ProverOptions{});
+        prover::least_reduction(p.model.resources, p.model.skills, pair.from, pair.to, options);
     RC_ASSERT(d.least.complete);
     const BruteResult brute = brute_least(p.model.resources, d.problem);
     RC_ASSERT(d.least.value == brute.least_cost);
