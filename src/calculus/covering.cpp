@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <optional>
 
 namespace iinv::calc {
 
@@ -108,9 +109,7 @@ DenseCovering::DenseCovering(const ResourceTable& resources, const CoveringProbl
   std::size_t next = 0;
   for (auto& [id, slot] : index) {
     slot = next++;
-    types_.push_back(id);
-    if (type_of_.size() <= id) type_of_.resize(id + 1, static_cast<std::size_t>(-1));
-    type_of_[id] = slot;
+    types_.push_back(id);  // in increasing id order, so type_of can search it
   }
   unit_weights_ = measure.unit_weights;
   available_.assign(next, {0, 0});
@@ -134,6 +133,12 @@ DenseCovering::DenseCovering(const ResourceTable& resources, const CoveringProbl
     }
     covers_.push_back(std::move(group_covers));
   }
+}
+
+std::optional<std::size_t> DenseCovering::type_of(ResourceId id) const {
+  auto it = std::lower_bound(types_.begin(), types_.end(), id);
+  if (it == types_.end() || *it != id) return std::nullopt;
+  return static_cast<std::size_t>(it - types_.begin());
 }
 
 std::int64_t DenseCovering::free_supply(std::size_t type) const {

@@ -3,6 +3,7 @@
 /// and the counting lower bound that both the prover's search and the kernel's tree check use.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,8 @@ class DenseCovering {
     std::int64_t count;
   };
   const std::vector<ResourceId>& types() const { return types_; }
+  /// The dense type of a resource, if some cover uses it.
+  std::optional<std::size_t> type_of(ResourceId id) const;
   const std::vector<Entry>& cover_entries(std::size_t group, std::size_t cover) const { return covers_[group][cover]; }
   /// Instances of a type that cost nothing: B's in both pools, plus the measure's extra.
   std::int64_t free_supply(std::size_t type) const;
@@ -112,7 +115,6 @@ class DenseCovering {
   std::vector<std::int64_t> extra_;
   std::vector<std::vector<std::vector<Entry>>> covers_;  // group -> cover -> entries
   std::vector<ResourceId> types_;
-  std::vector<std::size_t> type_of_;  // ResourceId -> dense type, or npos
   bool unit_weights_ = false;
 };
 

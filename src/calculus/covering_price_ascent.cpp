@@ -16,7 +16,7 @@ ResourceCounts DenseCovering::ascent_prices(const PartialAssignment& partial, co
                                             int iterations) const {
   std::vector<std::int64_t> price(types_.size(), 0);
   if (price_error(start).empty()) {
-    for (const auto& [id, numerator] : start) price[type_of_[id]] = static_cast<std::int64_t>(numerator);
+    for (const auto& [id, numerator] : start) price[*type_of(id)] = static_cast<std::int64_t>(numerator);
   }
   std::vector<std::array<std::int64_t, 2>> used;
   std::vector<std::int64_t> best_price = price;

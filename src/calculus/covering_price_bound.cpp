@@ -16,14 +16,14 @@ __extension__ using Wide = __int128;
 
 std::string DenseCovering::price_error(const ResourceCounts& prices) const {
   for (const auto& [id, numerator] : prices) {
-    if (id >= type_of_.size() || type_of_[id] == static_cast<std::size_t>(-1)) {
+    const std::optional<std::size_t> t = type_of(id);
+    if (!t) {
       return fmt::format("a price for resource #{}, which no cover uses", id);
     }
-    const std::size_t t = type_of_[id];
     // Also keeps every price within 64 bits, so the sums below cannot overflow 128.
     if (numerator > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()) ||
-        static_cast<Wide>(numerator) > static_cast<Wide>(weight_[t]) * price_scale) {
-      return fmt::format("a price of {}/{} for a type that costs {}", numerator, price_scale, weight_[t]);
+        static_cast<Wide>(numerator) > static_cast<Wide>(weight_[*t]) * price_scale) {
+      return fmt::format("a price of {}/{} for a type that costs {}", numerator, price_scale, weight_[*t]);
     }
   }
   return "";
@@ -107,7 +107,7 @@ std::int64_t DenseCovering::priced_dense(const PartialAssignment& partial, const
 std::int64_t DenseCovering::priced_bound(const PartialAssignment& partial, const ResourceCounts& prices) const {
   if (prices.empty() || !price_error(prices).empty()) return 0;
   std::vector<std::int64_t> price(types_.size(), 0);
-  for (const auto& [id, numerator] : prices) price[type_of_[id]] = static_cast<std::int64_t>(numerator);
+  for (const auto& [id, numerator] : prices) price[*type_of(id)] = static_cast<std::int64_t>(numerator);
   const std::int64_t total = priced_dense(partial, price, nullptr);
   if (total <= 0) return 0;
   return total / price_scale + (total % price_scale != 0);  // the measure is a whole number
