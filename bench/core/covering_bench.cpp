@@ -32,29 +32,13 @@
 #include <OsiClpSolverInterface.hpp>
 #endif
 
+#include "covering_support.hpp"
 #include "instances.hpp"
 #include "prover/brute_force.hpp"
 #include "prover/search.hpp"
 
 namespace iinv::bench {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-prover::Optimum least_of(const CoveringInstance& in, std::uint64_t nodes = 20'000'000, std::size_t alternatives = 16,
-                         std::uint64_t* nodes_used = nullptr) {
-  prover::Budget budget{nodes};
-  prover::Optimum o = prover::minimize(in.resources, in.problem, calc::Measure{{}, false}, budget, alternatives);
-  if (nodes_used) *nodes_used = budget.nodes_used;
-  return o;
-}
-
-[[noreturn]] void disagree(const std::string& what) {
-  std::cerr << "DIFFERENT ANSWERS: " << what << "\n";
-  std::abort();
-}
 
 // range(0) agents; six instances per size over 16 shared kinds in chains 4 deep, in groups of 1 to 4
 // identical agents, 5 or 6 minimal covers per demand. Both sides list every least addition.

@@ -35,7 +35,7 @@ DirectionResult search_direction(const calc::ResourceTable& resources, const cal
   if (d.problem.covers_capped) mark_unknown(d, "too many covers of one demand");
 
   Budget budget{options.budget};
-  d.feasibility = find_installation(resources, d.problem, extra, budget);
+  d.feasibility = find_installation(resources, d.problem, extra, budget, options.lp_from_counts);
   if (d.feasibility.status == Feasibility::Status::budget) mark_unknown(d, "installation search");
   Budget least_budget{options.budget};
   d.least = minimize(resources, d.problem, calc::Measure{{}, false}, least_budget, options.alternative_cap,
@@ -60,7 +60,7 @@ DirectionResult search_direction(const calc::ResourceTable& resources, const cal
         if (resources[id].cost != 0) continue;
         calc::ResourceCounts less = extra;
         if (--less[id] == 0) less.erase(id);
-        Feasibility f = find_installation(resources, d.problem, less, budget);
+        Feasibility f = find_installation(resources, d.problem, less, budget, options.lp_from_counts);
         if (f.status == Feasibility::Status::feasible) {
           d.better = f.witness;
           d.minimal_ok = false;
@@ -102,7 +102,7 @@ kernel::DirectionEvidence evidence_of(const calc::ResourceTable& resources, cons
         if (resources[id].cost != 0) continue;
         calc::ResourceCounts less = d.extra;
         if (--less[id] == 0) less.erase(id);
-        Feasibility f = find_installation(resources, d.problem, less, budget);
+        Feasibility f = find_installation(resources, d.problem, less, budget, options.lp_from_counts);
         e.no_smaller.push_back({calc::Measure{less, true}, 1, f.tree});
       }
     }

@@ -22,8 +22,9 @@ namespace {
 // the cut and the rounding. The cheap bounds come first: counting, then the parent's prices (valid at any
 // node, and often enough for a child that the parent's optimum does not fit). Then fresh prices: on a
 // problem with many cover counts from the LP (built on first use), on a small one from a short
-// subgradient ascent, since most claims' problems are closed before CLP could set up a model.
-// "Does R suffice?" keeps the counting bound and its cuts, whose small trees the kernel's tests pin down.
+// subgradient ascent, since most claims' problems are closed before CLP could set up a model. A small
+// "does R suffice?" problem keeps the counting bound and its cuts alone (its trees stay the small ones
+// the kernel's tests pin down); a large one uses the LP too.
 struct NodeBound {
   std::uint64_t bound = 0;
   calc::ResourceCounts prices;
@@ -42,7 +43,7 @@ class Bounder {
   NodeBound evaluate(const PartialAssignment& partial, std::uint64_t enough, const NodeBound* parent) {
     NodeBound out;
     out.bound = dense_.lower_bound(partial);
-    if (out.bound >= enough || dense_.unit_weights()) return out;
+    if (out.bound >= enough || (dense_.unit_weights() && !use_lp_)) return out;
     auto consider = [&](calc::ResourceCounts prices) {
       const std::uint64_t b = dense_.lower_bound(partial, prices);
       if (b > out.bound) {
@@ -53,9 +54,14 @@ class Bounder {
     };
     if (parent && !parent->prices.empty() && consider(parent->prices)) return out;
     if (!use_lp_) {
-      const bool root = !parent;
-      consider(dense_.ascent_prices(partial, root ? calc::ResourceCounts{} : parent->prices,
-                                    root ? root_iterations : node_iterations));
+      // The root's prices come from a long ascent; a node continues from its parent's, or the root's.
+      if (!root_prices_) {
+        root_prices_ = dense_.ascent_prices(partial, {}, root_iterations);
+        consider(*root_prices_);
+      } else {
+        consider(dense_.ascent_prices(partial, parent && !parent->prices.empty() ? parent->prices : *root_prices_,
+                                      node_iterations));
+      }
       return out;
     }
     if (!lp_) lp_.emplace(dense_);
@@ -79,7 +85,7 @@ class Bounder {
   }
 
   const DenseCovering& dense() const { return dense_; }
-  bool uses_lp() const { return use_lp_ && !dense_.unit_weights(); }
+  bool uses_lp() const { return use_lp_; }
 
  private:
   static constexpr int root_iterations = 500;
@@ -87,6 +93,7 @@ class Bounder {
   const DenseCovering& dense_;
   bool use_lp_ = false;
   std::optional<LpRelaxation> lp_;
+  std::optional<calc::ResourceCounts> root_prices_;
 };
 
 // The cut's children in the order to explore them: the preferred child first (an installation or a
@@ -328,11 +335,11 @@ Optimum minimize(const calc::ResourceTable& resources, const calc::CoveringProbl
 }
 
 Feasibility find_installation(const calc::ResourceTable& resources, const calc::CoveringProblem& problem,
-                              const calc::ResourceCounts& extra, Budget& budget) {
+                              const calc::ResourceCounts& extra, Budget& budget, std::size_t lp_from_counts) {
   calc::Measure m{extra, true};
   DenseCovering dense(resources, problem, m);
   Feasibility out;
-  LowerBoundProof proof = prove_lower_bound(dense, 1, budget);  // unit weights: counting alone
+  LowerBoundProof proof = prove_lower_bound(dense, 1, budget, default_tree_cap, lp_from_counts);
   switch (proof.status) {
     case LowerBoundProof::Status::counterexample:
       out.status = Feasibility::Status::feasible;

@@ -28,8 +28,9 @@ struct LowerBoundProof {
   calc::Assignment counterexample;
 };
 
-/// Least-cost searches take their prices from the LP relaxation once the problem has at least this many
-/// cover counts (all groups together), from a subgradient ascent below that (docs/calculus.md).
+/// Searches take their prices from the LP relaxation once the problem has at least this many cover counts
+/// (all groups together); below that least-cost searches use a subgradient ascent and "does R suffice?"
+/// counting alone (docs/calculus.md).
 inline constexpr std::size_t default_lp_from_counts = 32;
 /// Nodes a lower-bound tree may have before the search gives up (the kernel accepts up to 1,000,000).
 inline constexpr std::size_t default_tree_cap = 200'000;
@@ -59,6 +60,7 @@ struct Feasibility {
   calc::BoundNode tree;      // when infeasible: proves measure >= 1
 };
 Feasibility find_installation(const calc::ResourceTable& resources, const calc::CoveringProblem& problem,
-                              const calc::ResourceCounts& extra, Budget& budget);
+                              const calc::ResourceCounts& extra, Budget& budget,
+                              std::size_t lp_from_counts = default_lp_from_counts);
 
 }  // namespace iinv::prover
