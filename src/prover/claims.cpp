@@ -53,7 +53,7 @@ DirectionResult search_direction(const calc::ResourceTable& resources, const cal
       d.better = proof.counterexample;
       d.minimal_ok = false;
     } else {
-      d.minimal_tree_nodes = calc::tree_size(proof.tree);
+      d.minimal_tree = std::move(proof.tree);
       d.minimal_ok = true;
       // A zero-cost item of R may be dropped at no cost: R is minimal only if nothing works without it.
       for (const auto& [id, n] : calc::without_mechanics(resources, extra)) {
@@ -95,9 +95,7 @@ kernel::DirectionEvidence evidence_of(const calc::ResourceTable& resources, cons
     } else {
       Budget budget{options.budget};
       const std::uint64_t cost = calc::total_cost(resources, d.extra);
-      calc::DenseCovering dense(resources, d.problem, calc::Measure{{}, false});
-      e.no_cheaper = kernel::TreeEvidence{calc::Measure{{}, false}, cost,
-                                          prove_lower_bound(dense, cost, budget, default_tree_cap, options.lp_from_counts).tree};
+      e.no_cheaper = kernel::TreeEvidence{calc::Measure{{}, false}, cost, d.minimal_tree};
       for (const auto& [id, n] : calc::without_mechanics(resources, d.extra)) {
         if (resources[id].cost != 0) continue;
         calc::ResourceCounts less = d.extra;

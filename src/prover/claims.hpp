@@ -34,7 +34,8 @@ struct DirectionResult {
   bool channels_ok = false;
   std::optional<bool> minimal_ok;      // when `minimal` was asked and R works
   std::optional<calc::Assignment> better;
-  std::size_t minimal_tree_nodes = 0;
+  calc::BoundNode minimal_tree;        // when minimal: no addition cheaper than R serves
+
   bool unknown = false;
   std::string unknown_reason;
   std::uint64_t nodes = 0;             // search nodes spent on this direction

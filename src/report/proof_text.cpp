@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "calculus/demand.hpp"
+#include "report/bound_text.hpp"
 
 namespace iinv::report {
 
@@ -102,10 +103,28 @@ void print_channels(std::ostream& out, const prover::DirectionResult& d, std::op
                      bits ? fmt::format(" (allowed {})", *bits) : std::string(" (any allowed)"));
 }
 
+// How a lower-bound tree closed every case: a root leaf by its prices (the argument in full), a larger
+// tree by its size and what closed its leaves.
+void print_tree(std::ostream& out, const calc::ResourceTable& r, const calc::CoveringProblem& problem,
+                const calc::Measure& measure, const calc::BoundNode& tree, int indent) {
+  if (tree.leaf && !tree.prices.empty()) {
+    print_price_argument(out, r, problem, measure, tree.prices, indent);
+    return;
+  }
+  if (tree.leaf) {
+    out << pad(indent) << "counting bound at the root: " << tree.bound << "\n";
+    return;
+  }
+  const LeafCounts leaves = count_leaves(tree);
+  out << pad(indent)
+      << fmt::format("case split over which covers the agents take: {} node(s); {} case(s) closed by counting, {} by prices\n",
+                     calc::tree_size(tree), leaves.by_counting, leaves.by_prices);
+}
+
 // Why nothing less works: the counting bound at the root when the tree is one leaf, else the search size.
 void print_refutation(std::ostream& out, const calc::ResourceTable& r, const prover::DirectionResult& d, int indent) {
   const calc::BoundNode& tree = d.feasibility.tree;
-  if (tree.leaf) {
+  if (tree.leaf && tree.prices.empty()) {
     out << pad(indent) << "counting bound:";
     calc::ResourceCounts common_use[2];
     for (const calc::DemandGroup& g : d.problem.groups) {
@@ -133,8 +152,7 @@ void print_refutation(std::ostream& out, const calc::ResourceTable& r, const pro
     if (!any) out << " the demands' common part already exceeds what is there";
     out << "\n";
   } else {
-    out << pad(indent) << fmt::format("exhaustive case split over which covers the agents take: {} cases, none served\n",
-                                      calc::tree_size(tree));
+    print_tree(out, r, d.problem, calc::Measure{d.extra, true}, tree, indent);
   }
 }
 
@@ -177,8 +195,9 @@ void print_direction(std::ostream& out, const calc::ResourceTable& r, const calc
   if (minimal && served) {
     if (d.minimal_ok.value_or(false)) {
       out << pad(indent + 2)
-          << fmt::format("minimal: no addition cheaper than cost {} serves {} (case split of {} node(s)), and nothing inside R does\n",
-                         calc::total_cost(r, d.extra), d.from->name, d.minimal_tree_nodes);
+          << fmt::format("minimal: no addition cheaper than cost {} serves {}, and nothing inside R does\n",
+                         calc::total_cost(r, d.extra), d.from->name);
+      print_tree(out, r, d.problem, calc::Measure{{}, false}, d.minimal_tree, indent + 4);
     } else if (d.better) {
       const auto better = calc::additions_needed(d.problem, *d.better);
       out << pad(indent + 2)
