@@ -2,6 +2,7 @@
 # and, with the simulator, `iinv sim` shards and merging.
 if(TARGET iinv)
   iinv_add_test(cli_test SOURCES cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+  target_include_directories(cli_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(cli_test PRIVATE IINV_BINARY="$<TARGET_FILE:iinv>")
   add_dependencies(cli_test iinv)
 endif()

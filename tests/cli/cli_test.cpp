@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
+#include "prover/priced_spec.hpp"
 
 namespace {
 
@@ -171,25 +172,11 @@ TEST_F(Cli, AffectedByChecksExactlyTheImporters) {
 
 namespace {
 
-// Two agents sense `s` (cost 3), which `p` (cost 2) and `q` (cost 1) provide; B has one `p` and a wheel
-// for b. One agent must buy: least cost 1, a q. The price argument, by hand: p and q must be priced 1
-// (see tests/prover/lp_relaxation_test.cpp), each agent's cheapest cover then costs 1, B's one p is worth
-// 1, so every installation buys at least 2 - 1 = 1.
-constexpr const char* priced = R"(resource s : sensor cost 3;
-resource p : sensor cost 2 provides s;
-resource q : sensor cost 1 provides s;
-resource wheel : effector;
-robot Rs has s, wheel;
-robot Rp has p, wheel;
-skill sense uses s;
-skill roll uses wheel;
-protocol two { agent a : Rs runs sense; agent b : Rs runs sense | roll; }
-protocol one { agent c : Rp runs sense | roll; }
-claim two <= one + q minimal;
-)";
-
+// priced_spec.hpp's minimality, by hand: p and q must be priced 1 (tests/prover/lp_relaxation_test.cpp),
+// each agent's cheapest cover then costs 1, B's one p is worth 1, so every installation buys at least
+// 2 - 1 = 1.
 TEST_F(Cli, MinimalityIsExplainedByItsPriceArgument) {
-  write("priced.iinv", priced);
+  write("priced.iinv", iinv::test_support::priced_spec);
   const RunResult r = iinv("prove -f priced.iinv 'two <= one + q minimal'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("priced bound"), std::string::npos) << r.out;

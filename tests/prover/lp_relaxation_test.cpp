@@ -5,33 +5,20 @@
 #include "calculus/signature.hpp"
 #include "driver/check.hpp"
 #include "prover/lp_relaxation.hpp"
+#include "prover/priced_spec.hpp"
 
 namespace iinv::prover {
 namespace {
 
-// Two agents of A each sense `s`; `p` (cost 2) and `q` (cost 1) each provide it; `s` itself costs 3.
-// Agent b also rolls a wheel, so the two are separate groups: a with covers {s}, {p}, {q}, b with the
-// same and a wheel each. B offers one `p` and one wheel, so one agent must buy: the least cost is 1 (a q).
+// The spec of priced_spec.hpp. A is two groups: a with covers {s}, {p}, {q}, and b with the same and a
+// wheel each; B offers one p and one wheel; the least cost is 1 (a q).
 // The LP: one agent on the free p, the other on q, value 1. Its duals, by hand: the price bound is
 // min(y_s, y_p, y_q) + (min(y_s, y_p, y_q) + y_wheel) - y_p - y_wheel (each group at its cheapest cover,
 // less the supply's value) with 0 <= y <= cost. Since y_q <= 1 the min is at most 1; for y_p >= 1 the
 // bound is at most 2 - y_p, and for y_p < 1 it is y_p. So the optimum 1 needs y_p = y_q = 1 and some
 // y_s in [1, 3]. Counting at the root lets each group take the free p and gives 0.
-constexpr const char* spec = R"(
-resource s : sensor cost 3;
-resource p : sensor cost 2 provides s;
-resource q : sensor cost 1 provides s;
-resource wheel : effector;
-robot Rs has s, wheel;
-robot Rp has p, wheel;
-skill sense uses s;
-skill roll uses wheel;
-protocol two { agent a : Rs runs sense; agent b : Rs runs sense | roll; }
-protocol one { agent c : Rp runs sense | roll; }
-)";
-
 struct Problem {
-  driver::CheckedProgram program = driver::load_text("lp_relaxation_test.iinv", spec);
+  driver::CheckedProgram program = driver::load_text("lp_relaxation_test.iinv", test_support::priced_spec);
   calc::CoveringProblem covering;
   Problem() {
     EXPECT_FALSE(program.input_errors());
