@@ -141,6 +141,10 @@ std::optional<std::size_t> DenseCovering::type_of(ResourceId id) const {
   return static_cast<std::size_t>(it - types_.begin());
 }
 
+std::int64_t DenseCovering::price_limit(std::size_t type) const {
+  return weight_[type] >= largest_price / price_scale ? largest_price : weight_[type] * price_scale;
+}
+
 std::int64_t DenseCovering::free_supply(std::size_t type) const {
   return available_[type][0] + available_[type][1] + extra_[type];
 }

@@ -60,6 +60,8 @@ bool assignment_shape_ok(const CoveringProblem& p, const Assignment& x);
 /// Prices of the price bound are whole multiples of 1/price_scale, so its value is exact and the kernel
 /// recomputes the very number the prover states.
 inline constexpr std::int64_t price_scale = std::int64_t{1} << 20;
+/// Certificates hold numbers up to 2^40, so no price numerator goes above it (a lower price is still valid).
+inline constexpr std::int64_t largest_price = std::int64_t{1} << 40;
 
 /// Dense form of a problem and a measure, for fast bounds. Types are the resources any cover names.
 class DenseCovering {
@@ -92,6 +94,8 @@ class DenseCovering {
   /// Instances of a type that cost nothing: B's in both pools, plus the measure's extra.
   std::int64_t free_supply(std::size_t type) const;
   std::int64_t weight(std::size_t type) const { return weight_[type]; }
+  /// The highest price numerator the prover may give a type: its weight, within largest_price.
+  std::int64_t price_limit(std::size_t type) const;
   /// Counts in `range` of cover `cover` of `group` at which an instance type of that cover runs out of room
   /// (B's spare instances plus unspent extra, given the other decided low ends): where the bound's slope in
   /// that count changes. Search hints only; nothing is proved with them.

@@ -30,13 +30,13 @@ ResourceCounts DenseCovering::ascent_prices(const PartialAssignment& partial, co
     std::vector<std::int64_t> g(price.size(), 0);
     for (std::size_t t = 0; t < price.size(); ++t) {
       g[t] = used[t][0] + used[t][1] - (available_[t][0] + available_[t][1] + extra_[t]);
-      if ((g[t] > 0 && price[t] == weight_[t] * price_scale) || (g[t] < 0 && price[t] == 0)) g[t] = 0;
+      if ((g[t] > 0 && price[t] == price_limit(t)) || (g[t] < 0 && price[t] == 0)) g[t] = 0;
       norm += g[t] * g[t];
     }
     if (norm == 0) break;  // no price can move: these prices are optimal
     const std::int64_t gap = (upper - value) * aim_num / aim_den;
     for (std::size_t t = 0; t < price.size(); ++t) {
-      price[t] = std::clamp<std::int64_t>(price[t] + gap * g[t] / norm, 0, weight_[t] * price_scale);
+      price[t] = std::clamp<std::int64_t>(price[t] + gap * g[t] / norm, 0, price_limit(t));
     }
     value = priced_dense(partial, price, &used);
     upper = std::min(upper, measure_of(used) * price_scale);

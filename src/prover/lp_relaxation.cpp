@@ -85,8 +85,8 @@ LpSolution LpRelaxation::solve(const calc::PartialAssignment& partial) {
   for (std::size_t t = 0; t < dense_.types().size(); ++t) {
     // CLP's dual of a <= row in a minimisation is <= 0: raising the supply lowers the cost.
     const double price = -dual[groups + t] * static_cast<double>(calc::price_scale);
-    const auto limit = dense_.weight(t) * calc::price_scale;
-    const auto numerator = std::clamp<std::int64_t>(std::llround(price), 0, limit);
+    const auto limit = static_cast<double>(dense_.price_limit(t));
+    const auto numerator = static_cast<std::int64_t>(std::llround(std::clamp(price, 0.0, limit)));
     if (numerator > 0) out.prices[dense_.types()[t]] = static_cast<std::uint64_t>(numerator);
   }
   out.x.resize(groups);
