@@ -138,8 +138,8 @@ class LowerBoundSearch {
     NodeBound at = bounder_.evaluate(partial, threshold_, parent);
     node.bound = at.bound;
     if (node.bound >= threshold_) {
-      // A leaf carries its prices only when counting alone falls short: certificates stay small.
-      if (dense.lower_bound(partial) < node.bound) node.prices = std::move(at.prices);
+      // evaluate keeps prices only when they beat counting, so a leaf carries them only when needed.
+      node.prices = std::move(at.prices);
       return node;
     }
     if (auto x = bounder_.rounding(partial, at); x && dense.value(*x) < threshold_) {
