@@ -114,7 +114,7 @@ class ReorientationTrial::Impl {
  public:
   Impl(const ProtocolBinding& binding, const ScenarioSettings& settings, std::uint64_t trial,
        const BehaviourRegistry& registry, bool with_agents, double record_interval)
-      : binding_(binding), settings_(settings), with_agents_(with_agents), record_interval_(record_interval) {
+      : settings_(settings), with_agents_(with_agents), record_interval_(record_interval) {
     outcome_.trial = trial;
     const std::uint64_t seed = trial_seed(settings.seed, trial);
     Random random(seed);
@@ -296,7 +296,6 @@ class ReorientationTrial::Impl {
   std::uint64_t steps() const { return world_->step_count(); }
 
  private:
-  const ProtocolBinding& binding_;
   ScenarioSettings settings_;
   bool with_agents_;
   double record_interval_;
