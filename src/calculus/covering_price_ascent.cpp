@@ -29,7 +29,7 @@ ResourceCounts DenseCovering::ascent_prices(const PartialAssignment& partial, co
     std::int64_t norm = 0;
     std::vector<std::int64_t> g(price.size(), 0);
     for (std::size_t t = 0; t < price.size(); ++t) {
-      g[t] = used[t][0] + used[t][1] - (available_[t][0] + available_[t][1] + extra_[t]);
+      g[t] = used[t][0] + used[t][1] - free_supply(t);
       if ((g[t] > 0 && price[t] == price_limit(t)) || (g[t] < 0 && price[t] == 0)) g[t] = 0;
       norm += g[t] * g[t];
     }
