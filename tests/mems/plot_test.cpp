@@ -13,8 +13,11 @@
 
 namespace {
 
+// One directory per test: ctest runs the tests in parallel, and one test's temporary file must not show
+// up in another's check that none is left behind.
 std::filesystem::path scratch_directory() {
-  auto directory = std::filesystem::temp_directory_path() / "iinv_plot_test";
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  auto directory = std::filesystem::temp_directory_path() / ("iinv_plot_test_" + test);
   std::filesystem::create_directories(directory);
   return directory;
 }
