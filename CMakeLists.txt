@@ -17,6 +17,8 @@ option(IINV_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
+include(cmake/ModuleBoundaries.cmake)
+iinv_check_module_includes(${CMAKE_SOURCE_DIR})
 
 # grammar/ depends on ast only, so it comes first; src/ holds the rest of the library.
 add_subdirectory(grammar)
@@ -25,6 +27,7 @@ if(IINV_BUILD_SIM AND EXISTS ${CMAKE_SOURCE_DIR}/sim/CMakeLists.txt)
   add_subdirectory(sim)
 endif()
 add_subdirectory(src/cli)
+iinv_check_module_links()
 
 if(IINV_BUILD_TESTS)
   enable_testing()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's second command (and CI's): install what is missing, build, run the whole test suite:
-# the ci preset's tests (warnings are errors), the sanitizer preset's tests, and a bounded run of every
-# fuzz target. Set IINV_SKIP_ASAN=1 or IINV_SKIP_FUZZ=1 to leave a stage out locally.
+# the ci preset's tests (warnings are errors), the sanitizer preset's tests (all but the simulator's, which
+# the ci preset runs: it is the slowest part to build), and a bounded run of every fuzz target.
+# Set IINV_SKIP_ASAN=1 or IINV_SKIP_FUZZ=1 to leave a stage out locally.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh

@@ -1,15 +1,20 @@
 # Unit tests per module, golden spec tests, CLI tests. Each folder registers its own GoogleTest binaries.
 include(GoogleTest)
 
+# An optional external conformance suite (decided specs in calculus/, located errors in errors/). Tests that
+# read it skip, and say so, when it is absent; a clone of this repository alone has only specs/ and tests/.
+set(IINV_CONFORMANCE_DIR "${CMAKE_SOURCE_DIR}/../shared/conformance" CACHE PATH
+    "An external conformance suite to test against (skipped when absent)")
+
 # iinv_add_test(NAME SOURCES... LIBS ...): one GoogleTest binary, discovered by ctest.
 function(iinv_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main iinv_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     IINV_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    # The optional external conformance suite beside the checkout; tests that read it skip when it is absent.
-    IINV_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+    IINV_CONFORMANCE_DIR="${IINV_CONFORMANCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

@@ -58,6 +58,8 @@ struct BehaviourSettings {
   std::uint64_t token_bits = 1;      ///< bits of one token message
   std::uint64_t signal_bits = 1;     ///< bits of one controller signal
   bool steer_reads_odometry = true;  ///< steer measures arc length by odometry (else nominal speed x ticks)
+  double steer_heading_gain = 8.0;   ///< [1/s] steer's heading rate per radian of heading error (a stiff servo:
+                                     ///< the error closes with a time constant of 1/8 s, under the 0.2 s step)
   double leg_time = 6.0;             ///< [s] leg-over?: the length of one leg of a role-swapping schedule
   double schedule_time_factor = 3.0; ///< schedule-done?: a turn also ends after this many times its
                                      ///< planned duration (distance / push speed), so a stall cannot hang it

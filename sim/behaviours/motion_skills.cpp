@@ -88,7 +88,8 @@ class PushTrack : public Behaviour {
 // holds its heading (drives straight).
 class Steer : public Behaviour {
  public:
-  explicit Steer(bool use_odometry) : use_odometry_(use_odometry) {}
+  explicit Steer(const BehaviourSettings& settings)
+      : use_odometry_(settings.steer_reads_odometry), heading_gain_(settings.steer_heading_gain) {}
   void start(AgentIo& io) override {
     target_heading_ = io.heading();
     last_arc_ = arc_length(io);
@@ -107,7 +108,7 @@ class Steer : public Behaviour {
     travelled_ += step;
     if (follow) target_heading_ += path->curvature(travelled_) * step;
     const double error = wrap_angle(target_heading_ - io.heading());
-    io.steer(8.0 * error + (follow ? path->curvature(travelled_) * step / io.time_step() : 0.0));
+    io.steer(heading_gain_ * error + (follow ? path->curvature(travelled_) * step / io.time_step() : 0.0));
     return travelled_ >= path->length ? Status::success : Status::running;
   }
 
@@ -119,6 +120,7 @@ class Steer : public Behaviour {
     return path ? ticks_ * io.time_step() * path->nominal_speed : 0.0;
   }
   bool use_odometry_;
+  double heading_gain_;
   double target_heading_ = 0.0;
   double last_arc_ = 0.0;
   double travelled_ = 0.0;
@@ -275,7 +277,7 @@ std::unique_ptr<Behaviour> make_prim_push(const BehaviourSettings& s) { return s
 std::unique_ptr<Behaviour> make_align(const BehaviourSettings& s) { return std::make_unique<Align>(s); }
 std::unique_ptr<Behaviour> make_push_track(const BehaviourSettings& s) { return std::make_unique<PushTrack>(s); }
 std::unique_ptr<Behaviour> make_steer(const BehaviourSettings& settings) {
-  return std::make_unique<Steer>(settings.steer_reads_odometry);
+  return std::make_unique<Steer>(settings);
 }
 std::unique_ptr<Behaviour> make_guarded_move(const BehaviourSettings& s) { return std::make_unique<GuardedMove>(s); }
 std::unique_ptr<Behaviour> make_spin(const BehaviourSettings& s) { return std::make_unique<Spin>(s); }

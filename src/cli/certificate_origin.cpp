@@ -1,15 +1,15 @@
 #include "cli/certificate_origin.hpp"
 
 #include "elab/loader.hpp"
-#include "kernel/certificate_digest.hpp"
-#include "kernel/certificate_json.hpp"
+#include "codec/certificate_digest.hpp"
+#include "codec/certificate_json.hpp"
 #include "prover/certificate_trim.hpp"
 
 namespace iinv::cli {
 
 OriginCheck check_problem_digest(const kernel::Certificate& cert, const nlohmann::json& read_from) {
   if (cert.stated_problem_digest.empty()) return {};
-  if (cert.stated_problem_digest == kernel::problem_digest(read_from)) return {};
+  if (cert.stated_problem_digest == codec::problem_digest(read_from)) return {};
   return {false, "stale problem digest: its claim, resources, skills or protocols were edited after it was written"};
 }
 
@@ -18,7 +18,7 @@ std::vector<std::string> stale_sources(const kernel::Certificate& cert) {
   for (const kernel::SourceDigest& s : cert.sources) {
     std::string text;
     if (!elab::read_source_file(s.path, text)) continue;  // not here: nothing to compare with
-    if (kernel::sha256_digest(text) != s.digest) out.push_back(s.path);
+    if (codec::sha256_digest(text) != s.digest) out.push_back(s.path);
   }
   return out;
 }
@@ -40,8 +40,8 @@ OriginCheck check_against(const kernel::Certificate& cert, const nlohmann::json&
   now.protocols.push_back(*lhs);
   if (rhs->name != lhs->name) now.protocols.push_back(*rhs);
   prover::trim_to_reach(now, m.resources, m.skills);
-  const nlohmann::json stated = kernel::problem_part(read_from);
-  const nlohmann::json derived = kernel::problem_part(kernel::to_json(now));
+  const nlohmann::json stated = codec::problem_part(read_from);
+  const nlohmann::json derived = codec::problem_part(codec::to_json(now));
   if (stated == derived) return {};
   const nlohmann::json patch = nlohmann::json::diff(derived, stated);
   std::string where = patch.empty() ? "" : patch.front().value("path", "");

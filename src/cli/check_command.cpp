@@ -12,7 +12,7 @@
 #include "design/design_check.hpp"
 #include "driver/additions_lint.hpp"
 #include "elab/loader.hpp"
-#include "kernel/certificate_json.hpp"
+#include "codec/certificate_json.hpp"
 #include "report/output.hpp"
 #include "report/proof_text.hpp"
 #include "report/style.hpp"
@@ -84,7 +84,7 @@ void save_certificates(const CommonOptions& o, const std::vector<driver::Checked
       if (!c.result.certificate) continue;
       const diag::LineColumn lc = p.sources->file(c.source->span.file).line_column(c.source->span.begin);
       const fs::path file = fs::path(o.cert_dir) / fmt::format("{}-{}.cert.json", p.root.stem().string(), lc.line);
-      const std::string err = report::write_atomically(file, kernel::to_json_with_digests(*c.result.certificate).dump(1) + "\n");
+      const std::string err = report::write_atomically(file, codec::to_json_with_digests(*c.result.certificate).dump(1) + "\n");
       if (!err.empty()) std::cerr << "iinv: " << err << "\n";
     }
   }

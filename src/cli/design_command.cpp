@@ -12,7 +12,7 @@
 #include "design/design_check.hpp"
 #include "design/design_output.hpp"
 #include "design/team_check.hpp"
-#include "kernel/certificate_json.hpp"
+#include "codec/certificate_json.hpp"
 #include "report/output.hpp"
 
 namespace iinv::cli {
@@ -51,12 +51,12 @@ bool save_certificates(const CommonOptions& o, const elab::Model& model, const s
       const design::FrontPoint& point = r.front[j];
       if (point.serving.certificate) {
         err = report::write_atomically(dir / fmt::format("design-{}-point-{}.cert.json", i + 1, j + 1),
-                                       kernel::to_json(*point.serving.certificate).dump(1));
+                                       codec::to_json(*point.serving.certificate).dump(1));
       }
       for (std::size_t k = 0; k < point.ties.size() && err.empty(); ++k) {
         if (!point.ties[k].serving.certificate) continue;
         err = report::write_atomically(dir / fmt::format("design-{}-point-{}-tie-{}.cert.json", i + 1, j + 1, k + 1),
-                                       kernel::to_json(*point.ties[k].serving.certificate).dump(1));
+                                       codec::to_json(*point.ties[k].serving.certificate).dump(1));
       }
     }
     if (!err.empty()) {

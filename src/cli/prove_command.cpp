@@ -5,7 +5,7 @@
 
 #include "cli/common.hpp"
 #include "cli/output_format.hpp"
-#include "kernel/certificate_json.hpp"
+#include "codec/certificate_json.hpp"
 #include "report/json_report.hpp"
 #include "report/output.hpp"
 #include "report/proof_text.hpp"
@@ -32,7 +32,7 @@ int run_prove(const std::string& claim_text, const CommonOptions& o) {
   const driver::CheckedProgram& checked = programs.front();
   if (!o.cert_dir.empty() && checked.claims.front().result.certificate) {
     const std::string err = report::write_atomically(std::filesystem::path(o.cert_dir) / "claim.cert.json",
-                                                     kernel::to_json_with_digests(*checked.claims.front().result.certificate).dump(1));
+                                                     codec::to_json_with_digests(*checked.claims.front().result.certificate).dump(1));
     if (!err.empty()) std::cerr << "iinv: " << err << "\n";
   }
   std::string content = report::render_machine_report(o.format, programs);

@@ -10,7 +10,7 @@
 #include "cli/certificate_origin.hpp"
 #include "cli/common.hpp"
 #include "cli/output_format.hpp"
-#include "kernel/certificate_json.hpp"
+#include "codec/certificate_json.hpp"
 #include "kernel/kernel.hpp"
 
 namespace iinv::cli {
@@ -52,7 +52,7 @@ FileOutcome verify_file(const std::string& file, const driver::CheckedProgram* s
     }
     return {FileOutcome::Status::unreadable, "", "", "E1002", "not valid JSON" + where, written_by, {}};
   }
-  auto cert = kernel::certificate_from_json(j);
+  auto cert = codec::certificate_from_json(j);
   if (auto* err = std::get_if<std::string>(&cert)) {
     return {FileOutcome::Status::unreadable, "", "", "E1003", "not a certificate: " + *err, written_by, {}};
   }

@@ -4,6 +4,7 @@
 
 #include "design/design_output.hpp"
 #include "report/json_report.hpp"
+#include "report/sarif_report.hpp"
 
 namespace iinv::design {
 

@@ -1,7 +1,7 @@
 #include <fmt/format.h>
 
 #include "design/design_output.hpp"
-#include "kernel/certificate_json.hpp"
+#include "codec/certificate_json.hpp"
 
 namespace iinv::design {
 
@@ -9,7 +9,7 @@ using nlohmann::json;
 
 namespace {
 
-json counts_json(const calc::ResourceTable& r, const calc::ResourceCounts& c) { return kernel::counts_to_json(r, c); }
+json counts_json(const calc::ResourceTable& r, const calc::ResourceCounts& c) { return codec::counts_to_json(r, c); }
 
 std::variant<calc::ResourceCounts, std::string> counts_from_json(const calc::ResourceTable& r, const json& j,
                                                                   const std::string& where) {

@@ -4,7 +4,7 @@
 
 #include "elab/elaborate.hpp"
 #include "elab/loader.hpp"
-#include "kernel/certificate_digest.hpp"
+#include "codec/certificate_digest.hpp"
 #include "lint/lint.hpp"
 #include "scenario/scenario.hpp"
 
@@ -57,7 +57,7 @@ std::vector<kernel::SourceDigest> source_digests(const diag::SourceManager& sour
   std::vector<kernel::SourceDigest> out;
   for (diag::FileId f = 0; f < sources.size(); ++f) {
     const diag::SourceFile& file = sources.file(f);
-    out.push_back({file.name(), kernel::sha256_digest(file.text())});
+    out.push_back({file.name(), codec::sha256_digest(file.text())});
   }
   return out;
 }

@@ -81,7 +81,7 @@ bool task_exists(Context& ctx, const ast::Name& n) {
   if (ctx.model.protocol(n.text) || ctx.model.skills.find(n.text)) return true;
   auto it = ctx.names.find(n.text);
   if (it != ctx.names.end() && (it->second.kind == DeclKind::skill || it->second.kind == DeclKind::protocol)) {
-    ++ctx.passed_over;  // declared but broken: its own error has been reported
+    note_passed_over(ctx);  // declared but broken: its own error has been reported
     return false;
   }
   std::vector<std::string> candidates = names_of(ctx, DeclKind::skill);
@@ -164,7 +164,7 @@ void elaborate_design(Context& ctx, const ast::DesignDecl& d) {
 
 void elaborate_catalogues_and_designs(Context& ctx) {
   for_each_decl<ast::CatalogueDecl>(ctx, [&](const ast::CatalogueDecl& c) {
-    if (ctx.names.at(c.name.text).node == &c) elaborate_catalogue(ctx, c);
+    if (owns_its_name(ctx, c)) elaborate_catalogue(ctx, c);
   });
   for_each_decl<ast::DesignDecl>(ctx, [&](const ast::DesignDecl& d) { elaborate_design(ctx, d); });
 }

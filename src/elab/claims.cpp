@@ -13,7 +13,7 @@ bool side_exists(Context& ctx, const ast::Name& n) {
   auto it = ctx.names.find(n.text);
   if (it != ctx.names.end() && (it->second.kind == DeclKind::skill || it->second.kind == DeclKind::protocol)) {
     // Declared as a side can be but not elaborated (broken, or a re-binding that failed with its own error).
-    ++ctx.passed_over;
+    note_passed_over(ctx);
     return false;
   }
   if (it != ctx.names.end()) {

@@ -14,7 +14,7 @@ std::optional<calc::SkillId> resolve(Context& ctx, const ast::Name& name) {
   if (!id) unknown_name(ctx, name, DeclKind::skill, "E0410");
   // A skill whose own body lost a broken part: counted like a broken name, so that what runs this
   // program is not checked against a demand that is only partly known.
-  if (id && is_incomplete(ctx, name.text)) ++ctx.passed_over;
+  if (id && is_incomplete(ctx, name.text)) note_passed_over(ctx);
   return id;
 }
 

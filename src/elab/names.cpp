@@ -36,7 +36,7 @@ void unknown_name(Context& ctx, const ast::Name& name, DeclKind kind, const char
   if (it != ctx.names.end() && it->second.kind == kind) {
     // Declared as what is wanted but not elaborated: broken (a syntax error), or a re-binding that failed
     // with an error of its own. Reporting this use again would be a follow-on error.
-    ++ctx.passed_over;
+    note_passed_over(ctx);
     return;
   }
   if (it != ctx.names.end()) {
@@ -49,7 +49,7 @@ void unknown_name(Context& ctx, const ast::Name& name, DeclKind kind, const char
   if (!ctx.program.missing.empty()) {
     // An import could not be read (E0101): the name may be one it declares, so reporting it would be a
     // follow-on error. Counted as passed over, so that checks needing the whole declaration are skipped.
-    ++ctx.passed_over;
+    note_passed_over(ctx);
     return;
   }
   diag::Diagnostic& d = ctx.diags.error(name.span, code, fmt::format("unknown {} '{}'", decl_kind_name(kind), name.text));

@@ -8,7 +8,7 @@ namespace iinv::elab {
 
 void elaborate_parts_and_scenarios(Context& ctx) {
   for_each_decl<ast::PartDecl>(ctx, [&](const ast::PartDecl& p) {
-    if (ctx.names.at(p.name.text).node != &p) return;
+    if (!owns_its_name(ctx, p)) return;
     Part part{p.name.text, {}, p.name.span};
     bool ok = true;
     for (const ast::Point& pt : p.polygon) {
@@ -39,7 +39,7 @@ void elaborate_parts_and_scenarios(Context& ctx) {
     if (ok) ctx.model.parts.push_back(std::move(part));
   });
   for_each_decl<ast::ScenarioDecl>(ctx, [&](const ast::ScenarioDecl& s) {
-    if (ctx.names.at(s.name.text).node != &s) return;
+    if (!owns_its_name(ctx, s)) return;
     ctx.model.scenarios.push_back({s.name.text, s.entries, s.name.span});
   });
 }

@@ -17,7 +17,7 @@ const char* decl_kind_name(DeclKind k);
 struct Declared {
   DeclKind kind;
   diag::Span span;
-  const void* node;     // the AST declaration; null for a broken one
+  const void* node;     // the AST declaration (compared by owns_its_name); null for a broken one
   bool broken = false;  // dropped by the parser after its name (ast::BrokenDecl): declared, not elaborated
 };
 
@@ -26,9 +26,8 @@ struct Context {
   diag::Diagnostics& diags;
   Model model;
   std::map<std::string, Declared> names;
-  /// Uses of names declared but not elaborated (broken, or failed with an error of their own) that
-  /// unknown_name passed over. A pass compares it before and after a declaration to learn that the
-  /// declaration is incomplete.
+  /// Uses of names declared but not elaborated (broken, or failed with an error of their own) that were
+  /// passed over in silence (note_passed_over). Read through PassedOverWatch, never directly.
   std::size_t passed_over = 0;
   /// Names (and `PROTOCOL/AGENT` keys) elaborated with a part missing for such a reason: checks that need
   /// the whole (an agent's demand against its robot) are skipped, as their errors would be follow-ons.
@@ -39,6 +38,29 @@ struct Context {
 
 /// True when `name` was elaborated without some part (see Context::incomplete).
 bool is_incomplete(const Context& ctx, const std::string& name);
+
+/// Records that a use of a declared but unelaborated name was passed over (its one error is reported where
+/// it is declared), so that the declaration being elaborated comes out incomplete.
+inline void note_passed_over(Context& ctx) { ++ctx.passed_over; }
+
+/// Watches the elaboration of one declaration: `saw_passed_over()` is true once some use inside it was
+/// passed over since the watch began. The passes mark such a declaration incomplete.
+class PassedOverWatch {
+ public:
+  explicit PassedOverWatch(const Context& ctx) : ctx_(ctx), start_(ctx.passed_over) {}
+  bool saw_passed_over() const { return ctx_.passed_over != start_; }
+
+ private:
+  const Context& ctx_;
+  std::size_t start_;
+};
+
+/// True when `decl` is the declaration that owns its name: a duplicate (reported by collect_names) is not,
+/// and the passes skip it.
+template <typename Decl>
+bool owns_its_name(const Context& ctx, const Decl& decl) {
+  return ctx.names.at(decl.name.text).node == &decl;
+}
 
 /// All names of one kind, for "did you mean".
 std::vector<std::string> names_of(const Context& ctx, DeclKind kind);

@@ -26,7 +26,7 @@ class ProtocolBuilder {
 
   calc::Protocol build() {
     protocol_.name = decl_.name.text;
-    const std::size_t passed_over = ctx_.passed_over;
+    const PassedOverWatch watch(ctx_);
     std::set<std::string>& broken = ctx_.broken_agents[decl_.name.text];
     for (const ast::Name& n : decl_.broken_agents) broken.insert(n.text);
     for (const ast::ProtocolItem& item : decl_.items) {
@@ -36,7 +36,7 @@ class ProtocolBuilder {
     for (const ast::ProtocolItem& item : decl_.items) {
       std::visit([&](const auto& i) { add_item(i); }, item);
     }
-    if (ctx_.passed_over != passed_over || !broken.empty()) ctx_.incomplete.insert(decl_.name.text);
+    if (watch.saw_passed_over() || !broken.empty()) ctx_.incomplete.insert(decl_.name.text);
     return std::move(protocol_);
   }
 
@@ -46,11 +46,11 @@ class ProtocolBuilder {
   void add_agents(const ast::AgentItem& item) {
     auto robot = ctx_.model.robots.find(item.robot.text);
     if (robot == ctx_.model.robots.end()) unknown_name(ctx_, item.robot, DeclKind::robot, "E0511");
-    const std::size_t passed_over = ctx_.passed_over;
+    const PassedOverWatch watch(ctx_);
     const calc::Program program = lower_program(ctx_, item.program);
     // A broken skill leaves the demand only partly known, a broken resource the robot's inventory:
     // checking one against the other would report follow-on errors, so these agents are not checked.
-    const bool program_whole = ctx_.passed_over == passed_over;
+    const bool program_whole = !watch.saw_passed_over();
     const bool whole = program_whole && !is_incomplete(ctx_, item.robot.text);
     for (const ast::AgentName& n : item.names) {
       if (auto prev = agents_.find(n.name.text); prev != agents_.end()) {
@@ -116,7 +116,7 @@ class ProtocolBuilder {
     auto it = agents_.find(n.text);
     if (it != agents_.end()) return &it->second;
     if (ctx_.broken_agents[decl_.name.text].count(n.text) > 0) {
-      ++ctx_.passed_over;  // its agent item had a syntax error, reported there
+      note_passed_over(ctx_);  // its agent item had a syntax error, reported there
       return nullptr;
     }
     diag::Diagnostic& d = ctx_.diags.error(n.span, "E0521",
@@ -236,7 +236,7 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
   }
   calc::Protocol p = *base;
   p.name = alias.name.text;
-  const std::size_t passed_over = ctx.passed_over;
+  const PassedOverWatch watch(ctx);
   const std::set<std::string> broken = ctx.broken_agents[alias.base.text];
   ctx.broken_agents[alias.name.text] = broken;
   for (const calc::Agent& a : p.agents) {  // an agent's program stays as incomplete as in the base
@@ -251,7 +251,7 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
     auto agent = std::find_if(p.agents.begin(), p.agents.end(), [&](const calc::Agent& a) { return a.name == agent_name.text; });
     if (agent == p.agents.end()) {
       if (broken.count(agent_name.text) > 0) {
-        ++ctx.passed_over;  // the base's agent item had a syntax error, reported there
+        note_passed_over(ctx);  // the base's agent item had a syntax error, reported there
         continue;
       }
       ctx.diags.error(agent_name.span, "E0532",
@@ -278,7 +278,7 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
                                   robot_name.text, ctx.model.resources[missing].name));
     }
   }
-  if (ctx.passed_over != passed_over || is_incomplete(ctx, alias.base.text)) ctx.incomplete.insert(p.name);
+  if (watch.saw_passed_over() || is_incomplete(ctx, alias.base.text)) ctx.incomplete.insert(p.name);
   add_protocol(ctx, std::move(p), alias.name.span);
 }
 
@@ -286,13 +286,13 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
 
 void elaborate_protocols(Context& ctx) {
   for_each_decl<ast::ProtocolDecl>(ctx, [&](const ast::ProtocolDecl& d) {
-    if (ctx.names.at(d.name.text).node != &d) return;
+    if (!owns_its_name(ctx, d)) return;
     add_protocol(ctx, ProtocolBuilder(ctx, d).build(), d.name.span);
   });
   // Re-bindings may refer to each other in any order: resolve until no progress.
   std::vector<const ast::ProtocolAlias*> pending;
   for_each_decl<ast::ProtocolAlias>(ctx, [&](const ast::ProtocolAlias& a) {
-    if (ctx.names.at(a.name.text).node == &a) pending.push_back(&a);
+    if (owns_its_name(ctx, a)) pending.push_back(&a);
   });
   bool progress = true;
   while (!pending.empty() && progress) {

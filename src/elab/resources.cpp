@@ -32,7 +32,7 @@ void elaborate_resources(Context& ctx) {
   calc::ResourceTable& table = ctx.model.resources;
   std::vector<const ast::ResourceDecl*> decls;
   for_each_decl<ast::ResourceDecl>(ctx, [&](const ast::ResourceDecl& r) {
-    if (ctx.names.at(r.name.text).node != &r) return;  // a duplicate, already reported
+    if (!owns_its_name(ctx, r)) return;  // a duplicate, already reported
     decls.push_back(&r);
     calc::Resource res;
     res.name = r.name.text;
@@ -81,10 +81,10 @@ void elaborate_resources(Context& ctx) {
       for (const ast::Name& p : r.provides.front()) {
         auto id = table.find(p.text);
         if (!id) {
-          const std::size_t passed_over = ctx.passed_over;
+          const PassedOverWatch watch(ctx);
           unknown_name(ctx, p, DeclKind::resource, "E0306");
           // What it provides is not all known: a robot carrying it may serve more than elab can see.
-          if (ctx.passed_over != passed_over) ctx.incomplete.insert(r.name.text);
+          if (watch.saw_passed_over()) ctx.incomplete.insert(r.name.text);
           continue;
         }
         const calc::Resource& target = table[*id];

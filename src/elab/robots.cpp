@@ -7,9 +7,9 @@ namespace iinv::elab {
 
 void elaborate_robots(Context& ctx) {
   for_each_decl<ast::RobotDecl>(ctx, [&](const ast::RobotDecl& r) {
-    if (ctx.names.at(r.name.text).node != &r) return;
+    if (!owns_its_name(ctx, r)) return;
     Robot robot{r.name.text, {}, r.name.span};
-    const std::size_t passed_over = ctx.passed_over;
+    const PassedOverWatch watch(ctx);
     for (const ast::CountedName& item : r.inventory) {
       auto id = ctx.model.resources.find(item.name.text);
       if (!id) {
@@ -24,7 +24,7 @@ void elaborate_robots(Context& ctx) {
       robot.inventory[*id] += item.count;
     }
     // A robot with a broken resource on it serves demands elab cannot see: agents on it are not checked.
-    if (ctx.passed_over != passed_over) ctx.incomplete.insert(r.name.text);
+    if (watch.saw_passed_over()) ctx.incomplete.insert(r.name.text);
     ctx.model.robots.emplace(robot.name, std::move(robot));
   });
 }

@@ -105,7 +105,7 @@ void propagate_incomplete(Context& ctx) {
 void elaborate_skills(Context& ctx) {
   std::vector<const ast::SkillDecl*> decls;
   for_each_decl<ast::SkillDecl>(ctx, [&](const ast::SkillDecl& s) {
-    if (ctx.names.at(s.name.text).node != &s) return;
+    if (!owns_its_name(ctx, s)) return;
     decls.push_back(&s);
     calc::Skill skill;
     skill.name = s.name.text;
@@ -119,24 +119,24 @@ void elaborate_skills(Context& ctx) {
     const ast::SkillDecl& s = *decls[i];
     calc::Skill& skill = ctx.model.skills.at(static_cast<calc::SkillId>(i));
     // A skill that names a broken resource or skill has a demand elab only partly knows.
-    const std::size_t passed_over = ctx.passed_over;
+    const PassedOverWatch watch(ctx);
     if (s.composite) {
       skill.body = lower_program(ctx, s.body);
     } else {
       resolve_uses(ctx, s, skill);
     }
-    if (ctx.passed_over != passed_over) ctx.incomplete.insert(s.name.text);
+    if (watch.saw_passed_over()) ctx.incomplete.insert(s.name.text);
   }
   // Now skills exist: resolve `realizes`, then close the `provides` relation.
   for_each_decl<ast::ResourceDecl>(ctx, [&](const ast::ResourceDecl& r) {
-    if (r.realizes.empty() || ctx.names.at(r.name.text).node != &r) return;
+    if (r.realizes.empty() || !owns_its_name(ctx, r)) return;
     auto rid = resources.find(r.name.text);
     if (!rid || resources[*rid].kind != calc::Kind::mechanics) return;
     auto sid = ctx.model.skills.find(r.realizes.front().text);
     if (!sid) {
-      const std::size_t passed_over = ctx.passed_over;
+      const PassedOverWatch watch(ctx);
       unknown_name(ctx, r.realizes.front(), DeclKind::skill, "E0308");
-      if (ctx.passed_over != passed_over) ctx.incomplete.insert(r.name.text);  // it realizes a broken skill
+      if (watch.saw_passed_over()) ctx.incomplete.insert(r.name.text);  // it realizes a broken skill
       return;
     }
     ctx.model.resources.at(*rid).realizes = *sid;

@@ -1,7 +1,7 @@
 #include "report/json_report.hpp"
 
-#include "kernel/certificate_json.hpp"
-#include "report/proof_text.hpp"
+#include "codec/certificate_json.hpp"
+#include "report/sarif_report.hpp"
 
 #ifndef IINV_VERSION
 #define IINV_VERSION "0.0.0"
@@ -22,13 +22,13 @@ const char* severity(diag::Severity s) {
   return "error";
 }
 
-std::string outcome(const prover::ClaimResult& r) {
+}  // namespace
+
+std::string claim_outcome(const prover::ClaimResult& r) {
   if (!r.kernel.accepted()) return "kernel-rejected";
   if (r.verdict == prover::Verdict::unknown) return "unknown";
   return r.as_written ? "as-written" : "not-as-written";
 }
-
-}  // namespace
 
 json position(const diag::SourceManager& sources, diag::Span span) {
   if (span.file >= sources.size()) return {{"file", ""}, {"line", 0}, {"column", 0}};
@@ -47,10 +47,10 @@ json diagnostic_json(const diag::SourceManager& sources, const diag::Diagnostic&
 
 json direction_json(const calc::ResourceTable& r, const prover::DirectionResult& d) {
   json least = json::array();
-  for (const calc::ResourceCounts& c : d.least.least_additions) least.push_back(kernel::counts_to_json(r, c));
+  for (const calc::ResourceCounts& c : d.least.least_additions) least.push_back(codec::counts_to_json(r, c));
   json j = {{"from", d.from->name},
             {"to", d.to->name},
-            {"additions", kernel::counts_to_json(r, d.extra)},
+            {"additions", codec::counts_to_json(r, d.extra)},
             {"served", d.feasibility.status == prover::Feasibility::Status::feasible},
             {"least_additions", std::move(least)},
             {"least_additions_capped", d.least.alternatives_capped},
@@ -79,7 +79,7 @@ json check_report_json(const std::vector<driver::CheckedProgram>& programs) {
                         {"verdict", c.result.verdict == prover::Verdict::holds     ? "holds"
                                     : c.result.verdict == prover::Verdict::refuted ? "refuted"
                                                                                    : "unknown"},
-                        {"outcome", outcome(c.result)},
+                        {"outcome", claim_outcome(c.result)},
                         {"kernel", c.result.kernel.accepted() ? "accepted" : kernel::rejection_name(c.result.kernel.rejection)},
                         {"search_nodes", c.result.nodes},
                         {"directions", std::move(dirs)}});
@@ -88,52 +88,6 @@ json check_report_json(const std::vector<driver::CheckedProgram>& programs) {
   }
   return {{"format", "iinv-report"}, {"version", report_version}, {"tool", std::string("iinv ") + IINV_VERSION},
           {"exit_code", driver::exit_code(programs)}, {"files", std::move(files)}};
-}
-
-json sarif_report(const std::vector<driver::CheckedProgram>& programs) {
-  json results = json::array();
-  auto region = [](const json& pos) {
-    return json{{"startLine", pos["line"]}, {"startColumn", pos["column"]}, {"endLine", pos["end_line"]},
-                {"endColumn", pos["end_column"]}};
-  };
-  // Code-scanning services resolve URIs against the repository root: drop a leading "./".
-  auto uri = [](std::string file) { return file.rfind("./", 0) == 0 ? file.substr(2) : file; };
-  auto location = [&](const json& pos) {
-    return json::array({{{"physicalLocation",
-                          {{"artifactLocation", {{"uri", uri(pos["file"].get<std::string>())}}}, {"region", region(pos)}}}}});
-  };
-  for (const driver::CheckedProgram& p : programs) {
-    for (const diag::Diagnostic& d : p.diags.items()) {
-      const json pos = position(*p.sources, d.span);
-      results.push_back({{"ruleId", d.code.empty() ? "iinv" : d.code},
-                         {"level", d.severity == diag::Severity::error ? "error" : "warning"},
-                         {"message", {{"text", d.message + (d.help ? " (" + *d.help + ")" : "")}}},
-                         {"locations", location(pos)}});
-    }
-    for (const driver::CheckedClaim& c : p.claims) {
-      const std::string o = outcome(c.result);
-      if (o == "as-written") continue;
-      std::string text = "claim " + c.source->text + ": ";
-      text += o == "unknown" ? "unknown (search budget ran out)"
-              : o == "kernel-rejected" ? "the kernel rejected the certificate"
-                                       : std::string("does not come out as written: the relation ") +
-                                             (c.result.verdict == prover::Verdict::holds ? "holds" : "is refuted");
-      for (const prover::DirectionResult& d : c.result.directions) {
-        text += "; " + d.from->name + " <= " + d.to->name + " needs R* = " + format_least(p.model.resources, d.least) +
-                ", k* = " + std::to_string(d.channels.unmatched_bits);
-      }
-      results.push_back({{"ruleId", o == "unknown" ? "claim-unknown" : "claim-fails"},
-                         {"level", o == "unknown" ? "warning" : "error"},
-                         {"message", {{"text", text}}},
-                         {"locations", location(position(*p.sources, c.source->span))}});
-    }
-  }
-  json rules = json::array({{{"id", "claim-fails"}, {"shortDescription", {{"text", "A claim does not come out as written"}}}},
-                            {{"id", "claim-unknown"}, {"shortDescription", {{"text", "A claim's search ran out of budget"}}}}});
-  return {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
-          {"version", "2.1.0"},
-          {"runs", json::array({{{"tool", {{"driver", {{"name", "iinv"}, {"version", IINV_VERSION}, {"rules", rules}}}}},
-                                 {"results", std::move(results)}}})}};
 }
 
 std::string render_machine_report(const std::string& format, const std::vector<driver::CheckedProgram>& programs) {

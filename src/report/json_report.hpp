@@ -1,5 +1,6 @@
 #pragma once
-/// Machine-readable results (schemas/report.schema.json) and SARIF 2.1.0 for CI annotations.
+/// Machine-readable results (schemas/report.schema.json); with `render_machine_report`, also SARIF.
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -12,7 +13,8 @@ inline constexpr int report_version = 1;
 
 nlohmann::json direction_json(const calc::ResourceTable& resources, const prover::DirectionResult& d);
 nlohmann::json check_report_json(const std::vector<driver::CheckedProgram>& programs);
-nlohmann::json sarif_report(const std::vector<driver::CheckedProgram>& programs);
+/// A claim's outcome as reports name it: as-written, not-as-written, unknown or kernel-rejected.
+std::string claim_outcome(const prover::ClaimResult& r);
 /// A span as `{file, line, column, end_line, end_column}`, the location every JSON report uses.
 nlohmann::json position(const diag::SourceManager& sources, diag::Span span);
 nlohmann::json diagnostic_json(const diag::SourceManager& sources, const diag::Diagnostic& d);

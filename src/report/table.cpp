@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "kernel/certificate_json.hpp"
+#include "codec/certificate_json.hpp"
 
 namespace iinv::report {
 
@@ -146,12 +146,12 @@ nlohmann::json signature_json(const calc::ResourceTable& r, const calc::SkillTab
   for (const calc::AgentSignature& a : sig.agents) {
     agents.push_back({{"agent", a.agent->name}, {"count", a.agent->count}, {"robot", a.agent->robot},
                       {"program", calc::format_program(skills, a.agent->program)},
-                      {"demand", kernel::counts_to_json(r, a.demand.units)}, {"uses", kernel::counts_to_json(r, a.cover)}});
+                      {"demand", codec::counts_to_json(r, a.demand.units)}, {"uses", codec::counts_to_json(r, a.cover)}});
   }
   return {{"format", "iinv-signature"}, {"version", 1}, {"protocol", sig.protocol->name}, {"agents", std::move(agents)},
-          {"offboard", kernel::counts_to_json(r, sig.protocol->offboard)}, {"channels", sig.channel_count()},
+          {"offboard", codec::counts_to_json(r, sig.protocol->offboard)}, {"channels", sig.channel_count()},
           {"bits_per_round", sig.bits_per_round()}, {"state_bits", sig.state_bits(r)},
-          {"total", kernel::counts_to_json(r, sig.pool())}};
+          {"total", codec::counts_to_json(r, sig.pool())}};
 }
 
 }  // namespace iinv::report

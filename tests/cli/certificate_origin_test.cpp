@@ -10,7 +10,7 @@
 
 #include "cli/certificate_origin.hpp"
 #include "cli_fixture.hpp"
-#include "kernel/certificate_json.hpp"
+#include "codec/certificate_json.hpp"
 #include "kernel/kernel.hpp"
 
 namespace {
@@ -44,7 +44,7 @@ enum class Verifier { kernel_alone, with_digest, against_spec };
 
 // What `iinv verify` would say of a certificate's JSON: accepted or not.
 bool accepted(const json& j, Verifier v, const iinv::driver::CheckedProgram& program) {
-  auto read = iinv::kernel::certificate_from_json(j);
+  auto read = iinv::codec::certificate_from_json(j);
   if (std::holds_alternative<std::string>(read)) return false;
   const auto& cert = std::get<iinv::kernel::Certificate>(read);
   if (!iinv::kernel::check_certificate(cert).accepted()) return false;
@@ -61,7 +61,7 @@ TEST(CertificateOrigin, EveryEditOfTheProblemIsRejectedByTheDigestAndByTheSpec) 
   std::size_t mutants = 0, kernel_rejects = 0, digest_rejects = 0, spec_rejects = 0, spec_rejects_undigested = 0;
   for (const auto& c : p.claims) {
     ASSERT_TRUE(c.result.certificate);
-    const json original = iinv::kernel::to_json_with_digests(*c.result.certificate);
+    const json original = iinv::codec::to_json_with_digests(*c.result.certificate);
     ASSERT_TRUE(accepted(original, Verifier::against_spec, p)) << c.source->text;
     std::vector<std::string> paths;
     for (const char* part : {"claim", "resources", "skills", "protocols"}) leaves(original[part], std::string("/") + part, paths);

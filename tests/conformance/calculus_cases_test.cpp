@@ -1,6 +1,6 @@
-// The calculus cases of the shared conformance suite. Expected numbers come from the suite itself: its
-// claims and its R*/k* comments were decided by an independent brute-force reading of docs/language.md §5
-// and cross-checked with an integer-programming encoding (../shared/conformance/README.md).
+// The calculus cases of the external conformance suite (IINV_CONFORMANCE_DIR). Expected numbers come from
+// the suite itself: its claims and its R*/k* comments were decided by an independent brute-force reading of
+// docs/language.md §5 and cross-checked with an integer-programming encoding.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "driver/check.hpp"
+#include "conformance_suite.hpp"
 #include "least_comments.hpp"
 
 namespace iinv::conformance {
@@ -19,7 +20,8 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> calculus_cases() {
   std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(fs::path(IINV_SHARED_DIR) / "conformance" / "calculus")) {
+  if (!conformance_suite::present()) return out;
+  for (const auto& e : fs::directory_iterator(conformance_suite::dir() / "calculus")) {
     if (e.path().extension() == ".iinv") out.push_back(e.path().filename().string());
   }
   std::sort(out.begin(), out.end());
@@ -56,7 +58,7 @@ std::uint64_t cost_of(const calc::ResourceTable& resources, const NameCounts& c)
 
 class CalculusCase : public ::testing::TestWithParam<std::string> {
  protected:
-  fs::path path() const { return fs::path(IINV_SHARED_DIR) / "conformance" / "calculus" / GetParam(); }
+  fs::path path() const { return conformance_suite::dir() / "calculus" / GetParam(); }
 };
 
 TEST_P(CalculusCase, EveryClaimComesOutAsWrittenAndTheKernelAccepts) {
@@ -104,6 +106,10 @@ TEST_P(CalculusCase, LeastAdditionsMatchTheComments) {
     for (const NameCounts& a : found) EXPECT_EQ(cost_of(program.model.resources, a), c.cost) << show(a);
   }
 }
+
+// Without the suite there are no cases: the test below says so rather than passing in silence.
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CalculusCase);
+TEST(ConformanceSuite, IsPresent) { IINV_SKIP_WITHOUT_CONFORMANCE(); }
 
 INSTANTIATE_TEST_SUITE_P(Shared, CalculusCase, ::testing::ValuesIn(calculus_cases()),
                          [](const auto& param_info) {

@@ -10,6 +10,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "conformance_suite.hpp"
 #include "driver/check.hpp"
 
 namespace iinv::conformance {
@@ -32,7 +33,7 @@ void PrintTo(const ExpectedError& e, std::ostream* os) {
 }
 
 std::vector<ExpectedError> expected_errors() {
-  std::ifstream in(fs::path(IINV_SHARED_DIR) / "conformance" / "errors" / "expected.txt");
+  std::ifstream in(conformance_suite::dir() / "errors" / "expected.txt");
   std::vector<ExpectedError> out;
   std::string line;
   while (std::getline(in, line)) {
@@ -62,7 +63,7 @@ class ErrorCase : public ::testing::TestWithParam<ExpectedError> {};
 TEST_P(ErrorCase, DiagnosticAtTheListedPlaceNamesTheWord) {
   const ExpectedError& e = GetParam();
   std::vector<driver::CheckedProgram> programs;
-  programs.push_back(driver::load(fs::path(IINV_SHARED_DIR) / "conformance" / "errors" / e.file));
+  programs.push_back(driver::load(fs::path(IINV_CONFORMANCE_DIR) / "errors" / e.file));
   const driver::CheckedProgram& p = programs.back();
   ASSERT_TRUE(p.input_errors());
   EXPECT_EQ(driver::exit_code(programs), 2);
@@ -81,6 +82,7 @@ TEST_P(ErrorCase, DiagnosticAtTheListedPlaceNamesTheWord) {
   EXPECT_TRUE(found) << "expected " << e.file << ":" << e.line << " with \"" << e.word << "\"; got\n" << seen;
 }
 
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ErrorCase);
 INSTANTIATE_TEST_SUITE_P(Shared, ErrorCase, ::testing::ValuesIn(expected_errors()), [](const auto& param_info) {
   std::string n = fs::path(param_info.param.file).stem().string() + "_line" + std::to_string(param_info.param.line);
   std::replace_if(n.begin(), n.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');

@@ -11,9 +11,10 @@
 
 #include <unistd.h>
 
+#include "conformance_suite.hpp"
 #include "driver/check.hpp"
 #include "format_fixture.hpp"
-#include "kernel/certificate_json.hpp"
+#include "codec/certificate_json.hpp"
 
 namespace iinv::format::testing {
 namespace {
@@ -43,7 +44,7 @@ std::vector<std::string> outcome(const fs::path& file) {
   for (const diag::Diagnostic& d : p.diags.items()) out.push_back(d.code);
   for (const driver::CheckedClaim& c : p.claims) {
     out.push_back(std::to_string(static_cast<int>(c.result.verdict)) + (c.result.as_written ? " as written" : ""));
-    if (c.result.certificate) out.push_back(kernel::to_json(*c.result.certificate).dump());
+    if (c.result.certificate) out.push_back(codec::to_json(*c.result.certificate).dump());
   }
   return out;
 }
@@ -98,8 +99,8 @@ TEST(FormatCorpus, BundledSpecsAreInTheLayout) {
 TEST(FormatCorpus, GoldenSpecsKeepTheirDiagnostics) { check_tree(fs::path(IINV_SOURCE_DIR) / "tests" / "specs"); }
 
 TEST(FormatCorpus, ConformanceSuiteKeepsItsVerdictsAndErrors) {
-  const fs::path suite = fs::path(IINV_SHARED_DIR) / "conformance";
-  if (!fs::exists(suite)) GTEST_SKIP() << "no conformance suite at " << suite << " (it lives outside the repository)";
+  IINV_SKIP_WITHOUT_CONFORMANCE();
+  const fs::path suite = conformance_suite::dir();
   EXPECT_GT(check_tree(suite / "calculus"), 24u);  // 24 cases, most with several claims
   check_tree(suite / "errors");
 }

@@ -43,7 +43,7 @@ function(iinv_add_fuzz name)
 endfunction()
 
 iinv_add_fuzz(parse_fuzz SOURCES parse_fuzz.cpp LIBRARIES iinv_grammar iinv_diag iinv_format LIBS fmt::fmt Boost::headers)
-iinv_add_fuzz(verify_fuzz SOURCES verify_fuzz.cpp LIBRARIES iinv_kernel iinv_calculus
+iinv_add_fuzz(verify_fuzz SOURCES verify_fuzz.cpp LIBRARIES iinv_codec iinv_kernel iinv_calculus
   LIBS fmt::fmt nlohmann_json::nlohmann_json OpenSSL::Crypto)
 # The language server's sessions: its own sources instrumented, the front end and prover linked as built.
 iinv_add_fuzz(lsp_message_fuzz SOURCES lsp_message_fuzz.cpp LIBRARIES iinv_lsp iinv_index LIBS iinv_report iinv_format nlohmann_json::nlohmann_json

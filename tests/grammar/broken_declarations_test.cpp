@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "conformance_suite.hpp"
 #include "elab/elaborate.hpp"
 #include "elab/loader.hpp"
 #include "test_support.hpp"
@@ -200,8 +201,9 @@ TEST(BrokenDeclarations, ADuplicateOfABrokenNameIsStillADuplicate) {
 }
 
 TEST(BrokenDeclarations, ABrokenImportIsStillFollowed) {
-  // The shared conformance suite's lib_a.iinv declares `resource motor : effector;` and nothing else.
-  const fs::path lib_dir = fs::path(IINV_SHARED_DIR) / "conformance" / "errors";
+  // The conformance suite's lib_a.iinv declares `resource motor : effector;` and nothing else.
+  IINV_SKIP_WITHOUT_CONFORMANCE();
+  const fs::path lib_dir = conformance_suite::dir() / "errors";
   ASSERT_TRUE(fs::exists(lib_dir / "lib_a.iinv"));
   EXPECT_EQ(check("import \"lib_a.iinv\" now;\nskill go uses motor;\nskill stop uses brake;\n", lib_dir),
             "1:21: expected ';' after the import, found `now` [E0001]\n"

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "conformance_suite.hpp"
 #include "test_support.hpp"
 
 namespace iinv::grammar::testing {
@@ -30,7 +31,8 @@ std::string read(const fs::path& path) {
 }
 
 TEST(Conformance, CalculusFilesParseWithoutDiagnostics) {
-  const auto files = iinv_files(fs::path(IINV_SHARED_DIR) / "conformance" / "calculus");
+  IINV_SKIP_WITHOUT_CONFORMANCE();
+  const auto files = iinv_files(conformance_suite::dir() / "calculus");
   ASSERT_EQ(files.size(), 24u);  // case-501 ... case-524
   for (const auto& file : files) {
     const std::string text = read(file);
@@ -50,7 +52,8 @@ TEST(Conformance, CalculusFilesParseWithoutDiagnostics) {
 }
 
 TEST(Conformance, ErrorFilesHaveNoSyntaxErrors) {
-  const auto files = iinv_files(fs::path(IINV_SHARED_DIR) / "conformance" / "errors");
+  IINV_SKIP_WITHOUT_CONFORMANCE();
+  const auto files = iinv_files(conformance_suite::dir() / "errors");
   ASSERT_GE(files.size(), 10u);
   for (const auto& file : files) {
     auto p = parse_text(read(file), file.filename().string());
@@ -60,16 +63,18 @@ TEST(Conformance, ErrorFilesHaveNoSyntaxErrors) {
 }
 
 TEST(Conformance, UnknownKindIsKeptWithItsColumn) {
+  IINV_SKIP_WITHOUT_CONFORMANCE();
   // errors/expected.txt: unknown_kind.iinv 1:18 — the kind's span must start there for elab's caret.
-  auto p = parse_text(read(fs::path(IINV_SHARED_DIR) / "conformance" / "errors" / "unknown_kind.iinv"));
+  auto p = parse_text(read(conformance_suite::dir() / "errors" / "unknown_kind.iinv"));
   const auto& r = p->get<ast::ResourceDecl>(0);
   EXPECT_EQ(r.kind.span.begin, 17u);  // 0-based offset of column 18
   EXPECT_EQ(p->text(r.kind.span), "effecter");
 }
 
 TEST(Conformance, MisspeltSkillSpanForDidYouMean) {
+  IINV_SKIP_WITHOUT_CONFORMANCE();
   // errors/expected.txt: misspelt_skill.iinv 3:16 — the skill name inside the program.
-  auto p = parse_text(read(fs::path(IINV_SHARED_DIR) / "conformance" / "errors" / "misspelt_skill.iinv"));
+  auto p = parse_text(read(conformance_suite::dir() / "errors" / "misspelt_skill.iinv"));
   const auto& pusher = p->get<ast::SkillDecl>(2);
   const auto lc = p->sources.file(p->id).line_column(pusher.body.children[0].name.span.begin);
   EXPECT_EQ(lc.line, 3u);

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "driver/check.hpp"
-#include "kernel/certificate_json.hpp"
+#include "codec/certificate_json.hpp"
 #include "kernel/kernel.hpp"
 
 namespace iinv::kernel {
@@ -48,7 +48,7 @@ Decided decide(const std::string& text) {
 
 // Round-trips through JSON, the way `iinv verify` reads a saved certificate, and checks it.
 KernelResult check_json(const json& j) {
-  auto read = certificate_from_json(j);
+  auto read = codec::certificate_from_json(j);
   if (std::holds_alternative<std::string>(read)) return {Rejection::malformed, std::get<std::string>(read)};
   return check_certificate(std::get<Certificate>(read));
 }
@@ -60,7 +60,7 @@ class KernelTest : public ::testing::Test {
   static json certificate(std::size_t claim) {
     const auto& r = decided_->claim(claim);
     EXPECT_TRUE(r.certificate.has_value());
-    return to_json(*r.certificate);
+    return codec::to_json(*r.certificate);
   }
   static Decided* decided_;
 };

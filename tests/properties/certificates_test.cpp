@@ -7,7 +7,7 @@
 
 #include <cstdlib>
 
-#include "kernel/certificate_json.hpp"
+#include "codec/certificate_json.hpp"
 #include "prover/brute_force.hpp"
 #include "random_specs.hpp"
 
@@ -91,7 +91,7 @@ void for_each_decided_claim(std::uint64_t seed, F f) {
 }
 
 kernel::KernelResult check_json(const json& j) {
-  auto read = kernel::certificate_from_json(j);
+  auto read = codec::certificate_from_json(j);
   if (std::holds_alternative<std::string>(read)) return {kernel::Rejection::malformed, std::get<std::string>(read)};
   return kernel::check_certificate(std::get<kernel::Certificate>(read));
 }
@@ -129,7 +129,7 @@ RC_GTEST_PROP(Certificates, EveryEmittedCertificateIsAccepted, ()) {
     RC_ASSERT(r.certificate.has_value());
     RC_ASSERT(r.kernel.accepted());
     // The saved form (JSON) is accepted too: what `iinv verify` reads.
-    RC_ASSERT(check_json(kernel::to_json(*r.certificate)).accepted());
+    RC_ASSERT(check_json(codec::to_json(*r.certificate)).accepted());
   });
   RC_TAG(decided > 0 ? "decided" : "none decided");
 }
@@ -138,7 +138,7 @@ RC_GTEST_PROP(Certificates, EveryMutatedCertificateIsRejected, ()) {
   const auto seed = *rc::gen::inRange<std::uint64_t>(0, 1'000'000);
   using kernel::Rejection;
   for_each_decided_claim(seed, [&](const driver::CheckedProgram& p, const prover::ClaimResult& r) {
-    const json original = kernel::to_json(*r.certificate);
+    const json original = codec::to_json(*r.certificate);
     {
       json m = original;
       m["verdict"] = m["verdict"] == "holds" ? "refuted" : "holds";

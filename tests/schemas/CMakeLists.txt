@@ -3,10 +3,10 @@ find_package(Python3 COMPONENTS Interpreter QUIET)
 if(TARGET iinv AND Python3_FOUND)
   execute_process(COMMAND ${Python3_EXECUTABLE} -c "import jsonschema" RESULT_VARIABLE no_jsonschema OUTPUT_QUIET ERROR_QUIET)
   if(no_jsonschema EQUAL 0)
-    file(GLOB schema_inputs ${CMAKE_SOURCE_DIR}/../shared/conformance/calculus/*.iinv ${CMAKE_SOURCE_DIR}/specs/*.iinv)
-    # The external conformance suite beside the checkout is optional (a clone has only specs/); when it is
+    file(GLOB schema_inputs ${IINV_CONFORMANCE_DIR}/calculus/*.iinv ${CMAKE_SOURCE_DIR}/specs/*.iinv)
+    # The external conformance suite (IINV_CONFORMANCE_DIR) is optional (a clone has only specs/); when it is
     # there, its specs and one input with errors (so diagnostics in the report are validated too) join in.
-    set(several_errors ${CMAKE_SOURCE_DIR}/../shared/conformance/errors/several_errors.iinv)
+    set(several_errors ${IINV_CONFORMANCE_DIR}/errors/several_errors.iinv)
     if(EXISTS ${several_errors})
       list(APPEND schema_inputs ${several_errors})
     endif()

@@ -1,4 +1,4 @@
-#include "kernel/certificate_digest.hpp"
+#include "codec/certificate_digest.hpp"
 
 #include <openssl/evp.h>
 
@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 
-namespace iinv::kernel {
+namespace iinv::codec {
 
 std::string sha256_digest(std::string_view text) {
   std::array<unsigned char, EVP_MAX_MD_SIZE> md{};
@@ -33,4 +33,4 @@ nlohmann::json problem_part(const nlohmann::json& certificate) {
 
 std::string problem_digest(const nlohmann::json& certificate) { return sha256_digest(problem_part(certificate).dump()); }
 
-}  // namespace iinv::kernel
+}  // namespace iinv::codec

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace iinv::kernel {
+namespace iinv::codec {
 
 /// "sha256:" and the hex SHA-256 of `text`.
 std::string sha256_digest(std::string_view text);
@@ -19,4 +19,4 @@ nlohmann::json problem_part(const nlohmann::json& certificate);
 /// the JSON as written or read, so a field the reader does not keep is still covered.
 std::string problem_digest(const nlohmann::json& certificate);
 
-}  // namespace iinv::kernel
+}  // namespace iinv::codec

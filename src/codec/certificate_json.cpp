@@ -1,15 +1,20 @@
-#include "kernel/certificate_json.hpp"
+#include "codec/certificate_json.hpp"
 
-#include "kernel/certificate_digest.hpp"
+#include "codec/certificate_digest.hpp"
 
 #include <functional>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
-namespace iinv::kernel {
+namespace iinv::codec {
 
 using nlohmann::json;
+using kernel::Certificate;
+using kernel::DirectionEvidence;
+using kernel::SourceDigest;
+using kernel::StatedGroup;
+using kernel::TreeEvidence;
 
 namespace {
 
@@ -110,8 +115,8 @@ class Reader {
     if (read_string(field(j, "format", "$"), "$.format") != "iinv-certificate") fail("$.format", "not an iinv certificate");
     const std::uint64_t version = read_uint(field(j, "version", "$"), "$.version");
     // Version 1 leaves have no prices; they are checked by counting alone.
-    if (version < 1 || version > static_cast<std::uint64_t>(certificate_version)) {
-      fail("$.version", fmt::format("unsupported version (this kernel reads 1 to {})", certificate_version));
+    if (version < 1 || version > static_cast<std::uint64_t>(kernel::certificate_version)) {
+      fail("$.version", fmt::format("unsupported version (this kernel reads 1 to {})", kernel::certificate_version));
     }
     read_resources(read_array(field(j, "resources", "$"), "$.resources"));
     read_skills(read_array(field(j, "skills", "$"), "$.skills"));
@@ -481,7 +486,7 @@ json to_json(const Certificate& cert) {
     if (d.better) out["better"] = assignment_to_json(*d.better);
     directions.push_back(std::move(out));
   }
-  json out = {{"format", "iinv-certificate"}, {"version", certificate_version}, {"claim", std::move(claim)},
+  json out = {{"format", "iinv-certificate"}, {"version", kernel::certificate_version}, {"claim", std::move(claim)},
               {"resources", std::move(resources)}, {"skills", std::move(skills)}, {"protocols", std::move(protocols)},
               {"verdict", cert.verdict}, {"directions", std::move(directions)}};
   return out;
@@ -506,4 +511,4 @@ std::variant<Certificate, std::string> certificate_from_json(const json& j) {
   }
 }
 
-}  // namespace iinv::kernel
+}  // namespace iinv::codec

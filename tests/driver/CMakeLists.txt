@@ -1,0 +1,2 @@
+# Unit tests of the driver: exit codes, input expansion, and one program decided end to end in process.
+iinv_add_test(driver_test SOURCES driver_test.cpp LIBS iinv_driver)
