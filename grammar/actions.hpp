@@ -25,9 +25,7 @@ constexpr auto append(M T::*member) {
 /// `(_val.*member).push_back({number, span})` for attributes kept with the place they were written.
 template <typename T, typename M>
 constexpr auto append_number(M T::*member) {
-  return [member](auto& ctx) {
-    (x3::_val(ctx).*member).emplace_back(x3::_attr(ctx).value, x3::_attr(ctx).span);
-  };
+  return [member](auto& ctx) { (x3::_val(ctx).*member).emplace_back(x3::_attr(ctx).value, x3::_attr(ctx).span); };
 }
 
 inline constexpr auto set_val = [](auto& ctx) { x3::_val(ctx) = std::move(x3::_attr(ctx)); };

@@ -84,8 +84,7 @@ std::optional<ast::Import> broken_import(const parse_state& state, const char* b
   return out;
 }
 
-std::vector<ast::Name> broken_agents(const parse_state& state, const char* begin, const char* error,
-                                     const char* end) {
+std::vector<ast::Name> broken_agents(const parse_state& state, const char* begin, const char* error, const char* end) {
   std::vector<ast::Name> out;
   token t = next_token(begin, end);
   if (t.text() != "agent") return out;

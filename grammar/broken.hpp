@@ -27,7 +27,6 @@ std::optional<ast::Import> broken_import(const parse_state& state, const char* b
 
 /// The agent names an `agent` item at `begin` read before it failed at `error` (`agent a, b : R runs ;`).
 /// Empty for any other item.
-std::vector<ast::Name> broken_agents(const parse_state& state, const char* begin, const char* error,
-                                     const char* end);
+std::vector<ast::Name> broken_agents(const parse_state& state, const char* begin, const char* error, const char* end);
 
 }  // namespace iinv::grammar

@@ -161,10 +161,9 @@ struct named_directive : x3::unary_parser<Subject, named_directive<Subject>> {
 
 template <typename Subject>
 constexpr named_directive<typename x3::extension::as_parser<Subject>::value_type> named(const Subject& subject,
-                                                                                       const char* readable) {
+                                                                                        const char* readable) {
   return named_directive<typename x3::extension::as_parser<Subject>::value_type>(x3::as_parser(subject), readable);
 }
-
 
 /// `terminator<Construct, Follows>()`: the `;` that ends a statement. When it is missing but the next
 /// token can only begin what follows (`Follows`: a declaration keyword, or a protocol item), the statement
@@ -216,23 +215,17 @@ struct get_info<iinv::grammar::prim::named_directive<Subject>> {
 template <typename Subject>
 struct get_info<iinv::grammar::prim::nested_directive<Subject>> {
   using result_type = std::string;
-  std::string operator()(const iinv::grammar::prim::nested_directive<Subject>& p) const {
-    return what(p.subject);
-  }
+  std::string operator()(const iinv::grammar::prim::nested_directive<Subject>& p) const { return what(p.subject); }
 };
 template <typename Subject>
 struct get_info<iinv::grammar::prim::annotated_directive<Subject>> {
   using result_type = std::string;
-  std::string operator()(const iinv::grammar::prim::annotated_directive<Subject>& p) const {
-    return what(p.subject);
-  }
+  std::string operator()(const iinv::grammar::prim::annotated_directive<Subject>& p) const { return what(p.subject); }
 };
 template <typename Subject>
 struct get_info<iinv::grammar::prim::span_directive<Subject>> {
   using result_type = std::string;
-  std::string operator()(const iinv::grammar::prim::span_directive<Subject>& p) const {
-    return what(p.subject);
-  }
+  std::string operator()(const iinv::grammar::prim::span_directive<Subject>& p) const { return what(p.subject); }
 };
 // A semantic action does not change what the user was expected to write.
 template <typename Subject, typename Action>

@@ -37,12 +37,11 @@ const char* skip_trivia(const char* p, const char* end) {
 namespace {
 // The first ten start a declaration (is_declaration_keyword relies on the order).
 constexpr std::array<std::string_view, 37> keywords = {
-    "resource", "robot",    "skill",     "protocol", "claim",     "import", "scenario", "part",
-    "catalogue", "design",
-    "has",      "uses",     "runs",      "agent",    "link",      "broadcast", "couple", "through",
-    "with",     "provides", "realizes",  "shared",   "exclusive", "bits",   "cost",     "not",
-    "minimal",  "repeat",   "if",        "then",     "else",      "until",  "skip",     "or",
-    "and",      "by",       "simulation"};
+    "resource",  "robot",   "skill",   "protocol", "claim",     "import", "scenario",  "part",
+    "catalogue", "design",  "has",     "uses",     "runs",      "agent",  "link",      "broadcast",
+    "couple",    "through", "with",    "provides", "realizes",  "shared", "exclusive", "bits",
+    "cost",      "not",     "minimal", "repeat",   "if",        "then",   "else",      "until",
+    "skip",      "or",      "and",     "by",       "simulation"};
 }  // namespace
 
 bool is_keyword(std::string_view word) {

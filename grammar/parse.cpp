@@ -64,7 +64,8 @@ ast::File parse(const diag::SourceManager& sources, diag::FileId file, diag::Dia
         continue;
       }
       if (auto meant = report_no_declaration(diags, state, statement, end)) {
-        if (auto broken = misspelt_declaration(state, statement, end, *meant)) result.broken.push_back(std::move(*broken));
+        if (auto broken = misspelt_declaration(state, statement, end, *meant))
+          result.broken.push_back(std::move(*broken));
       }
       it = recover(statement, statement, end);
     } catch (const x3::expectation_failure<iterator_type>& failure) {

@@ -219,8 +219,6 @@ struct get_info<iinv::grammar::prim::quantity_parser> {
 template <>
 struct get_info<iinv::grammar::prim::string_parser> {
   using result_type = std::string;
-  std::string operator()(const iinv::grammar::prim::string_parser&) const {
-    return "a string in double quotes";
-  }
+  std::string operator()(const iinv::grammar::prim::string_parser&) const { return "a string in double quotes"; }
 };
 }  // namespace boost::spirit::x3

@@ -11,7 +11,7 @@ namespace iinv::grammar {
 namespace {
 
 const std::vector<std::string>& declaration_keywords() {
-  static const std::vector<std::string> words = {"resource", "robot", "skill", "protocol",
+  static const std::vector<std::string> words = {"resource", "robot",  "skill",    "protocol",
                                                  "claim",    "import", "scenario", "part"};
   return words;
 }
@@ -65,8 +65,7 @@ int depth_at(const char* begin, const char* error, const char* end) {
 // block is left for the block to consume.
 const char* skip_to_end(const char* begin, const char* error, const char* end, bool in_block) {
   int depth = depth_at(begin, error, end);
-  for (const char* p = lex::skip_trivia(error < begin ? begin : error, end); p < end;
-       p = lex::skip_trivia(p, end)) {
+  for (const char* p = lex::skip_trivia(error < begin ? begin : error, end); p < end; p = lex::skip_trivia(p, end)) {
     const char* next = lex::token_end(p, end);
     if (p > begin && lex::is_name_start(*p) && lex::is_declaration_keyword(token_text(p, end))) return p;
     if (*p == '{') {
@@ -100,14 +99,14 @@ const char* recover_item(const char* begin, const char* error, const char* end) 
   return skip_to_end(begin, error, end, true);
 }
 
-const char* report_expectation(diag::Diagnostics& diags, const parse_state& state, const char* where,
-                               const char* end, std::string_view which) {
+const char* report_expectation(diag::Diagnostics& diags, const parse_state& state, const char* where, const char* end,
+                               std::string_view which) {
   const char* token = lex::skip_trivia(where, end);
   const diag::Span span = token_span(state, where, end);
   if (which == unterminated_string) {
     // Point at the opening quote, not at the whole rest of the line.
-    diags.error(state.span(token, token + 1), codes::unterminated_string, "unterminated string")
-        .help = "close the string with '\"' on the same line";
+    diags.error(state.span(token, token + 1), codes::unterminated_string, "unterminated string").help =
+        "close the string with '\"' on the same line";
     return where;
   }
   if (which == number_too_large) {
@@ -125,16 +124,17 @@ const char* report_expectation(diag::Diagnostics& diags, const parse_state& stat
   }
   if (is_reserved_word_at(token, end) && names_a_name(expected)) {
     const std::string word(token_text(token, end));
-    diags.error(span, codes::reserved_word,
-                "`" + word + "` is a reserved word and cannot be used as " + expected + place)
+    diags
+        .error(span, codes::reserved_word,
+               "`" + word + "` is a reserved word and cannot be used as " + expected + place)
         .help = "reserved words (docs/language.md §2) are never names; rename it, for example `" + word + "-1`";
     return lex::token_end(token, end);
   }
   diag::Diagnostic& d =
       diags.error(span, codes::syntax, "expected " + expected + place + ", found " + lex::describe_token(token, end));
   // `1,2 m` (a decimal comma): the number ends at the comma.
-  if (token < end - 1 && *token == ',' && follows_number(state.base_, token) && token + 1 == lex::skip_trivia(token + 1, end) &&
-      token[1] >= '0' && token[1] <= '9') {
+  if (token < end - 1 && *token == ',' && follows_number(state.base_, token) &&
+      token + 1 == lex::skip_trivia(token + 1, end) && token[1] >= '0' && token[1] <= '9') {
     const char* first = token;
     while (first > state.base_ && first[-1] >= '0' && first[-1] <= '9') --first;
     const char* last = token + 1;
@@ -163,8 +163,8 @@ bool starts_protocol_item(const char* token, const char* end) {
   return word == "agent" || word == "uses" || word == "link" || word == "broadcast" || word == "couple";
 }
 
-void report_missing_semicolon(diag::Diagnostics& diags, const parse_state& state, const char* begin,
-                              const char* next, const char* end, std::string_view construct) {
+void report_missing_semicolon(diag::Diagnostics& diags, const parse_state& state, const char* begin, const char* next,
+                              const char* end, std::string_view construct) {
   // The last token before `next`, scanned as the lexer sees tokens (comments between are trivia).
   const char* last_begin = nullptr;
   const char* last_end = begin;
@@ -174,8 +174,7 @@ void report_missing_semicolon(diag::Diagnostics& diags, const parse_state& state
     p = last_end;
   }
   auto& d = diags.error(state.span(last_end, last_end), codes::syntax,
-                        "expected ';' after " + std::string(construct) + ", found " +
-                            lex::describe_token(next, end));
+                        "expected ';' after " + std::string(construct) + ", found " + lex::describe_token(next, end));
   d.help = last_begin ? "add ';' after `" + std::string(last_begin, last_end) + "`" : std::string("add ';'");
 }
 
@@ -201,8 +200,9 @@ std::optional<std::string> report_no_declaration(diag::Diagnostics& diags, const
 }
 
 void report_too_deep(diag::Diagnostics& diags, const parse_state& state, const char* where, const char* end) {
-  diags.error(token_span(state, where, end), codes::too_deep,
-              "program nested too deeply (the limit is " + std::to_string(max_nesting_depth) + " levels)")
+  diags
+      .error(token_span(state, where, end), codes::too_deep,
+             "program nested too deeply (the limit is " + std::to_string(max_nesting_depth) + " levels)")
       .help = "split it into named skills";
 }
 

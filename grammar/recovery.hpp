@@ -21,8 +21,8 @@ const char* recover_item(const char* begin, const char* error, const char* end);
 /// Reports a failed expectation: `which` is what X3 expected (a rule name, a literal, a special marker).
 /// Returns where recovery should start: `where`, or past a reserved word misused as a name (so that
 /// `claim a <= skill;` is one error, not a second one for a `skill` statement).
-const char* report_expectation(diag::Diagnostics& diags, const parse_state& state, const char* where,
-                        const char* end, std::string_view which);
+const char* report_expectation(diag::Diagnostics& diags, const parse_state& state, const char* where, const char* end,
+                               std::string_view which);
 
 /// True when the token at `token` starts a new declaration (or is the end of the file): a statement
 /// that stops right before it has only lost its `;`.
@@ -32,13 +32,13 @@ bool starts_protocol_item(const char* token, const char* end);
 
 /// Reports a `;` missing at the end of `construct` (which began at `begin`; the next token is at `next`),
 /// at the end of the statement's last token, where the `;` belongs. The statement is kept.
-void report_missing_semicolon(diag::Diagnostics& diags, const parse_state& state, const char* begin,
-                              const char* next, const char* end, std::string_view construct);
+void report_missing_semicolon(diag::Diagnostics& diags, const parse_state& state, const char* begin, const char* next,
+                              const char* end, std::string_view construct);
 
 /// Reports a statement that starts with no declaration keyword; returns the keyword it suggests instead
 /// (a misspelt `robots` gives "robot"), if any.
 std::optional<std::string> report_no_declaration(diag::Diagnostics& diags, const parse_state& state, const char* where,
-                           const char* end);
+                                                 const char* end);
 
 /// Reports a program nested deeper than max_nesting_depth.
 void report_too_deep(diag::Diagnostics& diags, const parse_state& state, const char* where, const char* end);

@@ -11,6 +11,9 @@
 #include "grammar/primitives.hpp"
 #include "grammar/rules.hpp"
 
+// The rules are laid out as a grammar (alternatives under each other, one construct a line), which
+// clang-format would reflow into expressions.
+// clang-format off
 namespace iinv::grammar {
 
 namespace rules {
@@ -396,3 +399,4 @@ BOOST_SPIRIT_DEFINE(agent_item, uses_item, link_item, broadcast_item, couple_ite
 inline const rules::declaration_type& declaration() { return rules::declaration; }
 
 }  // namespace iinv::grammar
+// clang-format on

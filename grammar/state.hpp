@@ -28,11 +28,11 @@ struct parse_state {
   const char* base_ = nullptr;  // start of the file text: spans are offsets from here
   diag::FileId file_ = 0;
   int depth_ = 0;
-  std::uintptr_t stack_base_ = 0;  // frame address of parse(); the stack grows away from it
-  std::string construct_;  // set by the innermost named rule an expectation failure passes through
-  diag::Diagnostics* diags_ = nullptr;  // where errors recovered inside a block are reported
-  std::size_t errors_ = 0;              // syntax errors so far in this file
-  const char* statement_ = nullptr;     // where the current top-level statement starts
+  std::uintptr_t stack_base_ = 0;         // frame address of parse(); the stack grows away from it
+  std::string construct_;                 // set by the innermost named rule an expectation failure passes through
+  diag::Diagnostics* diags_ = nullptr;    // where errors recovered inside a block are reported
+  std::size_t errors_ = 0;                // syntax errors so far in this file
+  const char* statement_ = nullptr;       // where the current top-level statement starts
   std::vector<ast::Name> broken_agents_;  // agents of the current statement's items dropped after their names
 
   /// True when another nesting level would exceed max_nesting_depth or max_stack_bytes.

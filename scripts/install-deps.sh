@@ -4,6 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git clang libclang-rt-14-dev
+  clang-format-14 clang-tidy-14  # the layout and lint checks (scripts/check-format.sh, check-tidy.sh)
   libboost-dev libeigen3-dev nlohmann-json3-dev libfmt-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   libgraphviz-dev graphviz libbullet-dev libplplot-dev plplot-driver-cairo

@@ -32,7 +32,7 @@ struct CommonOptions {
   std::string protocol = "pusher-steerer";
   double scurve_radius = 1.5;
   std::vector<double> scurve_box{0.51, 0.58, 3.0};  ///< w (along the travel) [m], face length l [m], mass [kg]
-  std::string plot;  ///< arc: the table as a picture (.svg or .png)
+  std::string plot;                                 ///< arc: the table as a picture (.svg or .png)
   std::string scenario;  ///< the spec's scenario with Pusher/Steerer's physical keys (empty: the defaults)
 };
 
@@ -62,19 +62,28 @@ nlohmann::json arc_campaign(const CommonOptions& options) {
       total, options.threads, trial_shard(options.shard),
       [&](std::uint64_t trial) {
         const std::uint64_t case_index = trial / per_case;
-        return run_arc_trial(carriers.binding, settings, boxes[case_index / radii.size()], radii[case_index % radii.size()],
-                             trial_seed(options.seed, trial));
+        return run_arc_trial(carriers.binding, settings, boxes[case_index / radii.size()],
+                             radii[case_index % radii.size()], trial_seed(options.seed, trial));
       },
       progress_line(total, "arc"));
-  nlohmann::json json{{"format", "iinv-sim-arc"}, {"version", 1}, {"seed", options.seed},
-                      {"runs", options.runs}, {"protocol", options.protocol},
-                      {"trial_count", total}, {"trials", nlohmann::json::array()}};
+  nlohmann::json json{{"format", "iinv-sim-arc"},
+                      {"version", 1},
+                      {"seed", options.seed},
+                      {"runs", options.runs},
+                      {"protocol", options.protocol},
+                      {"trial_count", total},
+                      {"trials", nlohmann::json::array()}};
   for (const auto& [trial, result] : results) {
     const std::uint64_t case_index = trial / per_case;
     const ArcBox& box = boxes[case_index / radii.size()];
-    json["trials"].push_back({{"trial", trial}, {"box_w_m", box.w}, {"box_l_m", box.l}, {"box_mass_kg", box.mass},
-                              {"radius_m", radii[case_index % radii.size()]}, {"degrees", result.degrees},
-                              {"capped", result.capped}, {"ending", arc_ending_name(result.ending)},
+    json["trials"].push_back({{"trial", trial},
+                              {"box_w_m", box.w},
+                              {"box_l_m", box.l},
+                              {"box_mass_kg", box.mass},
+                              {"radius_m", radii[case_index % radii.size()]},
+                              {"degrees", result.degrees},
+                              {"capped", result.capped},
+                              {"ending", arc_ending_name(result.ending)},
                               {"steerer_radius_error_m", result.steerer_radius_error},
                               {"steerer_side_slip_m", result.steerer_side_slip},
                               {"pusher_spin_s", result.pusher_spin_time},
@@ -89,7 +98,8 @@ void register_sim_commands(CLI::App& sim_app) {
   sim_app.require_subcommand(1);
   auto options = std::make_shared<CommonOptions>();
 
-  auto* arc = sim_app.add_subcommand("arc", "Pusher/Steerer arc endurance: 3 boxes x 4 radii, degrees before control is lost");
+  auto* arc =
+      sim_app.add_subcommand("arc", "Pusher/Steerer arc endurance: 3 boxes x 4 radii, degrees before control is lost");
   add_common(arc, *options);
   arc->add_option("--plot", options->plot, "draw the table and degrees against radius to FILE (.svg, .png)");
   arc->callback([options] {
@@ -108,9 +118,10 @@ void register_sim_commands(CLI::App& sim_app) {
   auto* scurve = sim_app.add_subcommand("scurve", "S-curve with contact-mode restriction (modes 3-13, 4-12, 5-11)");
   add_common(scurve, *options);
   scurve->add_option("--radius", options->scurve_radius, "semicircle radius [m]");
-  scurve->add_option("--box", options->scurve_box,
-                     "the box: W L M = depth along the travel [m], face length [m], mass [kg] (the paper's: "
-                     "0.51 0.58 3, 0.35 0.23 2, 0.33 0.58 4)")
+  scurve
+      ->add_option("--box", options->scurve_box,
+                   "the box: W L M = depth along the travel [m], face length [m], mass [kg] (the paper's: "
+                   "0.51 0.58 3, 0.35 0.23 2, 0.33 0.58 4)")
       ->expected(3)
       ->check(CLI::Range(0.05, 10.0));
   scurve->callback([options] {
@@ -128,14 +139,23 @@ void register_sim_commands(CLI::App& sim_app) {
                                   trial_seed(options->seed, trial));
         },
         progress_line(total, "scurve"));
-    nlohmann::json json{{"format", "iinv-sim-scurve"}, {"version", 1}, {"seed", options->seed}, {"runs", options->runs},
-                        {"protocol", options->protocol}, {"radius_m", radius}, {"box_w_m", box.w},
-                        {"box_l_m", box.l}, {"box_mass_kg", box.mass},
-                        {"trial_count", total}, {"trials", nlohmann::json::array()}};
+    nlohmann::json json{{"format", "iinv-sim-scurve"},
+                        {"version", 1},
+                        {"seed", options->seed},
+                        {"runs", options->runs},
+                        {"protocol", options->protocol},
+                        {"radius_m", radius},
+                        {"box_w_m", box.w},
+                        {"box_l_m", box.l},
+                        {"box_mass_kg", box.mass},
+                        {"trial_count", total},
+                        {"trials", nlohmann::json::array()}};
     for (const auto& [trial, result] : results) {
       const auto& range = ranges[trial / static_cast<std::uint64_t>(options->runs)];
-      json["trials"].push_back({{"trial", trial}, {"modes", std::to_string(range[0]) + "-" + std::to_string(range[1])},
-                                {"completed", result.completed}, {"distance_m", result.distance},
+      json["trials"].push_back({{"trial", trial},
+                                {"modes", std::to_string(range[0]) + "-" + std::to_string(range[1])},
+                                {"completed", result.completed},
+                                {"distance_m", result.distance},
                                 {"achieved_radius_m", result.achieved_radius},
                                 {"outside_band_fraction", result.outside_band},
                                 {"widest_mode_offset", result.widest_mode_offset}});

@@ -36,8 +36,8 @@ claim not many <=0 bare-11000;
 double seconds_to_decide(const driver::CheckedProgram& p, std::size_t claim, std::uint64_t& nodes) {
   const elab::Claim& c = p.model.claims.at(claim);
   const auto start = std::chrono::steady_clock::now();
-  const prover::ClaimResult r = prover::decide_claim(p.model.resources, p.model.skills, c,
-                                                     *p.model.side(c.lhs), *p.model.side(c.rhs), prover::ProverOptions{});
+  const prover::ClaimResult r = prover::decide_claim(p.model.resources, p.model.skills, c, *p.model.side(c.lhs),
+                                                     *p.model.side(c.rhs), prover::ProverOptions{});
   const prover::DirectionResult least = prover::least_reduction(p.model.resources, p.model.skills, *p.model.side(c.lhs),
                                                                 *p.model.side(c.rhs), prover::ProverOptions{});
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -55,7 +55,9 @@ void array_of_1_vs_11000(benchmark::State& state) {
     one += seconds_to_decide(p, 0, nodes_one) + seconds_to_decide(p, 1, nodes_one);
     many += seconds_to_decide(p, 2, nodes_many) + seconds_to_decide(p, 3, nodes_many);
   }
-  const auto per_iteration = [&](std::uint64_t n) { return static_cast<double>(n) / static_cast<double>(state.iterations()); };
+  const auto per_iteration = [&](std::uint64_t n) {
+    return static_cast<double>(n) / static_cast<double>(state.iterations());
+  };
   state.counters["ratio_11000_to_1"] = many / one;
   state.counters["nodes_1"] = per_iteration(nodes_one);
   state.counters["nodes_11000"] = per_iteration(nodes_many);

@@ -50,7 +50,8 @@ void least_vs_brute_force(benchmark::State& state) {
   shape.min_covers = 5;
   shape.max_covers = 6;
   std::vector<CoveringInstance> instances;
-  for (std::uint64_t seed = 0; seed < 6; ++seed) instances.push_back(covering_instance(seed * 104729 + agents + 16, shape));
+  for (std::uint64_t seed = 0; seed < 6; ++seed)
+    instances.push_back(covering_instance(seed * 104729 + agents + 16, shape));
   double prover_seconds = 0, brute_seconds = 0;
   std::uint64_t tried = 0;
   for (auto _ : state) {
@@ -154,7 +155,8 @@ void least_vs_cbc(benchmark::State& state) {
   shape.group_size = 5;
   shape.max_covers = 40;
   std::vector<CoveringInstance> instances;
-  for (std::uint64_t seed = 0; seed < 3; ++seed) instances.push_back(covering_instance(seed * 104729 + agents + kinds, shape));
+  for (std::uint64_t seed = 0; seed < 3; ++seed)
+    instances.push_back(covering_instance(seed * 104729 + agents + kinds, shape));
   const auto dir = std::filesystem::temp_directory_path() / fmt::format("iinv-cbc-{}", getpid());
   std::filesystem::create_directories(dir);
   double prover_seconds = 0, cbc_seconds_total = 0, slowest_ratio = 1e300;
@@ -180,10 +182,10 @@ void least_vs_cbc(benchmark::State& state) {
       ++compared;
       std::size_t counts = 0;
       for (const calc::DemandGroup& g : in.problem.groups) counts += g.covers.size();
-      std::cerr << fmt::format("cbc {}x{} #{} ({} cover counts): ours {:.4f} s ({}, {}, {} nodes), CBC {:.4f} s ({}), ratio {:.1f}\n",
-                               agents, kinds, i, counts, p, o.complete ? "proved" : "did not finish", o.value, nodes, s,
-                               c.finished ? fmt::format("{}", c.value) : fmt::format("did not finish in {} s", cbc_seconds),
-                               s / p);
+      std::cerr << fmt::format(
+          "cbc {}x{} #{} ({} cover counts): ours {:.4f} s ({}, {}, {} nodes), CBC {:.4f} s ({}), ratio {:.1f}\n",
+          agents, kinds, i, counts, p, o.complete ? "proved" : "did not finish", o.value, nodes, s,
+          c.finished ? fmt::format("{}", c.value) : fmt::format("did not finish in {} s", cbc_seconds), s / p);
     }
   }
   std::filesystem::remove_all(dir);
@@ -195,9 +197,16 @@ void least_vs_cbc(benchmark::State& state) {
   state.counters["instances"] = compared;
 }
 BENCHMARK(least_vs_cbc)
-    ->Args({20, 10})->Args({50, 10})->Args({50, 20})->Args({100, 20})->Args({200, 20})->Args({200, 40})
-    ->Args({400, 20})->Args({400, 40})
-    ->Unit(benchmark::kMillisecond)->Iterations(1);
+    ->Args({20, 10})
+    ->Args({50, 10})
+    ->Args({50, 20})
+    ->Args({100, 20})
+    ->Args({200, 20})
+    ->Args({200, 40})
+    ->Args({400, 20})
+    ->Args({400, 40})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 #endif
 
 }  // namespace

@@ -9,7 +9,9 @@ namespace iinv::bench {
 
 CoveringInstance covering_instance(std::uint64_t seed, const InstanceShape& shape) {
   std::mt19937_64 rng(seed);
-  auto pick = [&](std::uint64_t lo, std::uint64_t hi) { return std::uniform_int_distribution<std::uint64_t>(lo, hi)(rng); };
+  auto pick = [&](std::uint64_t lo, std::uint64_t hi) {
+    return std::uniform_int_distribution<std::uint64_t>(lo, hi)(rng);
+  };
   CoveringInstance in;
   in.agents = shape.agents;
   // Kinds by level, bottom first; a kind provides one or two kinds of the level below and costs a bit more
@@ -73,7 +75,8 @@ CoveringInstance covering_instance(std::uint64_t seed, const InstanceShape& shap
   }
   // B's instances, over every kind: which of them to use, and for whom, is the choice.
   for (std::size_t i = 0; i < shape.agents * shape.offered_per_agent; ++i) {
-    const calc::ResourceId r = pick(0, 3) == 0 ? effectors[pick(0, effectors.size() - 1)] : shared[pick(0, shared.size() - 1)];
+    const calc::ResourceId r =
+        pick(0, 3) == 0 ? effectors[pick(0, effectors.size() - 1)] : shared[pick(0, shared.size() - 1)];
     in.problem.available[calc::on_body][r] += 1;
   }
   return in;

@@ -19,11 +19,11 @@ struct CoveringInstance {
 /// any of the kinds above it (chains `levels` long), and costlier providers serve more at once.
 struct InstanceShape {
   std::size_t agents = 8;
-  std::size_t kinds = 8;          // shared kinds
-  std::size_t levels = 2;         // length of the longest `provides` chain
-  std::size_t group_size = 2;     // identical agents per group, at most (drawn from 1 to it when `mixed_groups`)
+  std::size_t kinds = 8;       // shared kinds
+  std::size_t levels = 2;      // length of the longest `provides` chain
+  std::size_t group_size = 2;  // identical agents per group, at most (drawn from 1 to it when `mixed_groups`)
   bool mixed_groups = false;
-  std::size_t demanded = 3;       // shared kinds demanded per agent, at most
+  std::size_t demanded = 3;           // shared kinds demanded per agent, at most
   std::size_t offered_per_agent = 1;  // B's instances per agent of A, spread over the kinds
   /// Demands are drawn again (up to 64 times) until they have this many minimal covers: keeps the number of
   /// choices per agent, and so the brute force's work, in a known band.

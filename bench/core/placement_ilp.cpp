@@ -17,8 +17,8 @@ namespace iinv::bench {
 // excluded R: sum over t of an indicator "m_t >= R_t"... written as: not all of R's resources at R's
 // counts, through binaries w[R][t] <= m_t / R_t and sum_t w[R][t] <= |R| - 1 (R is then not contained).
 // Minimise sum cost(t) * m[t][p].
-CbcAnswer cbc_least_additions(const calc::ResourceTable& resources, const calc::CoveringProblem& problem,
-                              int seconds, const std::vector<calc::ResourceCounts>& excluded) {
+CbcAnswer cbc_least_additions(const calc::ResourceTable& resources, const calc::CoveringProblem& problem, int seconds,
+                              const std::vector<calc::ResourceCounts>& excluded) {
   CoinModel m;
   std::map<std::pair<calc::ResourceId, int>, std::map<int, double>> usage;  // (t, pool) -> column -> coefficient
   std::map<std::pair<calc::ResourceId, int>, double> constant;
@@ -115,8 +115,8 @@ CbcAnswer cbc_least_additions(const calc::ResourceTable& resources, const calc::
   return out;
 }
 
-CbcAll cbc_every_least_addition(const calc::ResourceTable& resources, const calc::CoveringProblem& problem,
-                                int seconds, std::size_t cap) {
+CbcAll cbc_every_least_addition(const calc::ResourceTable& resources, const calc::CoveringProblem& problem, int seconds,
+                                std::size_t cap) {
   CbcAll out;
   std::vector<calc::ResourceCounts> found;
   out.finished = true;

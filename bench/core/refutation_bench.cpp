@@ -88,8 +88,12 @@ void refute_one_short(benchmark::State& state) {
   state.counters["counting_time_over_lp"] = counting_seconds / lp_seconds;
 }
 BENCHMARK(refute_one_short)
-    ->Args({20, 10})->Args({100, 20})->Args({200, 40})->Args({400, 40})
-    ->Unit(benchmark::kMillisecond)->Iterations(1);
+    ->Args({20, 10})
+    ->Args({100, 20})
+    ->Args({200, 40})
+    ->Args({400, 40})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace iinv::bench

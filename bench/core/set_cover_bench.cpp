@@ -38,7 +38,7 @@ const Shape shapes[] = {
 };
 
 calc::ClaimStatement claim_of(const std::string& from, const std::string& to, const calc::ResourceCounts& r,
-                                bool minimal) {
+                              bool minimal) {
   calc::ClaimStatement c;
   c.lhs = from;
   c.rhs = to;
@@ -67,8 +67,8 @@ void set_cover(benchmark::State& state) {
       const double reduce_seconds = since(start);
       if (d.unknown || !d.least.complete) {
         // Flagged, never wrong; counted and shown, so the table says where the pricing falls short.
-        std::cerr << fmt::format("set cover #{:2} {} kinds x {} providers: R* not decided in {:.3f} s ({})\n", i, s.kinds,
-                                 s.providers, reduce_seconds, d.unknown_reason);
+        std::cerr << fmt::format("set cover #{:2} {} kinds x {} providers: R* not decided in {:.3f} s ({})\n", i,
+                                 s.kinds, s.providers, reduce_seconds, d.unknown_reason);
         ++undecided;
         continue;
       }
@@ -85,7 +85,8 @@ void set_cover(benchmark::State& state) {
           prover::decide_claim(r, p.model.skills, claim_of("need", "base", short_of, false), need, base, options);
       const double check_seconds = since(start);
       if (minimal.verdict != prover::Verdict::holds || !minimal.kernel.accepted()) disagree("R* minimal not proved");
-      if (refuted.verdict != prover::Verdict::refuted || !refuted.kernel.accepted()) disagree("R* less one not refuted");
+      if (refuted.verdict != prover::Verdict::refuted || !refuted.kernel.accepted())
+        disagree("R* less one not refuted");
       const CbcAll cbc = cbc_every_least_addition(r, d.problem, 60);
       if (!cbc.finished) disagree(fmt::format("instance {}: CBC did not finish", i));
       if (static_cast<double>(d.least.value) != cbc.value) {
@@ -95,7 +96,8 @@ void set_cover(benchmark::State& state) {
       const std::set<calc::ResourceCounts> theirs(cbc.least.begin(), cbc.least.end());
       if (!d.least.alternatives_capped && ours != theirs) disagree(fmt::format("instance {}: the R* lists differ", i));
       std::cerr << fmt::format(
-          "set cover #{:2} {} kinds x {} providers ({}-{} each, B {} free, {} agent(s)): R* cost {} ({} tie(s), {} covers "
+          "set cover #{:2} {} kinds x {} providers ({}-{} each, B {} free, {} agent(s)): R* cost {} ({} tie(s), {} "
+          "covers "
           "listed): reduce {:.3f} s, check 2 claims {:.3f} s; CBC every R* {:.3f} s\n",
           i, s.kinds, s.providers, s.lo, s.hi, s.supplied, s.second ? 2 : 1, d.least.value, ours.size(),
           d.problem.groups.empty() ? 0 : d.problem.groups[0].covers.size(), reduce_seconds, check_seconds, cbc.seconds);

@@ -10,7 +10,9 @@ namespace iinv::bench {
 
 SetCoverSpec set_cover_spec(std::uint64_t seed, const SetCoverShape& shape) {
   std::mt19937_64 rng(seed);
-  auto pick = [&](std::uint64_t lo, std::uint64_t hi) { return std::uniform_int_distribution<std::uint64_t>(lo, hi)(rng); };
+  auto pick = [&](std::uint64_t lo, std::uint64_t hi) {
+    return std::uniform_int_distribution<std::uint64_t>(lo, hi)(rng);
+  };
   SetCoverSpec out;
   std::string& t = out.text;
   // A base kind costs 3 to 9; a provider of k kinds costs about what two of them would, give or take, so
@@ -47,7 +49,8 @@ SetCoverSpec set_cover_spec(std::uint64_t seed, const SetCoverShape& shape) {
     std::sort(half.begin(), half.end());
     out.demands.push_back(half);
   }
-  for (std::size_t a = 0; a < out.demands.size(); ++a) t += fmt::format("skill survey{} uses {};\n", a, kinds_list(out.demands[a]));
+  for (std::size_t a = 0; a < out.demands.size(); ++a)
+    t += fmt::format("skill survey{} uses {};\n", a, kinds_list(out.demands[a]));
   t += fmt::format("robot kit has {};\n", kinds_list(every));
   // B's agent looks at what its providers provide, on a robot carrying just them: its signature is them.
   std::vector<std::size_t> providers(shape.providers);

@@ -7,9 +7,9 @@
 #include <map>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <CbcModel.hpp>
 #include <OsiClpSolverInterface.hpp>
-#include <fmt/format.h>
 
 #include "design/team_search.hpp"
 
@@ -20,8 +20,8 @@ std::vector<Point> pareto(std::vector<Point> all) {
   for (const Point& a : all) {
     bool beaten = false;
     for (const Point& b : all) {
-      const bool weakly = std::get<0>(b) <= std::get<0>(a) && std::get<1>(b) <= std::get<1>(a) &&
-                          std::get<2>(b) <= std::get<2>(a);
+      const bool weakly =
+          std::get<0>(b) <= std::get<0>(a) && std::get<1>(b) <= std::get<1>(a) && std::get<2>(b) <= std::get<2>(a);
       if (weakly && b != a) beaten = true;
     }
     if (!beaten && std::find(front.begin(), front.end(), a) == front.end()) front.push_back(a);

@@ -47,7 +47,7 @@ struct CbcResult {
   bool feasible = false;
   std::uint64_t cost = 0;
   std::uint64_t bodies = 0;
-  double seconds = 0;     // CBC's solves alone (not writing or reading the file)
+  double seconds = 0;  // CBC's solves alone (not writing or reading the file)
 };
 CbcResult cbc_least(const design::TeamProblem& p, std::uint64_t max_bodies, const std::filesystem::path& dir,
                     double seconds);

@@ -30,9 +30,9 @@ using namespace iinv;
 using Clock = bench::ThreadClock;
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-constexpr std::uint64_t our_budget = 200'000;  // search nodes per query: a run that needs more says so
-constexpr double cbc_seconds = 20;        // per least-cost solve
-constexpr double cbc_front_seconds = 60;  // per front (the chain of solves)
+constexpr std::uint64_t our_budget = 200'000;           // search nodes per query: a run that needs more says so
+constexpr double cbc_seconds = 20;                      // per least-cost solve
+constexpr double cbc_front_seconds = 60;                // per front (the chain of solves)
 constexpr std::uint64_t brute_force_nodes = 5'000'000;  // the prover's nodes over all teams of one lab
 
 [[noreturn]] void disagree(const std::string& what) {
@@ -131,10 +131,11 @@ void front_vs_brute_force(benchmark::State& state) {
                                text(brute)));
         }
         totals.add(shape, baseline, ours);
-        std::cerr << fmt::format("brute {:<11} {:>2} types x {:>3} agents #{}: front {}; ours {:.4f} s, brute force "
-                                 "{:.4f} s{}, ratio {:.1f}",
-                                 bench::shape_name(shape), size.types, size.agents, seed, text(points(r)), ours,
-                                 baseline, bf.finished ? "" : " (unfinished: node budget)", baseline / ours)
+        std::cerr << fmt::format(
+                         "brute {:<11} {:>2} types x {:>3} agents #{}: front {}; ours {:.4f} s, brute force "
+                         "{:.4f} s{}, ratio {:.1f}",
+                         bench::shape_name(shape), size.types, size.agents, seed, text(points(r)), ours, baseline,
+                         bf.finished ? "" : " (unfinished: node budget)", baseline / ours)
                   << std::endl;
       }
     }
@@ -142,7 +143,11 @@ void front_vs_brute_force(benchmark::State& state) {
   totals.report(state);
 }
 BENCHMARK(front_vs_brute_force)
-    ->Args({4, 6})->Args({6, 8})->Args({8, 10})->Unit(benchmark::kMillisecond)->Iterations(1);
+    ->Args({4, 6})
+    ->Args({6, 8})
+    ->Args({8, 10})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 struct TempDir {
   std::filesystem::path path = std::filesystem::temp_directory_path() / fmt::format("iinv-design-cbc-{}", getpid());
@@ -176,13 +181,16 @@ void least_vs_cbc(benchmark::State& state) {
                                cbc_served ? std::to_string(c.cost) : "none"));
         }
         totals.add(shape, c.seconds, ours);
-        std::cerr << fmt::format("least {:<11} {:>2} types x {:>3} agents #{}: ours {:.4f} s ({}, {}, {} team nodes), "
-                                 "CBC {:.4f} s ({}), ratio {:.1f}",
-                                 bench::shape_name(shape), size.types, size.agents, seed, ours,
-                                 proved ? "proved" : "unfinished", served ? std::to_string(least.cost) : "none",
-                                 least.nodes, c.seconds,
-                                 !c.finished ? "unfinished" : cbc_served ? std::to_string(c.cost) : "none",
-                                 c.seconds / ours)
+        std::cerr << fmt::format(
+                         "least {:<11} {:>2} types x {:>3} agents #{}: ours {:.4f} s ({}, {}, {} team nodes), "
+                         "CBC {:.4f} s ({}), ratio {:.1f}",
+                         bench::shape_name(shape), size.types, size.agents, seed, ours,
+                         proved ? "proved" : "unfinished", served ? std::to_string(least.cost) : "none", least.nodes,
+                         c.seconds,
+                         !c.finished  ? "unfinished"
+                         : cbc_served ? std::to_string(c.cost)
+                                      : "none",
+                         c.seconds / ours)
                   << std::endl;
       }
     }
@@ -210,11 +218,12 @@ void front_vs_cbc(benchmark::State& state) {
                                text(c.front)));
         }
         totals.add(shape, c.seconds, ours);
-        std::cerr << fmt::format("front {:<11} {:>2} types x {:>3} agents #{}: {} ({}); ours {:.4f} s, CBC {:.4f} s "
-                                 "({}), ratio {:.1f}",
-                                 bench::shape_name(shape), size.types, size.agents, seed, text(points(r)),
-                                 proved ? "proved" : "unfinished", ours, c.seconds,
-                                 c.finished ? "finished" : "unfinished", c.seconds / ours)
+        std::cerr << fmt::format(
+                         "front {:<11} {:>2} types x {:>3} agents #{}: {} ({}); ours {:.4f} s, CBC {:.4f} s "
+                         "({}), ratio {:.1f}",
+                         bench::shape_name(shape), size.types, size.agents, seed, text(points(r)),
+                         proved ? "proved" : "unfinished", ours, c.seconds, c.finished ? "finished" : "unfinished",
+                         c.seconds / ours)
                   << std::endl;
       }
     }

@@ -160,9 +160,10 @@ std::string substitutes_lab(Writer& w, const LabSize& size) {
   std::vector<std::string> carried;  // what a robot may carry: a basic sensor or one of its providers
   w.out << "resource drive : effector;\n";
   for (int b = 0; b < basics; ++b) {
-    w.out << fmt::format("resource b{0} : sensor;\nresource pa{0} : sensor provides b{0};\nresource pb{0} : sensor "
-                         "provides b{0};\n",
-                         b);
+    w.out << fmt::format(
+        "resource b{0} : sensor;\nresource pa{0} : sensor provides b{0};\nresource pb{0} : sensor "
+        "provides b{0};\n",
+        b);
     for (const char* prefix : {"b", "pa", "pb"}) {
       names.push_back(fmt::format("{}{}", prefix, b));
       carried.push_back(names.back());

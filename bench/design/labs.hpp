@@ -14,8 +14,8 @@ enum class Shape {
   substitutes,  // every sensor has two providers, robots carry either: many covers per demand
   scarce,       // every type is limited to a few bodies, a total just above the task's agents
 };
-inline const std::vector<Shape> all_shapes = {Shape::random, Shape::specialists, Shape::correlated,
-                                              Shape::substitutes, Shape::scarce};
+inline const std::vector<Shape> all_shapes = {Shape::random, Shape::specialists, Shape::correlated, Shape::substitutes,
+                                              Shape::scarce};
 const char* shape_name(Shape s);
 
 struct LabSize {

@@ -45,7 +45,8 @@ std::string generated_spec(std::size_t target_bytes) {
     out += "skill move-" + n + " uses motor-" + n + ";\n";
     out += "skill look-" + n + " uses eye-" + n + ";\n";
     out += "skill task-" + n + " = repeat (move-" + n + " | look-" + n + ")" + " ; look-" + half + ";\n";
-    out += "protocol team-" + n + " {\n  agent a, b : bot-" + n + " runs task-" + n + ";\n  link a <-> b : sync bits 8;\n}\n";
+    out += "protocol team-" + n + " {\n  agent a, b : bot-" + n + " runs task-" + n +
+           ";\n  link a <-> b : sync bits 8;\n}\n";
   }
   return out;
 }
@@ -69,7 +70,8 @@ double time_ms(F&& f) {
 void run(const fs::path& file, const std::string& text, int repeats) {
   // Baseline: the front end alone, in this process.
   std::vector<double> front;
-  for (int i = 0; i < std::max(3, repeats / 5); ++i) front.push_back(time_ms([&] { (void)iinv::lsp::analyze(file, text); }));
+  for (int i = 0; i < std::max(3, repeats / 5); ++i)
+    front.push_back(time_ms([&] { (void)iinv::lsp::analyze(file, text); }));
   const auto analysis = iinv::lsp::analyze(file, text);
   // Positions of names to ask about, spread over the file: every k-th occurrence.
   std::vector<json> names;
@@ -95,23 +97,31 @@ void run(const fs::path& file, const std::string& text, int repeats) {
   for (int i = 0; i < repeats; ++i) {
     edited.push_back(i % 2 ? '\n' : ' ');  // one character, at the end
     diag.push_back(time_ms([&] {
-      c.notify("textDocument/didChange", {{"textDocument", {{"uri", uri}, {"version", i + 2}}}, {"contentChanges", {{{"text", edited}}}}});
+      c.notify("textDocument/didChange",
+               {{"textDocument", {{"uri", uri}, {"version", i + 2}}}, {"contentChanges", {{{"text", edited}}}}});
       c.diagnostics(file, std::chrono::minutes(5));
     }));
-    const json at = {{"textDocument", {{"uri", uri}}}, {"position", names.empty() ? json({{"line", 0}, {"character", 0}}) : names[static_cast<std::size_t>(i) % names.size()]}};
+    const json at = {{"textDocument", {{"uri", uri}}},
+                     {"position", names.empty() ? json({{"line", 0}, {"character", 0}})
+                                                : names[static_cast<std::size_t>(i) % names.size()]}};
     hover.push_back(time_ms([&] { c.request("textDocument/hover", at, std::chrono::minutes(5)); }));
     completion.push_back(time_ms([&] { c.request("textDocument/completion", at, std::chrono::minutes(5)); }));
     definition.push_back(time_ms([&] { c.request("textDocument/definition", at, std::chrono::minutes(5)); }));
     json ref = at;
     ref["context"] = {{"includeDeclaration", true}};
     references.push_back(time_ms([&] { c.request("textDocument/references", ref, std::chrono::minutes(5)); }));
-    symbols.push_back(time_ms([&] { c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", uri}}}}, std::chrono::minutes(5)); }));
+    symbols.push_back(time_ms([&] {
+      c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", uri}}}}, std::chrono::minutes(5));
+    }));
   }
   c.request("shutdown", nullptr, std::chrono::minutes(5));
   c.notify("exit", nullptr);
   const Stats f = stats(front), d = stats(diag);
-  std::printf("%-28s %8zu B  open %8.1f ms  front end %7.2f ms\n", file.filename().c_str(), text.size(), open_ms, f.median_ms);
-  auto row = [](const char* what, const Stats& s) { std::printf("    %-22s median %8.2f ms   worst %8.2f ms\n", what, s.median_ms, s.worst_ms); };
+  std::printf("%-28s %8zu B  open %8.1f ms  front end %7.2f ms\n", file.filename().c_str(), text.size(), open_ms,
+              f.median_ms);
+  auto row = [](const char* what, const Stats& s) {
+    std::printf("    %-22s median %8.2f ms   worst %8.2f ms\n", what, s.median_ms, s.worst_ms);
+  };
   row("diagnostics after edit", d);
   row("hover", stats(hover));
   row("completion", stats(completion));

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <string>
 #include <numbers>
 #include <random>
+#include <string>
 
 #include "mems/actuator_array.hpp"
 #include "mems/equilibria.hpp"
@@ -94,8 +94,16 @@ BENCHMARK(BM_PlanGripper)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillis
 std::vector<std::pair<std::string, Polygon>> sorting_set(int which) {
   auto make = [](const std::vector<Point>& v) { return *validate_polygon(v).polygon; };
   if (which == 0)
-    return {{"ratchet", make({{0, 0}, {4e-3, 0}, {4e-3, 3e-3}, {3e-3, 4e-3}, {3e-3, 3e-3}, {2e-3, 4e-3}, {2e-3, 3e-3},
-                              {1e-3, 4e-3}, {1e-3, 3e-3}, {0, 4e-3}})},
+    return {{"ratchet", make({{0, 0},
+                              {4e-3, 0},
+                              {4e-3, 3e-3},
+                              {3e-3, 4e-3},
+                              {3e-3, 3e-3},
+                              {2e-3, 4e-3},
+                              {2e-3, 3e-3},
+                              {1e-3, 4e-3},
+                              {1e-3, 3e-3},
+                              {0, 4e-3}})},
             {"bar-4x2", make(rectangle(4e-3, 2e-3))},
             {"bar-4x3", make(rectangle(4e-3, 3e-3))}};
   return {{"A", make({{0.69e-3, -0.37e-3}, {0.2e-3, 1.4e-3}, {-1.34e-3, 0.22e-3}, {-0.3e-3, -0.63e-3}})},
@@ -129,7 +137,8 @@ void array_steps(benchmark::State& state, bool naive, bool measure = false) {
     pose = run.final_pose;
     benchmark::DoNotOptimize(pose);
   }
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 void BM_ArrayStepScanline(benchmark::State& state) { array_steps(state, false); }
 void BM_ArrayStepNaive(benchmark::State& state) { array_steps(state, true); }
@@ -144,7 +153,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs)
-      if (run.iterations > 0) seconds_[run.benchmark_name()] = run.real_accumulated_time / static_cast<double>(run.iterations);
+      if (run.iterations > 0)
+        seconds_[run.benchmark_name()] = run.real_accumulated_time / static_cast<double>(run.iterations);
     ConsoleReporter::ReportRuns(runs);
   }
   void print_ratio(const std::string& what, const std::string& baseline, const std::string& method) const {
@@ -167,12 +177,14 @@ int main(int argc, char** argv) {
   std::printf("\nratios (baseline / method, wall time per iteration, this run):\n");
   for (const char* size : {"10", "100", "1000"})
     reporter.print_ratio(std::string("equilibria dense / piecewise, n = ") + size,
-                         std::string("BM_EquilibriaDenseBaseline/") + size, std::string("BM_EquilibriaPiecewise/") + size);
+                         std::string("BM_EquilibriaDenseBaseline/") + size,
+                         std::string("BM_EquilibriaPiecewise/") + size);
   for (const char* part : {"0", "1"})
     for (const char* device : {"0", "1"})
       reporter.print_ratio(std::string("1000-gon ") + (part[0] == '0' ? "regular" : "random convex") + ", " +
                                (device[0] == '0' ? "squeeze" : "gripper") + ": dense equilibria / whole plan",
-                           std::string("BM_Dense1000/") + part + "/" + device, std::string("BM_Plan1000/") + part + "/" + device);
+                           std::string("BM_Dense1000/") + part + "/" + device,
+                           std::string("BM_Plan1000/") + part + "/" + device);
   reporter.print_ratio("array step naive / scanline, 11,000 cells", "BM_ArrayStepNaive", "BM_ArrayStepScanline");
   reporter.print_ratio("array step measured / scanline (cost of the check)", "BM_ArrayStepMeasured",
                        "BM_ArrayStepScanline");

@@ -5,8 +5,8 @@
 
 namespace iinv::sim {
 
-AgentIo::AgentIo(std::string agent_name, PlanarWorld& world, RobotId robot, Channel& channel,
-                 std::uint64_t seed, OdometrySpec odometry_spec, SonarSpec sonar_spec)
+AgentIo::AgentIo(std::string agent_name, PlanarWorld& world, RobotId robot, Channel& channel, std::uint64_t seed,
+                 OdometrySpec odometry_spec, SonarSpec sonar_spec)
     : name_(std::move(agent_name)),
       world_(world),
       robot_(robot),
@@ -185,8 +185,8 @@ void AgentIo::after_world_step() {
     slip_peak_time_ = world_.time();
   }
   const double wheel = world_.robot_wheel_speed(*robot_);
-  const bool stalled = drive_in_effect_ && std::abs(commanded_speed_) > 0.0 &&
-                       std::abs(wheel) < 0.2 * std::abs(commanded_speed_);
+  const bool stalled =
+      drive_in_effect_ && std::abs(commanded_speed_) > 0.0 && std::abs(wheel) < 0.2 * std::abs(commanded_speed_);
   // A step without drive command neither counts nor clears the timer: push-track alternates prim-push
   // (0.2 s) with align (drive unpowered), and a timer cleared by every align phase never reached
   // blocked?'s 0.3 s, so a robot pushing a jammed object never passed the token.

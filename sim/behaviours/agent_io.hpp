@@ -24,9 +24,9 @@ namespace iinv::sim {
 struct PathInfo {
   std::function<double(double arc_length)> curvature;
   double length = 0.0;
-  double nominal_speed = 0.2;   ///< [m/s] used when the agent has no odometry to measure arc length
-  int good_mode_low = 1;        ///< the S-curve's contact-mode restriction: follow the path only in
-  int good_mode_high = 15;      ///< modes [low, high], otherwise drive straight
+  double nominal_speed = 0.2;  ///< [m/s] used when the agent has no odometry to measure arc length
+  int good_mode_low = 1;       ///< the S-curve's contact-mode restriction: follow the path only in
+  int good_mode_high = 15;     ///< modes [low, high], otherwise drive straight
 };
 
 /// The resource names a run records (docs/simulator.md, "Resources").

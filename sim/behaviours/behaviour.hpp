@@ -39,30 +39,30 @@ class BehaviourRegistry {
 
 /// Tunable constants of the standard behaviours (docs/simulator.md, "Behaviours").
 struct BehaviourSettings {
-  double push_speed = 0.2;           ///< [m/s] prim-push's commanded speed
-  double control_period = 0.2;       ///< [s] one prim-push / align step before the program moves on
-  double align_gain = 3.0;           ///< [1/s] heading rate per radian of contact angle
+  double push_speed = 0.2;              ///< [m/s] prim-push's commanded speed
+  double control_period = 0.2;          ///< [s] one prim-push / align step before the program moves on
+  double align_gain = 3.0;              ///< [1/s] heading rate per radian of contact angle
   double blocked_speed_fraction = 0.2;  ///< blocked?: wheel speed below this fraction of the command ...
   double blocked_time = 0.3;            ///< [s] ... for this long
-  double slip_speed = 0.005;         ///< [m/s] active-slip?: tangential contact speed threshold
-  double jam_settle_rounds = 2.0;    ///< coordinate: stationary robots' reports this many radio rounds
-                                     ///< after an activation are still about the previous turn
-  double contact_break_time = 0.1;   ///< [s] end-of-face?: no contact for this long after contact
-  double search_speed = 0.15;        ///< [m/s] guarded-move, spin, graze
-  double spin_rate = 0.8;            ///< [rad/s] spin's turning rate while driving forward
-  double graze_angle = 0.35;         ///< [rad] (20 deg) graze's approach angle toward the face
-  double graze_back_off = 0.06;      ///< [m] graze backs off this far before turning along the face
-  double graze_miss_range = 0.4;     ///< [m] graze: sonar beyond this where the face was = face missed
-  double search_timeout = 20.0;      ///< [s] guarded-move / spin / graze give up (failure)
-  double goto_tolerance = 0.02;      ///< [m]
-  std::uint64_t token_bits = 1;      ///< bits of one token message
-  std::uint64_t signal_bits = 1;     ///< bits of one controller signal
-  bool steer_reads_odometry = true;  ///< steer measures arc length by odometry (else nominal speed x ticks)
-  double steer_heading_gain = 8.0;   ///< [1/s] steer's heading rate per radian of heading error (a stiff servo:
-                                     ///< the error closes with a time constant of 1/8 s, under the 0.2 s step)
-  double leg_time = 6.0;             ///< [s] leg-over?: the length of one leg of a role-swapping schedule
-  double schedule_time_factor = 3.0; ///< schedule-done?: a turn also ends after this many times its
-                                     ///< planned duration (distance / push speed), so a stall cannot hang it
+  double slip_speed = 0.005;            ///< [m/s] active-slip?: tangential contact speed threshold
+  double jam_settle_rounds = 2.0;       ///< coordinate: stationary robots' reports this many radio rounds
+                                        ///< after an activation are still about the previous turn
+  double contact_break_time = 0.1;      ///< [s] end-of-face?: no contact for this long after contact
+  double search_speed = 0.15;           ///< [m/s] guarded-move, spin, graze
+  double spin_rate = 0.8;               ///< [rad/s] spin's turning rate while driving forward
+  double graze_angle = 0.35;            ///< [rad] (20 deg) graze's approach angle toward the face
+  double graze_back_off = 0.06;         ///< [m] graze backs off this far before turning along the face
+  double graze_miss_range = 0.4;        ///< [m] graze: sonar beyond this where the face was = face missed
+  double search_timeout = 20.0;         ///< [s] guarded-move / spin / graze give up (failure)
+  double goto_tolerance = 0.02;         ///< [m]
+  std::uint64_t token_bits = 1;         ///< bits of one token message
+  std::uint64_t signal_bits = 1;        ///< bits of one controller signal
+  bool steer_reads_odometry = true;     ///< steer measures arc length by odometry (else nominal speed x ticks)
+  double steer_heading_gain = 8.0;      ///< [1/s] steer's heading rate per radian of heading error (a stiff servo:
+                                        ///< the error closes with a time constant of 1/8 s, under the 0.2 s step)
+  double leg_time = 6.0;                ///< [s] leg-over?: the length of one leg of a role-swapping schedule
+  double schedule_time_factor = 3.0;    ///< schedule-done?: a turn also ends after this many times its
+                                        ///< planned duration (distance / push speed), so a stall cannot hang it
 };
 
 /// The registry of every standard skill of the paper (prim-push, align, push-track, steer, goto,

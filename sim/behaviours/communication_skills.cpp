@@ -101,7 +101,6 @@ class Coordinate : public Behaviour {
   double activated_at_ = 0.0;
 };
 
-
 }  // namespace
 
 std::unique_ptr<Behaviour> make_pass_token(const BehaviourSettings& settings, const std::string& label) {

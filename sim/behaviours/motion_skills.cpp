@@ -276,9 +276,7 @@ class Wait : public Behaviour {
 std::unique_ptr<Behaviour> make_prim_push(const BehaviourSettings& s) { return std::make_unique<PrimPush>(s); }
 std::unique_ptr<Behaviour> make_align(const BehaviourSettings& s) { return std::make_unique<Align>(s); }
 std::unique_ptr<Behaviour> make_push_track(const BehaviourSettings& s) { return std::make_unique<PushTrack>(s); }
-std::unique_ptr<Behaviour> make_steer(const BehaviourSettings& settings) {
-  return std::make_unique<Steer>(settings);
-}
+std::unique_ptr<Behaviour> make_steer(const BehaviourSettings& settings) { return std::make_unique<Steer>(settings); }
 std::unique_ptr<Behaviour> make_guarded_move(const BehaviourSettings& s) { return std::make_unique<GuardedMove>(s); }
 std::unique_ptr<Behaviour> make_spin(const BehaviourSettings& s) { return std::make_unique<Spin>(s); }
 std::unique_ptr<Behaviour> make_graze(const BehaviourSettings& s) { return std::make_unique<Graze>(s); }

@@ -12,8 +12,7 @@ namespace iinv::sim {
 
 std::unique_ptr<Behaviour> BehaviourRegistry::make(const std::string& skill_name, const std::string& label) const {
   auto it = factories_.find(skill_name);
-  if (it == factories_.end())
-    throw std::out_of_range("skill '" + skill_name + "' has no behaviour in the simulator");
+  if (it == factories_.end()) throw std::out_of_range("skill '" + skill_name + "' has no behaviour in the simulator");
   return it->second(label);
 }
 

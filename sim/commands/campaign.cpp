@@ -38,8 +38,8 @@ std::optional<Campaign> run_campaign(const LoadedSpec& spec, const std::string& 
   const calc::Protocol* protocol = find_protocol(spec, protocol_name, span, diags);
   if (!protocol) return std::nullopt;
   const BehaviourRegistry registry = standard_behaviours();
-  auto binding = bind_protocol(*protocol, spec.model.skills, spec.model.resources, registry, diags, span,
-                               spec.model.skill_spans);
+  auto binding =
+      bind_protocol(*protocol, spec.model.skills, spec.model.resources, registry, diags, span, spec.model.skill_spans);
   if (!binding) return std::nullopt;
   const calc::Signature signature = calc::signature(spec.model.resources, spec.model.skills, *protocol);
   Campaign campaign;
@@ -95,8 +95,8 @@ EquivalenceDesign equivalence_design(const ScenarioSettings& settings) {
 }
 
 EquivalenceResult compare_outcomes(const SideOutcomes& a, const SideOutcomes& b, const ScenarioSettings& settings) {
-  const double rho = std::sqrt((settings.object_length * settings.object_length +
-                                settings.object_width * settings.object_width) / 12.0);
+  const double rho = std::sqrt(
+      (settings.object_length * settings.object_length + settings.object_width * settings.object_width) / 12.0);
   const Metric metric = settings.compare == CompareCoordinates::theta ? theta_metric(settings.symmetry)
                                                                       : pose_metric(rho, settings.symmetry);
   return decide_equivalence(a, b, metric, equivalence_design(settings));

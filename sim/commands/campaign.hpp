@@ -35,7 +35,7 @@ struct CampaignOptions {
   unsigned threads = 1;
   Shard shard;
   std::function<void(std::uint64_t)> progress;
-  double record_interval = 0.0;   ///< record trajectories of the first `recorded_trials` trials
+  double record_interval = 0.0;  ///< record trajectories of the first `recorded_trials` trials
   std::uint64_t recorded_trials = 0;
   std::uint64_t seed_offset = 0;  ///< 1 for the right side of a comparison: independent trials
   std::uint64_t first_trial = 0;  ///< run trials first_trial .. settings.trials - 1 (a sequential batch)

@@ -11,7 +11,8 @@ std::vector<diag::Span> command_line_spans(LoadedSpec& spec, const std::vector<s
   std::vector<std::pair<std::uint32_t, std::uint32_t>> offsets;
   for (const auto& word : words) {
     if (!text.empty()) text += ' ';
-    offsets.emplace_back(static_cast<std::uint32_t>(text.size()), static_cast<std::uint32_t>(text.size() + word.size()));
+    offsets.emplace_back(static_cast<std::uint32_t>(text.size()),
+                         static_cast<std::uint32_t>(text.size() + word.size()));
     text += word;
   }
   const diag::FileId file = spec.sources.add("command line", text + "\n");
@@ -28,7 +29,8 @@ diag::Span name_span(const diag::SourceManager& sources, diag::Span within, cons
        at = text.find(name, at + 1)) {
     const bool starts = at == 0 || !word_char(text[at - 1]);
     const bool ends = at + name.size() >= text.size() || !word_char(text[at + name.size()]);
-    if (starts && ends) return {within.file, static_cast<std::uint32_t>(at), static_cast<std::uint32_t>(at + name.size())};
+    if (starts && ends)
+      return {within.file, static_cast<std::uint32_t>(at), static_cast<std::uint32_t>(at + name.size())};
   }
   return within;
 }
@@ -41,10 +43,8 @@ void suggest(diag::Diagnostic& d, const std::string& name, const std::vector<std
   for (const auto& c : candidates) listed += (listed.empty() ? "" : ", ") + c;
   if (auto closest = diag::closest_name(name, candidates))
     d.help = "did you mean '" + *closest + "'? (" + kind + ": " + listed + ")";
-  else if (!candidates.empty())
-    d.help = kind + " in this spec: " + listed;
-  else
-    d.help = "this spec declares no " + kind;
+  else if (!candidates.empty()) d.help = kind + " in this spec: " + listed;
+  else d.help = "this spec declares no " + kind;
 }
 
 }  // namespace

@@ -79,8 +79,8 @@ std::vector<std::vector<std::string>> arc_table(const nlohmann::json& results) {
 }
 
 std::vector<std::vector<std::string>> scurve_table(const nlohmann::json& results) {
-  std::vector<std::vector<std::string>> rows{{"modes", "completed", "achieved radius [m] per run", "mean distance [m]",
-                                              "outside band", "widest |mode - 8|"}};
+  std::vector<std::vector<std::string>> rows{
+      {"modes", "completed", "achieved radius [m] per run", "mean distance [m]", "outside band", "widest |mode - 8|"}};
   std::map<std::string, std::vector<const nlohmann::json*>> by_modes;
   std::vector<std::string> order;
   for (const auto& trial : results.at("trials")) {

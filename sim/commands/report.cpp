@@ -53,13 +53,14 @@ std::string trajectory_picture(const std::filesystem::path& dir, const ScenarioS
   if (c.outcomes.empty() || c.outcomes[0].trajectory.size() < 2) return {};
   const auto& samples = c.outcomes[0].trajectory;
   plot::Figure figure;
-  plot::Panel& panel = figure.add_panel(c.protocol + ", trial 0: object and robots (outlines at the times shown)",
-                                        "x [m]", "y [m]");
+  plot::Panel& panel =
+      figure.add_panel(c.protocol + ", trial 0: object and robots (outlines at the times shown)", "x [m]", "y [m]");
   panel.equal_aspect = true;
   const std::size_t snapshots = std::min<std::size_t>(5, samples.size());
   for (std::size_t k = 0; k < snapshots; ++k) {
     const auto& sample = samples[k * (samples.size() - 1) / (snapshots - 1)];
-    panel.series.push_back(outline(sample.object, s, k + 1 == snapshots ? plot::Colour::red : plot::Colour::grey, false));
+    panel.series.push_back(
+        outline(sample.object, s, k + 1 == snapshots ? plot::Colour::red : plot::Colour::grey, false));
     for (const Pose2& robot : sample.robots) panel.series.push_back(circle(robot, 0.15, plot::Colour::grey));
     // At the outline's +x+y corner, which turns with the object (labels at the centre overlapped).
     const Vec2 corner = rotate({s.object_length / 2, s.object_width / 2}, sample.object.theta);
@@ -106,7 +107,8 @@ std::string outcome_pictures(const std::filesystem::path& dir, const std::vector
     }
     if (xs.empty()) continue;
     scatter.series.push_back(plot::scatter_series(xs, ys, campaigns[i].protocol, colour_of(i)));
-    histogram.series.push_back(plot::histogram_series(thetas, 24, campaigns[i].protocol, colour_of(i), {{-200.0, 200.0}}));
+    histogram.series.push_back(
+        plot::histogram_series(thetas, 24, campaigns[i].protocol, colour_of(i), {{-200.0, 200.0}}));
     const auto& curve = campaigns[i].outcomes[0].rotation_curve;
     if (curve.size() >= 2) {
       std::vector<double> ts, rs;
@@ -153,7 +155,8 @@ void write_report(const std::string& directory, const ScenarioSettings& settings
     std::ostringstream html;
     html << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>iinv sim: " << escape(settings.name)
          << "</title></head><body>\n<h1>Scenario " << escape(settings.name) << "</h1>\n<table border=\"1\">"
-         << "<tr><th>protocol</th><th>trials</th><th>reached goal</th><th>converged</th><th>signature violations</th></tr>\n";
+         << "<tr><th>protocol</th><th>trials</th><th>reached goal</th><th>converged</th><th>signature "
+            "violations</th></tr>\n";
     for (const auto& c : campaigns)
       html << "<tr><td>" << escape(c.protocol) << "</td><td>" << c.outcomes.size() << "</td><td>" << c.reached_goal
            << "</td><td>" << c.converged << "</td><td>" << c.violations.size() << "</td></tr>\n";

@@ -10,12 +10,21 @@ nlohmann::json trial_json(const ReorientationOutcome& o) {
   for (const auto& m : o.messages) bits += m.bits;
   nlohmann::json used = nlohmann::json::array();
   for (const auto& agent_used : o.resources_used) used.push_back(agent_used);
-  return {{"trial", o.trial}, {"converged", o.converged}, {"reached_goal", o.reached_goal},
-          {"programs_ended", o.programs_ended}, {"time_to_goal_s", o.time_to_goal},
-          {"end_time_s", o.end_time}, {"dx_m", o.final_displacement.x}, {"dy_m", o.final_displacement.y},
-          {"rotation_rad", o.final_displacement.theta}, {"floor_friction", o.floor_friction},
-          {"contact_friction", o.contact_friction}, {"messages", o.messages.size()}, {"bits", bits},
-          {"resources_used", used}, {"behaviour_failures", o.behaviour_failures}};
+  return {{"trial", o.trial},
+          {"converged", o.converged},
+          {"reached_goal", o.reached_goal},
+          {"programs_ended", o.programs_ended},
+          {"time_to_goal_s", o.time_to_goal},
+          {"end_time_s", o.end_time},
+          {"dx_m", o.final_displacement.x},
+          {"dy_m", o.final_displacement.y},
+          {"rotation_rad", o.final_displacement.theta},
+          {"floor_friction", o.floor_friction},
+          {"contact_friction", o.contact_friction},
+          {"messages", o.messages.size()},
+          {"bits", bits},
+          {"resources_used", used},
+          {"behaviour_failures", o.behaviour_failures}};
 }
 
 nlohmann::json campaign_json_from_trials(const std::string& protocol, const std::string& scenario,
@@ -32,17 +41,16 @@ nlohmann::json campaign_json_from_trials(const std::string& protocol, const std:
     else non_converged.push_back(t.at("trial").get<std::uint64_t>());
   }
   const double n = static_cast<double>(std::max<std::size_t>(1, trials.size()));
-  nlohmann::json result{
-      {"protocol", protocol},
-      {"scenario", scenario},
-      {"trials", trials},
-      {"summary",
-       {{"trial_count", trials.size()},
-        {"success_rate", static_cast<double>(reached) / n},
-        {"converged", converged},
-        {"non_converged_trials", non_converged},
-        {"mean_time_to_goal_s", reached ? time_sum / static_cast<double>(reached) : -1.0}}},
-      {"signature_violations", violations}};
+  nlohmann::json result{{"protocol", protocol},
+                        {"scenario", scenario},
+                        {"trials", trials},
+                        {"summary",
+                         {{"trial_count", trials.size()},
+                          {"success_rate", static_cast<double>(reached) / n},
+                          {"converged", converged},
+                          {"non_converged_trials", non_converged},
+                          {"mean_time_to_goal_s", reached ? time_sum / static_cast<double>(reached) : -1.0}}},
+                        {"signature_violations", violations}};
   // Trial 0's resources stand for the protocol's (every trial is checked against the signature anyway).
   for (const auto& t : trials)
     if (t.at("trial").get<std::uint64_t>() == 0) result["resources_used_trial_0"] = t.at("resources_used");
@@ -96,7 +104,8 @@ ScenarioSettings settings_from_json(const nlohmann::json& json) {
 SideOutcomes outcomes_from_trials(const nlohmann::json& trials) {
   SideOutcomes side;
   for (const auto& t : trials) {
-    side.configurations.push_back({t.at("dx_m").get<double>(), t.at("dy_m").get<double>(), t.at("rotation_rad").get<double>()});
+    side.configurations.push_back(
+        {t.at("dx_m").get<double>(), t.at("dy_m").get<double>(), t.at("rotation_rad").get<double>()});
     side.successes += t.at("reached_goal").get<bool>() ? 1 : 0;
   }
   return side;

@@ -121,8 +121,8 @@ MergedResults merge_checked(const std::vector<ResultsPart>& parts) {
   merged.json["equivalence"] = equivalence_json(result, settings);
   merged.exit_code = equivalence_exit_code(result.verdict, false);
   merged.verdict = result.verdict;
-  merged.summary = equivalence_line(a.at("protocol").get<std::string>(), b.at("protocol").get<std::string>(), result,
-                                    settings);
+  merged.summary =
+      equivalence_line(a.at("protocol").get<std::string>(), b.at("protocol").get<std::string>(), result, settings);
   return merged;
 }
 
@@ -142,7 +142,8 @@ MergedResults merge_results(const std::vector<ResultsPart>& parts) {
   } catch (const Failure& failure) {
     return refusal(failure.message);
   } catch (const std::exception& error) {
-    return refusal(fmt::format("not an iinv sim results file ({}): give the -o files of `iinv sim` runs", error.what()));
+    return refusal(
+        fmt::format("not an iinv sim results file ({}): give the -o files of `iinv sim` runs", error.what()));
   }
 }
 
@@ -151,7 +152,8 @@ std::optional<MergedResults> combine_ranks(const nlohmann::json& part) {
   const std::vector<std::string> texts = ranks.gather(part.dump());
   if (ranks.rank() != 0) return std::nullopt;
   std::vector<ResultsPart> parts;
-  for (std::size_t k = 0; k < texts.size(); ++k) parts.push_back({"rank " + std::to_string(k), nlohmann::json::parse(texts[k])});
+  for (std::size_t k = 0; k < texts.size(); ++k)
+    parts.push_back({"rank " + std::to_string(k), nlohmann::json::parse(texts[k])});
   return merge_results(parts);
 }
 

@@ -19,9 +19,9 @@ struct ResultsPart {
 
 struct MergedResults {
   nlohmann::json json;
-  std::string error;   ///< non-empty: the parts do not form one run (what is wrong and how to fix it)
-  int exit_code = 0;   ///< an equivalence's verdict code (0 equivalent, 1 different, 3 inconclusive)
-  std::string summary; ///< an equivalence's line for people, empty otherwise
+  std::string error;               ///< non-empty: the parts do not form one run (what is wrong and how to fix it)
+  int exit_code = 0;               ///< an equivalence's verdict code (0 equivalent, 1 different, 3 inconclusive)
+  std::string summary;             ///< an equivalence's line for people, empty otherwise
   std::optional<Verdict> verdict;  ///< an equivalence's verdict
 };
 

@@ -26,7 +26,7 @@ struct SpecOptions {
   unsigned threads = 1;
   std::string shard = "0/1";
   std::optional<std::uint64_t> seed;
-  std::string trials;                  ///< a count, or "auto" (sequential)
+  std::string trials;  ///< a count, or "auto" (sequential)
   std::optional<std::uint64_t> max_trials;
   bool sequential() const { return trials == "auto"; }
 };
@@ -68,7 +68,8 @@ ScenarioSettings settings_or_fail(const LoadedSpec& spec, const std::string& sce
       trials = 0;
     }
     if (trials < 1 || trials > 100000) {
-      std::cerr << "error: --trials " << options.trials << ": give a count 1..100000, or auto (add trials until "
+      std::cerr << "error: --trials " << options.trials
+                << ": give a count 1..100000, or auto (add trials until "
                    "the verdict is decided)\n";
       throw CLI::RuntimeError(2);
     }
@@ -195,8 +196,9 @@ void add_spec_options(CLI::App* command, SpecOptions& options) {
   command->add_option("-j,--jobs", options.threads, "threads")->check(CLI::Range(1U, 256U));
   command->add_option("--shard", options.shard, "run shard k/N of the trials");
   command->add_option("--seed", options.seed, "base seed (overrides the scenario's)");
-  command->add_option("--trials", options.trials,
-                      "trials per protocol (overrides the scenario's), or auto: add trials until the verdict is decided");
+  command->add_option(
+      "--trials", options.trials,
+      "trials per protocol (overrides the scenario's), or auto: add trials until the verdict is decided");
   command->add_option("--max-trials", options.max_trials, "--trials auto: trials per side at the last look")
       ->check(CLI::Range(1UL, 100000UL));
 }
@@ -217,9 +219,9 @@ void register_spec_commands(CLI::App& sim_app) {
     diag::Diagnostics diags;
     const ScenarioSettings settings = settings_or_fail(*spec, options->scenario, {}, *options, diags, named[7]);
     const Campaign campaign = campaign_or_fail(*spec, options->names[0], settings, *options, diags, named[5]);
-    const nlohmann::json part{{"format", "iinv-sim-run"}, {"version", 1}, {"seed", settings.seed},
-                              {"settings", settings_json(settings)}, {"shard", options->shard},
-                              {"result", campaign_json(campaign, settings)}};
+    const nlohmann::json part{{"format", "iinv-sim-run"}, {"version", 1},
+                              {"seed", settings.seed},    {"settings", settings_json(settings)},
+                              {"shard", options->shard},  {"result", campaign_json(campaign, settings)}};
     const auto merged = results_to_write(part, options->shard);
     if (!merged) return finish(0);
     const nlohmann::json& json = merged->json;
@@ -244,9 +246,10 @@ void register_spec_commands(CLI::App& sim_app) {
         run_comparison(*spec, options->names[0], options->names[1], settings, *options, diags, named[5], named[6]);
     const Campaign& a = comparison.a;
     const Campaign& b = comparison.b;
-    const nlohmann::json part{{"format", "iinv-sim-equiv"}, {"version", 2}, {"seed", settings.seed},
-                              {"settings", settings_json(comparison.settings)}, {"shard", options->shard},
-                              {"results", {campaign_json(a, settings), campaign_json(b, settings)}}};
+    const nlohmann::json part{
+        {"format", "iinv-sim-equiv"}, {"version", 2},
+        {"seed", settings.seed},      {"settings", settings_json(comparison.settings)},
+        {"shard", options->shard},    {"results", {campaign_json(a, settings), campaign_json(b, settings)}}};
     // A shard alone names no verdict: it saw a part of the trials only (`iinv sim merge` gives it).
     const auto merged = results_to_write(part, options->shard);
     if (!merged) return finish(0);
@@ -272,20 +275,24 @@ void register_spec_commands(CLI::App& sim_app) {
     }
     int code = 0;
     nlohmann::json claims = nlohmann::json::array();
-    if (spec->model.simulation_claims.empty()) std::cerr << "note: no simulation claims in " << options->files[0] << "\n";
+    if (spec->model.simulation_claims.empty())
+      std::cerr << "note: no simulation claims in " << options->files[0] << "\n";
     for (const auto& claim : spec->model.simulation_claims) {
       diag::Diagnostics diags;
       const ScenarioSettings settings = settings_or_fail(*spec, claim.scenario, claim.overrides, *options, diags,
                                                          name_span(spec->sources, claim.span, claim.scenario));
-      const Comparison comparison =
-          run_comparison(*spec, claim.lhs, claim.rhs, settings, *options, diags,
-                         name_span(spec->sources, claim.span, claim.lhs), name_span(spec->sources, claim.span, claim.rhs));
+      const Comparison comparison = run_comparison(*spec, claim.lhs, claim.rhs, settings, *options, diags,
+                                                   name_span(spec->sources, claim.span, claim.lhs),
+                                                   name_span(spec->sources, claim.span, claim.rhs));
       const Campaign& a = comparison.a;
       const Campaign& b = comparison.b;
-      const auto merged = results_to_write({{"format", "iinv-sim-equiv"}, {"version", 2}, {"seed", settings.seed},
-                                         {"settings", settings_json(comparison.settings)}, {"shard", options->shard},
-                                         {"results", {campaign_json(a, settings), campaign_json(b, settings)}}},
-                                            options->shard);
+      const auto merged = results_to_write({{"format", "iinv-sim-equiv"},
+                                            {"version", 2},
+                                            {"seed", settings.seed},
+                                            {"settings", settings_json(comparison.settings)},
+                                            {"shard", options->shard},
+                                            {"results", {campaign_json(a, settings), campaign_json(b, settings)}}},
+                                           options->shard);
       if (!merged) continue;
       const nlohmann::json& json = merged->json;
       const auto& results = json.at("results");
@@ -297,8 +304,11 @@ void register_spec_commands(CLI::App& sim_app) {
       std::cout << diag::location(spec->sources, claim.span) << ": claim " << claim.text << ": " << outcome << "\n  "
                 << merged->summary << "\n";
       for (const auto& side : results) print_violations(side);
-      claims.push_back({{"claim", claim.text}, {"location", diag::location(spec->sources, claim.span)},
-                        {"outcome", outcome}, {"equivalence", equivalence}, {"results", results}});
+      claims.push_back({{"claim", claim.text},
+                        {"location", diag::location(spec->sources, claim.span)},
+                        {"outcome", outcome},
+                        {"equivalence", equivalence},
+                        {"results", results}});
       if (!options->report_dir.empty()) {
         const std::string dir = options->report_dir + "/claim-" + std::to_string(claims.size());
         write_report(dir, comparison.settings, {a, b}, {compare_campaigns(a, b, comparison.settings)});

@@ -25,7 +25,9 @@ struct SwapOptions {
 };
 
 nlohmann::json leg_json(const Leg& leg) {
-  return {{"start_x_m", leg.start_x}, {"end_x_m", leg.end_x}, {"moved_m", leg.end_x - leg.start_x},
+  return {{"start_x_m", leg.start_x},
+          {"end_x_m", leg.end_x},
+          {"moved_m", leg.end_x - leg.start_x},
           {"end_theta_rad", leg.end_theta}};
 }
 
@@ -50,10 +52,12 @@ void run_swap(const SwapOptions& options) {
   const auto total = static_cast<std::uint64_t>(options.runs);
   const auto results = run_trials<BackAndFillResult>(
       total, options.threads, trial_shard(options.shard),
-      [&](std::uint64_t trial) { return run_back_and_fill_trial(carriers.binding, carriers.signature, settings, trial_seed(options.seed, trial)); },
+      [&](std::uint64_t trial) {
+        return run_back_and_fill_trial(carriers.binding, carriers.signature, settings, trial_seed(options.seed, trial));
+      },
       progress_line(total, "swap"));
-  nlohmann::json json{{"format", "iinv-sim-swap"}, {"version", 1}, {"protocol", options.protocol},
-                      {"seed", options.seed}, {"runs", options.runs}, {"legs", options.legs},
+  nlohmann::json json{{"format", "iinv-sim-swap"},      {"version", 1},         {"protocol", options.protocol},
+                      {"seed", options.seed},           {"runs", options.runs}, {"legs", options.legs},
                       {"leg_time_s", options.leg_time}, {"trial_count", total}, {"trials", nlohmann::json::array()}};
   bool violations = false;
   for (const auto& [trial, result] : results) {
@@ -61,9 +65,13 @@ void run_swap(const SwapOptions& options) {
     for (const auto& leg : result.legs) legs.push_back(leg_json(leg));
     nlohmann::json used = nlohmann::json::array();
     for (const auto& agent_used : result.record.resources_used) used.push_back(agent_used);
-    json["trials"].push_back({{"trial", trial}, {"legs", legs}, {"lost_control", result.lost_control},
-                              {"simulated_s", result.simulated_time}, {"messages", result.record.messages.size()},
-                              {"resources_used", used}, {"signature_violations", result.signature_violations}});
+    json["trials"].push_back({{"trial", trial},
+                              {"legs", legs},
+                              {"lost_control", result.lost_control},
+                              {"simulated_s", result.simulated_time},
+                              {"messages", result.record.messages.size()},
+                              {"resources_used", used},
+                              {"signature_violations", result.signature_violations}});
     for (const auto& v : result.signature_violations) std::cerr << "error: run " << trial << ": " << v << " [E0920]\n";
     violations = violations || !result.signature_violations.empty();
   }
@@ -78,10 +86,12 @@ void run_swap(const SwapOptions& options) {
 
 void register_swap_command(CLI::App& sim_app) {
   auto options = std::make_shared<SwapOptions>();
-  auto* swap = sim_app.add_subcommand("swap", "role swapping (back-and-fill): a two-agent protocol carries a box "
-                                              "forward and back on its clocks");
+  auto* swap = sim_app.add_subcommand("swap",
+                                      "role swapping (back-and-fill): a two-agent protocol carries a box "
+                                      "forward and back on its clocks");
   swap->add_option("-f,--file", options->file, "spec file")->required();
-  swap->add_option("protocol", options->protocol, "the two-agent protocol (agent 0 in front, agent 1 behind)")->required();
+  swap->add_option("protocol", options->protocol, "the two-agent protocol (agent 0 in front, agent 1 behind)")
+      ->required();
   swap->add_option("-o,--output", options->output, "JSON results file");
   swap->add_option("-j,--jobs", options->threads, "threads")->check(CLI::Range(1U, 256U));
   swap->add_option("--shard", options->shard, "run shard k/N of the runs");

@@ -47,16 +47,17 @@ BackAndFillResult run_back_and_fill_trial(const ProtocolBinding& binding, const 
   const RobotSpec robot = lily(pair.steerer_backdrive_force);
   const double reach = box.width / 2.0 + robot.radius + 0.002;
   const double noise = pair.start_heading_noise;
-  std::vector<RobotId> robots{
-      world.add_robot(robot, {reach, 0.0, std::numbers::pi + random.uniform(-noise, noise)}),
-      world.add_robot(robot, {-reach, random.uniform(-pair.start_offset, pair.start_offset), random.uniform(-noise, noise)})};
+  std::vector<RobotId> robots{world.add_robot(robot, {reach, 0.0, std::numbers::pi + random.uniform(-noise, noise)}),
+                              world.add_robot(robot, {-reach, random.uniform(-pair.start_offset, pair.start_offset),
+                                                      random.uniform(-noise, noise)})};
 
   Channel channel;
   const calc::Protocol& protocol = *binding.protocol;
   std::vector<std::unique_ptr<AgentIo>> ios;
   std::vector<std::unique_ptr<ProgramRunner>> runners;
   for (std::size_t a = 0; a < 2; ++a) {
-    ios.push_back(std::make_unique<AgentIo>(protocol.agents[a].name, world, robots[a], channel, splitmix64(seed ^ (a + 1))));
+    ios.push_back(
+        std::make_unique<AgentIo>(protocol.agents[a].name, world, robots[a], channel, splitmix64(seed ^ (a + 1))));
     PathInfo path;  // back and forth along a straight line: every leg's curvature is 0
     path.curvature = [](double) { return 0.0; };
     path.length = 1e9;
@@ -79,8 +80,8 @@ BackAndFillResult run_back_and_fill_trial(const ProtocolBinding& binding, const 
     world.step();
     for (auto& io : ios) io->after_world_step();
     if (pair.record_trajectory && step % std::max(1L, std::lround(pair.record_interval / pair.time_step)) == 0)
-      result.trajectory.push_back({world.time(), world.object_pose(box_id), world.robot_pose(robots[1]),
-                                   world.robot_pose(robots[0])});
+      result.trajectory.push_back(
+          {world.time(), world.object_pose(box_id), world.robot_pose(robots[1]), world.robot_pose(robots[0])});
     // The swap itself is a moment without contact on the side that stops pushing: the referee allows it
     // the Steerer's 0.5 s, as for the fixed pair.
     if (referee.lost(world)) {

@@ -17,10 +17,10 @@
 namespace iinv::sim {
 
 struct BackAndFillSettings {
-  PusherSteererSettings pair;   ///< time step, push speed, frictions, start noise, back-drive force, timeouts
-  ArcBox box;                   ///< 51 x 58 cm, 3 kg: the paper's first box
-  int legs = 4;                 ///< legs simulated
-  double leg_time = 6.0;        ///< [s] the programs' leg-over? schedule
+  PusherSteererSettings pair;  ///< time step, push speed, frictions, start noise, back-drive force, timeouts
+  ArcBox box;                  ///< 51 x 58 cm, 3 kg: the paper's first box
+  int legs = 4;                ///< legs simulated
+  double leg_time = 6.0;       ///< [s] the programs' leg-over? schedule
 };
 
 struct Leg {
@@ -30,12 +30,12 @@ struct Leg {
 };
 
 struct BackAndFillResult {
-  std::vector<Leg> legs;                           ///< the legs completed before control was lost
-  bool lost_control = false;                       ///< a robot lost the box (the referee's 0.5 s / 2 s)
+  std::vector<Leg> legs;      ///< the legs completed before control was lost
+  bool lost_control = false;  ///< a robot lost the box (the referee's 0.5 s / 2 s)
   double simulated_time = 0.0;
-  ReorientationOutcome record;                     ///< resources used and messages, for the signature check
+  ReorientationOutcome record;  ///< resources used and messages, for the signature check
   std::vector<std::string> signature_violations;
-  std::vector<TrajectorySample> trajectory;        ///< when settings.pair.record_trajectory
+  std::vector<TrajectorySample> trajectory;  ///< when settings.pair.record_trajectory
 };
 
 /// One run of a bound two-agent protocol; deterministic in `seed`.

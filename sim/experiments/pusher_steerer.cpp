@@ -52,23 +52,28 @@ void build_scene(Scene& scene, const PusherSteererSettings& settings, const ArcB
   RobotSpec pusher = wheels;
   pusher.name = binding.protocol->agents[0].robot;
   pusher.bumper = flat_pusher ? BumperShape::flat : BumperShape::semicircular;
-  const double pusher_reach = pusher.radius + (flat_pusher ? pusher.flat_bumper_thickness / 2.0 + pusher.radius * 0.0 : 0.0);
-  const double pusher_x = -box.width / 2.0 - (flat_pusher ? pusher.radius / 2.0 + pusher.flat_bumper_thickness : pusher_reach) - 0.002;
-  scene.pusher = scene.world->add_robot(
-      pusher, {flat_pusher ? pusher_x - pusher.radius / 2.0 + 0.0 : pusher_x,
-               random.uniform(-settings.start_offset, settings.start_offset),
-               random.uniform(-settings.start_heading_noise, settings.start_heading_noise)});
+  const double pusher_reach =
+      pusher.radius + (flat_pusher ? pusher.flat_bumper_thickness / 2.0 + pusher.radius * 0.0 : 0.0);
+  const double pusher_x =
+      -box.width / 2.0 - (flat_pusher ? pusher.radius / 2.0 + pusher.flat_bumper_thickness : pusher_reach) - 0.002;
+  scene.pusher =
+      scene.world->add_robot(pusher, {flat_pusher ? pusher_x - pusher.radius / 2.0 + 0.0 : pusher_x,
+                                      random.uniform(-settings.start_offset, settings.start_offset),
+                                      random.uniform(-settings.start_heading_noise, settings.start_heading_noise)});
   RobotSpec steerer = wheels;
   steerer.name = binding.protocol->agents[1].robot;
   steerer.rolling_resistance = settings.steerer_backdrive_force;
   const double steerer_x = box.width / 2.0 + steerer.radius + 0.002;
   scene.steerer = scene.world->add_robot(
-      steerer, {steerer_x, 0.0, std::numbers::pi + random.uniform(-settings.start_heading_noise, settings.start_heading_noise)});
+      steerer,
+      {steerer_x, 0.0, std::numbers::pi + random.uniform(-settings.start_heading_noise, settings.start_heading_noise)});
   scene.steerer_start = {steerer_x, 0.0};
 
   const auto& agents = binding.protocol->agents;
-  scene.pusher_io = std::make_unique<AgentIo>(agents[0].name, *scene.world, scene.pusher, scene.channel, splitmix64(seed ^ 1));
-  scene.steerer_io = std::make_unique<AgentIo>(agents[1].name, *scene.world, scene.steerer, scene.channel, splitmix64(seed ^ 2));
+  scene.pusher_io =
+      std::make_unique<AgentIo>(agents[0].name, *scene.world, scene.pusher, scene.channel, splitmix64(seed ^ 1));
+  scene.steerer_io =
+      std::make_unique<AgentIo>(agents[1].name, *scene.world, scene.steerer, scene.channel, splitmix64(seed ^ 2));
   PathInfo path;
   path.curvature = std::move(curvature);
   path.length = 1e9;
@@ -77,8 +82,10 @@ void build_scene(Scene& scene, const PusherSteererSettings& settings, const ArcB
   path.good_mode_high = good_high;
   scene.steerer_io->set_path(path);
   const SkillLookup skills = skill_lookup(*binding.skills);
-  scene.pusher_runner = std::make_unique<ProgramRunner>(agents[0].program, skills, registry, binding.mechanics_skills[0]);
-  scene.steerer_runner = std::make_unique<ProgramRunner>(agents[1].program, skills, registry, binding.mechanics_skills[1]);
+  scene.pusher_runner =
+      std::make_unique<ProgramRunner>(agents[0].program, skills, registry, binding.mechanics_skills[0]);
+  scene.steerer_runner =
+      std::make_unique<ProgramRunner>(agents[1].program, skills, registry, binding.mechanics_skills[1]);
 }
 
 void step_scene(Scene& scene) {
@@ -129,10 +136,12 @@ ArcResult run_arc_trial(const ProtocolBinding& binding, const PusherSteererSetti
   behaviour_settings.push_speed = settings.push_speed;
   const BehaviourRegistry registry = standard_behaviours(behaviour_settings);
   Scene scene;
-  build_scene(scene, settings, box, [radius](double) { return 1.0 / radius; }, 1, 15, seed, binding, registry);
+  build_scene(
+      scene, settings, box, [radius](double) { return 1.0 / radius; }, 1, 15, seed, binding, registry);
   // Counter-clockwise: the circle's centre is R to the left of the Steerer's start, whose motion is +x.
   const Vec2 centre{scene.steerer_start.x, scene.steerer_start.y + radius};
-  ContactReferee referee(scene.steerer, settings.steerer_contact_timeout, scene.pusher, settings.pusher_contact_timeout);
+  ContactReferee referee(scene.steerer, settings.steerer_contact_timeout, scene.pusher,
+                         settings.pusher_contact_timeout);
   ArcResult result;
   auto box_angle = [&] {
     const Pose2 pose = scene.world->object_pose(scene.box);
@@ -141,7 +150,8 @@ ArcResult run_arc_trial(const ProtocolBinding& binding, const PusherSteererSetti
   double previous_angle = box_angle();
   double swept = 0.0;
   WheelWatch wheels;
-  const double time_limit = 1.5 * (settings.cap_degrees / 360.0) * 2.0 * std::numbers::pi * radius / settings.push_speed;
+  const double time_limit =
+      1.5 * (settings.cap_degrees / 360.0) * 2.0 * std::numbers::pi * radius / settings.push_speed;
   while (scene.world->time() < time_limit) {
     step_scene(scene);
     record(scene, settings, result.trajectory);
@@ -189,10 +199,12 @@ SCurveResult run_scurve_trial(const ProtocolBinding& binding, const PusherSteere
   const double semicircle = std::numbers::pi * radius;
   Scene scene;
   // Alternating counter-clockwise and clockwise semicircles of the Steerer's own arc length.
-  build_scene(scene, settings, box,
-              [radius, semicircle](double s) { return (static_cast<long>(s / semicircle) % 2 == 0 ? 1.0 : -1.0) / radius; },
-              good_mode_low, good_mode_high, seed, binding, registry);
-  ContactReferee referee(scene.steerer, settings.steerer_contact_timeout, scene.pusher, settings.pusher_contact_timeout);
+  build_scene(
+      scene, settings, box,
+      [radius, semicircle](double s) { return (static_cast<long>(s / semicircle) % 2 == 0 ? 1.0 : -1.0) / radius; },
+      good_mode_low, good_mode_high, seed, binding, registry);
+  ContactReferee referee(scene.steerer, settings.steerer_contact_timeout, scene.pusher,
+                         settings.pusher_contact_timeout);
   SCurveResult result;
   const double goal_distance = std::min(4.0 * semicircle, 9.0);
   Pose2 previous = scene.world->object_pose(scene.box);

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/physics/body_specs.hpp"
 #include "sim/experiments/reorientation.hpp"
+#include "sim/physics/body_specs.hpp"
 #include "sim/physics/planar_geometry.hpp"
 
 namespace iinv::sim {
@@ -22,12 +22,12 @@ struct ArcBox {
 };
 
 struct PusherSteererSettings {
-  double time_step = 0.002;                     ///< [s]
-  double push_speed = 0.2;                      ///< [m/s]
-  double floor_friction_low = 0.30, floor_friction_high = 0.40;      ///< box-floor mu, uniform per run
+  double time_step = 0.002;                                        ///< [s]
+  double push_speed = 0.2;                                         ///< [m/s]
+  double floor_friction_low = 0.30, floor_friction_high = 0.40;    ///< box-floor mu, uniform per run
   double contact_friction_low = 0.6, contact_friction_high = 0.8;  ///< box-bumper (rubber) mu, uniform per run
-  double start_offset = 0.01;                   ///< [m] Pusher's lateral start offset, uniform +-
-  double start_heading_noise = 0.03;            ///< [rad] both robots' start headings, uniform +-
+  double start_offset = 0.01;                                      ///< [m] Pusher's lateral start offset, uniform +-
+  double start_heading_noise = 0.03;                               ///< [rad] both robots' start headings, uniform +-
   /// [N] resistance of the Steerer's unpowered, geared drive train to being back-driven: rolling
   /// resistance C_rr m g (0.01-0.02 for hard tyres: 0.4-0.8 N at 4 kg) plus the gearhead's drag (about as
   /// much again). The box can press on the Steerer's bumper only this hard, and friction there (the only
@@ -36,24 +36,24 @@ struct PusherSteererSettings {
   /// the Steerer's back-drive force decides"): 0.5 N loses every box within 230 deg, 3 N carries the two
   /// 58 cm boxes to the cap everywhere.
   double steerer_backdrive_force = 1.5;
-  double cap_degrees = 1440.0;                  ///< stop counting here (four circles)
-  double steerer_contact_timeout = 0.5;         ///< [s] Steerer without the box this long: control lost
-  double pusher_contact_timeout = 2.0;          ///< [s] Pusher without the box this long: control lost
+  double cap_degrees = 1440.0;           ///< stop counting here (four circles)
+  double steerer_contact_timeout = 0.5;  ///< [s] Steerer without the box this long: control lost
+  double pusher_contact_timeout = 2.0;   ///< [s] Pusher without the box this long: control lost
   /// [m] the Steerer farther than this from the commanded circle has strayed: the run ends there (the
   /// arc is measured along the commanded circle, not about its centre from wherever the pair drifted).
   double stray_tolerance = 0.25;
   // The robots' wheels and motors (docs/simulator.md, "Wheel traction"); the same for Pusher and Steerer.
   Traction traction = Traction::coulomb;
-  double wheel_friction = 0.6;        ///< rubber tyres on a hard floor
-  double robot_mass = 4.0;            ///< [kg] its grip 0.6 m g = 23.5 N matches the drive's 25 N stall force
-  double drive_force = 25.0;          ///< [N] the drive's stall force at the wheels
-  double drive_free_speed = 0.6;      ///< [m/s] the drive's no-load speed
+  double wheel_friction = 0.6;    ///< rubber tyres on a hard floor
+  double robot_mass = 4.0;        ///< [kg] its grip 0.6 m g = 23.5 N matches the drive's 25 N stall force
+  double drive_force = 25.0;      ///< [N] the drive's stall force at the wheels
+  double drive_free_speed = 0.6;  ///< [m/s] the drive's no-load speed
   /// [m] the Steerer's wheels slid sideways this far in total: it no longer steers the box.
   double slip_limit = 0.05;
   /// [s] the Pusher's wheels below 20 % of the commanded speed this long: stalled (blocked? plus margin).
   double stall_time = 1.0;
   bool record_trajectory = false;
-  double record_interval = 0.1;                 ///< [s]
+  double record_interval = 0.1;  ///< [s]
 };
 
 struct TrajectorySample {
@@ -62,13 +62,20 @@ struct TrajectorySample {
 };
 
 /// Why an arc run ended.
-enum class ArcEnding { capped, steerer_lost_contact, pusher_lost_contact, strayed, steerer_slipped, pusher_stalled,
-                       time_limit };
+enum class ArcEnding {
+  capped,
+  steerer_lost_contact,
+  pusher_lost_contact,
+  strayed,
+  steerer_slipped,
+  pusher_stalled,
+  time_limit
+};
 const char* arc_ending_name(ArcEnding ending);
 
 struct ArcResult {
-  double degrees = 0.0;       ///< arc the box centre swept about the circle's centre before control was lost
-  bool capped = false;        ///< reached cap_degrees
+  double degrees = 0.0;  ///< arc the box centre swept about the circle's centre before control was lost
+  bool capped = false;   ///< reached cap_degrees
   ArcEnding ending = ArcEnding::time_limit;
   double simulated_time = 0.0;
   double steerer_radius_error = 0.0;  ///< max |distance of the Steerer from the circle centre - R| [m]

@@ -41,7 +41,7 @@ bool has_resource(const calc::ResourceTable& resources, const calc::ResourceCoun
 // down (together a couple about the centre), C at the right end face pushing left (a jammer that the
 // object meets in A's turns). A clockwise goal mirrors them left-right.
 struct Site {
-  Vec2 contact;      // on the face
+  Vec2 contact;           // on the face
   double push_direction;  // heading of the pushing robot
 };
 
@@ -66,8 +66,9 @@ std::optional<ProtocolBinding> bind_protocol(const calc::Protocol& protocol, con
   bool ok = true;
   for (const calc::Agent& agent : protocol.agents) {
     if (agent.is_array || agent.count != 1) {
-      diags.error(span, "E0911", "agent '" + agent.name + "' of protocol '" + protocol.name +
-                                     "' is an array; the simulator runs single agents only");
+      diags.error(span, "E0911",
+                  "agent '" + agent.name + "' of protocol '" + protocol.name +
+                      "' is an array; the simulator runs single agents only");
       ok = false;
       continue;
     }
@@ -99,7 +100,8 @@ std::optional<ProtocolBinding> bind_protocol(const calc::Protocol& protocol, con
         auto& d = diags.error(declared != skill_spans.end() ? declared->second : span, "E0912",
                               "skill '" + name + "' (agent '" + agent.name + "' of protocol '" + protocol.name +
                                   "') has no behaviour in the simulator");
-        if (declared != skill_spans.end()) d.notes.push_back({span, "protocol '" + protocol.name + "' is simulated here"});
+        if (declared != skill_spans.end())
+          d.notes.push_back({span, "protocol '" + protocol.name + "' is simulated here"});
         const auto closest = diag::closest_name(name, registry.names());
         d.help = (closest ? "did you mean '" + *closest + "'? " : std::string()) +
                  "simulated skills are listed in docs/simulator.md, \"Behaviours\"";
@@ -109,8 +111,9 @@ std::optional<ProtocolBinding> bind_protocol(const calc::Protocol& protocol, con
     }
   }
   if (ok && (binding.body_count < 1 || binding.body_count > 3)) {
-    diags.error(span, "E0913", "protocol '" + protocol.name + "' has " + std::to_string(binding.body_count) +
-                                   " robots with bodies; the reorientation scene takes 1 to 3");
+    diags.error(span, "E0913",
+                "protocol '" + protocol.name + "' has " + std::to_string(binding.body_count) +
+                    " robots with bodies; the reorientation scene takes 1 to 3");
     ok = false;
   }
   if (!ok) return std::nullopt;
@@ -164,12 +167,14 @@ class ReorientationTrial::Impl {
         const Vec2 noise{random.uniform(-settings.placement_noise, settings.placement_noise),
                          random.uniform(-settings.placement_noise, settings.placement_noise)};
         const Vec2 centre = rotate(centre_local, theta0) + noise;
-        const double heading = site.push_direction + theta0 + random.uniform(-settings.heading_noise, settings.heading_noise);
+        const double heading =
+            site.push_direction + theta0 + random.uniform(-settings.heading_noise, settings.heading_noise);
         const RobotId id = world_->add_robot(robot, {centre.x, centre.y, heading});
         OdometrySpec odometry{settings.odometry_noise, settings.odometry_noise};
         SonarSpec sonar;
         sonar.noise_sigma = settings.sonar_noise;
-        auto io = std::make_unique<AgentIo>(protocol.agents[a].name, *world_, id, channel_, agent_seed, odometry, sonar);
+        auto io =
+            std::make_unique<AgentIo>(protocol.agents[a].name, *world_, id, channel_, agent_seed, odometry, sonar);
         if (binding.uses_plan) {
           // The planner's output (from the geometric model and the object's known start): the contact
           // point, just off the face, and this robot's push distances.
@@ -217,8 +222,8 @@ class ReorientationTrial::Impl {
         if (runners_[a]->finished()) continue;
         const Status status = runners_[a]->tick(*ios_[a]);
         if (status == Status::failure)
-          outcome_.behaviour_failures.push_back(ios_[a]->name() + ": program failed at t = " +
-                                                std::to_string(world_->time()) + " s");
+          outcome_.behaviour_failures.push_back(ios_[a]->name() +
+                                                ": program failed at t = " + std::to_string(world_->time()) + " s");
       }
       for (auto& io : ios_) io->end_tick();
     } else if (halted_) {
@@ -257,10 +262,12 @@ class ReorientationTrial::Impl {
     if (now + 1e-12 >= samples_.back().first + sample_period) {
       samples_.push_back({now, {pose.x, pose.y, rotation_}});
       while (samples_.size() > 8 * running_window_factor + 1) samples_.pop_front();
-      const bool moved_at_all = distance({pose.x - start_.x, pose.y - start_.y, rotation_}) > 5.0 * settings_.settle_tolerance;
+      const bool moved_at_all =
+          distance({pose.x - start_.x, pose.y - start_.y, rotation_}) > 5.0 * settings_.settle_tolerance;
       const bool robots_working = !halted_ && !all_ended;
       const double window = settings_.settle_window * (robots_working ? running_window_factor : 1.0);
-      const std::size_t back = std::min<std::size_t>(samples_.size() - 1, robots_working ? 8 * running_window_factor : 8);
+      const std::size_t back =
+          std::min<std::size_t>(samples_.size() - 1, robots_working ? 8 * running_window_factor : 8);
       const Pose2 d = displacement_from(samples_[samples_.size() - 1 - back].second);
       const bool window_full = now - samples_[samples_.size() - 1 - back].first >= window - 1e-9;
       if (window_full && distance(d) < settings_.settle_tolerance && (halted_ || all_ended || moved_at_all)) {

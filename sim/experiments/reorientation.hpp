@@ -15,9 +15,9 @@
 
 #include "calculus/protocol.hpp"
 #include "diag/diagnostics.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/behaviours/behaviour.hpp"
 #include "sim/physics/planar_geometry.hpp"
-#include "scenario/scenario.hpp"
 
 namespace iinv::sim {
 
@@ -26,10 +26,10 @@ struct ProtocolBinding {
   const calc::Protocol* protocol = nullptr;
   const calc::SkillTable* skills = nullptr;
   const calc::ResourceTable* resources = nullptr;
-  std::vector<bool> has_body;                       ///< per agent: its robot has a translate motor
-  std::vector<std::vector<std::string>> link_targets;  ///< per agent: its links' far ends, in spec order
+  std::vector<bool> has_body;                           ///< per agent: its robot has a translate motor
+  std::vector<std::vector<std::string>> link_targets;   ///< per agent: its links' far ends, in spec order
   std::vector<std::set<std::string>> mechanics_skills;  ///< per agent: skills its body's mechanics realize
-  bool uses_plan = false;                           ///< some program reads the planner's output
+  bool uses_plan = false;                               ///< some program reads the planner's output
   std::size_t body_count = 0;
 };
 
@@ -50,19 +50,19 @@ struct SceneSample {
 /// What one trial did: the task's outcome and what every agent used and sent.
 struct ReorientationOutcome {
   std::uint64_t trial = 0;
-  bool converged = false;        ///< the object settled (or the programs ended) before the time limit
-  bool reached_goal = false;     ///< the experimenter saw the goal orientation and stopped the robots
+  bool converged = false;     ///< the object settled (or the programs ended) before the time limit
+  bool reached_goal = false;  ///< the experimenter saw the goal orientation and stopped the robots
   bool programs_ended = false;
-  double time_to_goal = -1.0;    ///< [s], -1 when never reached
-  double end_time = 0.0;         ///< [s] simulated
-  Pose2 final_displacement;      ///< object pose relative to its start: dx, dy, and the rotation (unwrapped)
+  double time_to_goal = -1.0;  ///< [s], -1 when never reached
+  double end_time = 0.0;       ///< [s] simulated
+  Pose2 final_displacement;    ///< object pose relative to its start: dx, dy, and the rotation (unwrapped)
   double floor_friction = 0.0;
   double contact_friction = 0.0;
   std::vector<std::set<std::string>> resources_used;  ///< per agent, spec resource names
   std::set<std::string> offboard_used;                ///< planner, geo-model when the planner ran
   std::vector<Message> messages;
-  std::vector<std::string> behaviour_failures;        ///< "agent: program failed at t"
-  std::vector<SceneSample> trajectory;                ///< when recorded
+  std::vector<std::string> behaviour_failures;            ///< "agent: program failed at t"
+  std::vector<SceneSample> trajectory;                    ///< when recorded
   std::vector<std::pair<double, double>> rotation_curve;  ///< (t, rotation) every recorded sample
 };
 

@@ -29,7 +29,8 @@ std::vector<std::string> check_run_against_signature(const ProtocolBinding& bind
   for (const std::string& name : outcome.offboard_used) {
     const auto id = resources.find(name);
     if (!id || protocol.offboard.count(*id) == 0)
-      violations.push_back("the run used off-board " + name + ", which protocol '" + protocol.name + "' does not declare");
+      violations.push_back("the run used off-board " + name + ", which protocol '" + protocol.name +
+                           "' does not declare");
   }
   // Messages by directed pair; the first message that fits no channel is reported per pair.
   std::map<std::pair<std::string, std::string>, std::pair<std::uint64_t, std::uint64_t>> pairs;  // count, max bits
@@ -42,8 +43,8 @@ std::vector<std::string> check_run_against_signature(const ProtocolBinding& bind
     bool declared = false;
     for (const calc::Channel& channel : protocol.channels) {
       bool forward = channel.from == pair.first;
-      bool backward = channel.kind == calc::Channel::Kind::link && channel.multiplicity == 2 && channel.to.size() == 1 &&
-                      channel.to[0] == pair.first && channel.from == pair.second;
+      bool backward = channel.kind == calc::Channel::Kind::link && channel.multiplicity == 2 &&
+                      channel.to.size() == 1 && channel.to[0] == pair.first && channel.from == pair.second;
       bool reaches = false;
       for (const auto& to : channel.to) reaches = reaches || to == pair.second;
       if (((forward && reaches) || backward) && channel.bits >= stats.second) declared = true;

@@ -9,20 +9,20 @@ namespace iinv::sim {
 
 struct SinglePushSettings {
   BoxSpec box;
-  double offset = 0.0;      ///< [m] push point from the face's centre, along the box's x axis
-  double speed = 0.1;       ///< [m/s] of the pushed point, along the box's y axis (turning with it)
-  double distance = 0.3;    ///< [m] of pusher travel
-  double transient = 0.05;  ///< [m] of travel left out of the heading rate (the start from rest)
-  double time_step = 0.002; ///< [s]
+  double offset = 0.0;       ///< [m] push point from the face's centre, along the box's x axis
+  double speed = 0.1;        ///< [m/s] of the pushed point, along the box's y axis (turning with it)
+  double distance = 0.3;     ///< [m] of pusher travel
+  double transient = 0.05;   ///< [m] of travel left out of the heading rate (the start from rest)
+  double time_step = 0.002;  ///< [s]
 };
 
 struct SinglePushResult {
-  double heading_rate = 0.0;    ///< [rad/m] the box's turn per metre of pusher travel, after the transient
-  double push_rotation = 0.0;   ///< [rad] turned while pushed
-  double stop_distance = 0.0;   ///< [m] the centre's slide after release
-  double stop_rotation = 0.0;   ///< [rad] turned after release
-  double release_speed = 0.0;   ///< [m/s] the centre's speed at release
-  double stop_time = 0.0;       ///< [s] from release to rest
+  double heading_rate = 0.0;   ///< [rad/m] the box's turn per metre of pusher travel, after the transient
+  double push_rotation = 0.0;  ///< [rad] turned while pushed
+  double stop_distance = 0.0;  ///< [m] the centre's slide after release
+  double stop_rotation = 0.0;  ///< [rad] turned after release
+  double release_speed = 0.0;  ///< [m/s] the centre's speed at release
+  double stop_time = 0.0;      ///< [s] from release to rest
 };
 
 SinglePushResult run_single_push(const SinglePushSettings& settings);

@@ -7,16 +7,14 @@
 
 namespace iinv::sim {
 
-std::vector<PressurePoint> uniform_rectangle_pressure(double width, double length, int samples_x,
-                                                      int samples_y) {
+std::vector<PressurePoint> uniform_rectangle_pressure(double width, double length, int samples_x, int samples_y) {
   if (samples_x < 1 || samples_y < 1 || !(width > 0.0) || !(length > 0.0))
     throw std::invalid_argument("uniform_rectangle_pressure: sizes and sample counts must be positive");
   std::vector<PressurePoint> points;
   const double share = 1.0 / (static_cast<double>(samples_x) * static_cast<double>(samples_y));
   for (int i = 0; i < samples_x; ++i)
     for (int j = 0; j < samples_y; ++j)
-      points.push_back({{(-0.5 + (i + 0.5) / samples_x) * width, (-0.5 + (j + 0.5) / samples_y) * length},
-                        share});
+      points.push_back({{(-0.5 + (i + 0.5) / samples_x) * width, (-0.5 + (j + 0.5) / samples_y) * length}, share});
   return points;
 }
 

@@ -30,14 +30,13 @@ struct PressurePoint {
 };
 
 /// A uniform pressure over a w x l rectangle: an nx x ny grid of cell centres with equal shares.
-std::vector<PressurePoint> uniform_rectangle_pressure(double width, double length, int samples_x,
-                                                      int samples_y);
+std::vector<PressurePoint> uniform_rectangle_pressure(double width, double length, int samples_x, int samples_y);
 
 /// The floor friction of one rigid body.
 class FootprintFriction {
  public:
-  FootprintFriction(btRigidBody* body, double friction_coefficient, double gravity,
-                    std::vector<PressurePoint> points, int iterations = 8);
+  FootprintFriction(btRigidBody* body, double friction_coefficient, double gravity, std::vector<PressurePoint> points,
+                    int iterations = 8);
 
   /// Phase 1, before the contact solve: starts this step's impulses from zero and applies them.
   void begin_step(double time_step);

@@ -40,8 +40,8 @@ Twist2 planar_twist(const btRigidBody& body) {
 // and between it and the integration of positions.
 class PlanarWorld::Dynamics : public btDiscreteDynamicsWorld {
  public:
-  Dynamics(PlanarWorld& owner, btDispatcher* dispatcher, btBroadphaseInterface* broadphase,
-           btConstraintSolver* solver, btCollisionConfiguration* configuration)
+  Dynamics(PlanarWorld& owner, btDispatcher* dispatcher, btBroadphaseInterface* broadphase, btConstraintSolver* solver,
+           btCollisionConfiguration* configuration)
       : btDiscreteDynamicsWorld(dispatcher, broadphase, solver, configuration), owner_(owner) {}
 
  protected:
@@ -64,8 +64,8 @@ PlanarWorld::PlanarWorld(double time_step, int solver_iterations) : time_step_(t
   dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
-  dynamics_ = std::make_unique<Dynamics>(*this, dispatcher_.get(), broadphase_.get(), solver_.get(),
-                                         configuration_.get());
+  dynamics_ =
+      std::make_unique<Dynamics>(*this, dispatcher_.get(), broadphase_.get(), solver_.get(), configuration_.get());
   dynamics_->setGravity(btVector3(0, 0, 0));  // the floor is ours: weight only enters as normal load
   dynamics_->getSolverInfo().m_numIterations = solver_iterations;
 }
@@ -82,8 +82,7 @@ ObjectId PlanarWorld::add_box(const BoxSpec& spec, Pose2 pose) {
     throw std::invalid_argument("add_box: mass and sizes must be positive");
   Object object;
   object.spec = spec;
-  object.shape = std::make_unique<btBoxShape>(
-      btVector3(spec.width / 2.0, spec.length / 2.0, spec.height / 2.0));
+  object.shape = std::make_unique<btBoxShape>(btVector3(spec.width / 2.0, spec.length / 2.0, spec.height / 2.0));
   btVector3 inertia(0, 0, 0);
   object.shape->calculateLocalInertia(spec.mass, inertia);  // I_z = m (w^2 + l^2) / 12
   btRigidBody::btRigidBodyConstructionInfo info(spec.mass, nullptr, object.shape.get(), inertia);
@@ -109,8 +108,8 @@ RobotId PlanarWorld::add_robot(const RobotSpec& spec, Pose2 pose) {
   robot.shapes.push_back(std::move(cylinder));
   if (spec.bumper == BumperShape::flat) {
     // A plate across the full diameter whose front face is a line at x = radius + thickness/2.
-    auto plate = std::make_unique<btBoxShape>(
-        btVector3(spec.flat_bumper_thickness / 2.0, spec.radius, spec.height / 2.0));
+    auto plate =
+        std::make_unique<btBoxShape>(btVector3(spec.flat_bumper_thickness / 2.0, spec.radius, spec.height / 2.0));
     auto compound = std::make_unique<btCompoundShape>();
     btTransform identity;
     identity.setIdentity();
@@ -124,8 +123,7 @@ RobotId PlanarWorld::add_robot(const RobotSpec& spec, Pose2 pose) {
     robot.shapes.push_back(std::move(compound));
   }
   // A uniform disc, I_z = m r^2 / 2 (a compound's own estimate would use its bounding box).
-  const btVector3 inertia(spec.mass * spec.radius * spec.radius / 2.0,
-                          spec.mass * spec.radius * spec.radius / 2.0,
+  const btVector3 inertia(spec.mass * spec.radius * spec.radius / 2.0, spec.mass * spec.radius * spec.radius / 2.0,
                           spec.mass * spec.radius * spec.radius / 2.0);
   btRigidBody::btRigidBodyConstructionInfo info(spec.mass, nullptr, shape, inertia);
   info.m_startWorldTransform = planar_transform(pose, spec.height / 2.0);

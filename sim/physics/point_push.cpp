@@ -6,8 +6,7 @@
 
 namespace iinv::sim {
 
-PointPushConstraint::PointPushConstraint(btRigidBody& body, Vec2 local_point, Vec2 local_direction,
-                                         double speed)
+PointPushConstraint::PointPushConstraint(btRigidBody& body, Vec2 local_point, Vec2 local_direction, double speed)
     : btTypedConstraint(D6_CONSTRAINT_TYPE, body),
       body_(body),
       local_point_(local_point),

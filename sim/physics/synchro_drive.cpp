@@ -67,7 +67,8 @@ void SynchroDriveConstraint::getInfo2(btConstraintInfo2* info) {
     const bool wheels_spin = drive_on_ && std::abs(drive_speed_ - along) > sliding_speed &&
                              std::abs(last_drive_force_) >= 0.98 * traction_limit_;
     const bool sliding = std::abs(across) > sliding_speed || wheels_spin;
-    traction_limit_ = spec_.wheel_friction * (sliding ? spec_.wheel_kinetic_ratio : 1.0) * spec_.mass * standard_gravity;
+    traction_limit_ =
+        spec_.wheel_friction * (sliding ? spec_.wheel_kinetic_ratio : 1.0) * spec_.mass * standard_gravity;
     side_limit = disc_remainder(traction_limit_, last_drive_force_);
     drive_traction = disc_remainder(traction_limit_, last_side_force_);
     yaw_limit = traction_limit_ * spec_.wheel_base_radius;

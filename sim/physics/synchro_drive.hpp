@@ -24,15 +24,24 @@ class SynchroDriveConstraint : public btTypedConstraint {
   SynchroDriveConstraint(btRigidBody& robot_body, const RobotSpec& spec);
 
   /// Drive at `speed` [m/s] along the heading (negative: backwards), with at most the motor's force.
-  void drive(double speed) { drive_on_ = true; drive_speed_ = speed; }
+  void drive(double speed) {
+    drive_on_ = true;
+    drive_speed_ = speed;
+  }
   /// Switch the drive off: the wheels roll freely against the rolling resistance.
-  void drive_off() { drive_on_ = false; drive_speed_ = 0.0; }
+  void drive_off() {
+    drive_on_ = false;
+    drive_speed_ = 0.0;
+  }
   /// Turn the heading at `rate` [rad/s] (clamped to the servo's speed), with at most the steering torque.
   void steer(double rate);
   /// Hold the heading with the steering servo (rate 0).
   void hold_heading() { steer(0.0); }
   /// Switch the steering servo off: contact torques turn the heading against the train's friction.
-  void steer_off() { steer_on_ = false; steer_rate_ = 0.0; }
+  void steer_off() {
+    steer_on_ = false;
+    steer_rate_ = 0.0;
+  }
 
   bool drive_on() const { return drive_on_; }
   double commanded_speed() const { return drive_speed_; }

@@ -172,18 +172,12 @@ class Builder {
   NodePtr build(const calc::Program& program) {
     using Op = calc::Program::Op;
     switch (program.op) {
-      case Op::skip:
-        return std::make_unique<SkipNode>();
-      case Op::skill:
-        return skill(program.skill, program.label);
-      case Op::sequence:
-        return std::make_unique<SequenceNode>(children(program));
-      case Op::parallel:
-        return std::make_unique<ParallelNode>(children(program));
-      case Op::until:
-        return std::make_unique<UntilNode>(build(program.children.at(0)), condition(program.condition));
-      case Op::repeat:
-        return std::make_unique<RepeatNode>(build(program.children.at(0)));
+      case Op::skip: return std::make_unique<SkipNode>();
+      case Op::skill: return skill(program.skill, program.label);
+      case Op::sequence: return std::make_unique<SequenceNode>(children(program));
+      case Op::parallel: return std::make_unique<ParallelNode>(children(program));
+      case Op::until: return std::make_unique<UntilNode>(build(program.children.at(0)), condition(program.condition));
+      case Op::repeat: return std::make_unique<RepeatNode>(build(program.children.at(0)));
       case Op::if_then_else:
         return std::make_unique<IfNode>(condition(program.condition), build(program.children.at(0)),
                                         program.children.size() > 1 ? build(program.children[1]) : nullptr);
@@ -229,8 +223,8 @@ class Builder {
 
 }  // namespace
 
-ProgramRunner::ProgramRunner(const calc::Program& program, const SkillLookup& skills,
-                             const BehaviourRegistry& registry, const std::set<std::string>& mechanics_skills)
+ProgramRunner::ProgramRunner(const calc::Program& program, const SkillLookup& skills, const BehaviourRegistry& registry,
+                             const std::set<std::string>& mechanics_skills)
     : root_(Builder(skills, registry, mechanics_skills).build(program)) {}
 
 ProgramRunner::~ProgramRunner() = default;

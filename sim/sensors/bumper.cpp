@@ -39,8 +39,7 @@ BumperReading read_bumper(const PlanarWorld& world, RobotId robot) {
   const btDispatcher* dispatcher = world.bullet().getDispatcher();
   double best_depth = 1e9;
   for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
-    const btPersistentManifold* manifold =
-        const_cast<btDispatcher*>(dispatcher)->getManifoldByIndexInternal(m);
+    const btPersistentManifold* manifold = const_cast<btDispatcher*>(dispatcher)->getManifoldByIndexInternal(m);
     const bool robot_is_first = manifold->getBody0() == &body;
     if (!robot_is_first && manifold->getBody1() != &body) continue;
     const btCollisionObject* other = robot_is_first ? manifold->getBody1() : manifold->getBody0();

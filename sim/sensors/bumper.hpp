@@ -24,10 +24,10 @@ double bumper_mode_angle(int mode);
 
 struct BumperReading {
   std::uint8_t buttons = 0;
-  int mode = 0;                      ///< 0: no contact
-  bool touching_object = false;      ///< the contact is with a manipulated object (not a wall or robot)
+  int mode = 0;                  ///< 0: no contact
+  bool touching_object = false;  ///< the contact is with a manipulated object (not a wall or robot)
   ObjectId object = 0;
-  double contact_slip_speed = 0.0;   ///< relative tangential speed at the contact [m/s] (a slip sensor)
+  double contact_slip_speed = 0.0;  ///< relative tangential speed at the contact [m/s] (a slip sensor)
 };
 
 /// Reads the bumper from Bullet's contact manifolds (contacts within 2 mm count as pressed).

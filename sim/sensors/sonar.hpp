@@ -7,8 +7,8 @@
 namespace iinv::sim {
 
 struct SonarSpec {
-  double max_range = 3.0;      ///< [m]
-  double noise_sigma = 0.01;   ///< [m] range noise, standard deviation
+  double max_range = 3.0;     ///< [m]
+  double noise_sigma = 0.01;  ///< [m] range noise, standard deviation
 };
 
 double sonar_range(const PlanarWorld& world, RobotId robot, double relative_angle, const SonarSpec& spec,

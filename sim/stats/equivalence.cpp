@@ -53,9 +53,10 @@ double directed_quantile_distance(const std::vector<Configuration>& a, const std
   return nearest_rank_quantile(std::move(nearest), quantile);
 }
 
-double robust_hausdorff(const std::vector<Configuration>& a, const std::vector<Configuration>& b,
-                        const Metric& metric, double quantile) {
-  return std::max(directed_quantile_distance(a, b, metric, quantile), directed_quantile_distance(b, a, metric, quantile));
+double robust_hausdorff(const std::vector<Configuration>& a, const std::vector<Configuration>& b, const Metric& metric,
+                        double quantile) {
+  return std::max(directed_quantile_distance(a, b, metric, quantile),
+                  directed_quantile_distance(b, a, metric, quantile));
 }
 
 Interval bootstrap_hausdorff_interval(const std::vector<Configuration>& a, const std::vector<Configuration>& b,

@@ -26,8 +26,8 @@ Metric pose_metric(double radius_of_gyration, int symmetry_order);
 double directed_quantile_distance(const std::vector<Configuration>& a, const std::vector<Configuration>& b,
                                   const Metric& metric, double quantile = 0.95);
 /// The larger of the two directed 95th-percentile nearest-neighbour distances.
-double robust_hausdorff(const std::vector<Configuration>& a, const std::vector<Configuration>& b,
-                        const Metric& metric, double quantile = 0.95);
+double robust_hausdorff(const std::vector<Configuration>& a, const std::vector<Configuration>& b, const Metric& metric,
+                        double quantile = 0.95);
 
 struct Interval {
   double low = 0.0;

@@ -24,8 +24,10 @@ std::uint64_t ceil_trials(double n) {
 std::uint64_t trials_to_decide_success(const SideOutcomes& a, const SideOutcomes& b, std::uint64_t n, double z,
                                        double margin) {
   const double nn = static_cast<double>(n);
-  const double pa = (static_cast<double>(a.successes) + 1) / (nn + 2), pb = (static_cast<double>(b.successes) + 1) / (nn + 2);
-  const double gap = std::abs(margin - std::abs(static_cast<double>(a.successes) - static_cast<double>(b.successes)) / nn);
+  const double pa = (static_cast<double>(a.successes) + 1) / (nn + 2),
+               pb = (static_cast<double>(b.successes) + 1) / (nn + 2);
+  const double gap =
+      std::abs(margin - std::abs(static_cast<double>(a.successes) - static_cast<double>(b.successes)) / nn);
   if (gap < 1e-9) return most_trials;
   return ceil_trials(z * z * (pa * (1 - pa) + pb * (1 - pb)) / (gap * gap));
 }
@@ -50,8 +52,9 @@ EquivalenceResult decide_equivalence(const SideOutcomes& a, const SideOutcomes& 
   r.minimum_trials = minimum_trials(design);
   const double confidence = design.look_confidence();
   r.statistic = robust_hausdorff(a.configurations, b.configurations, metric);
-  r.interval = bootstrap_hausdorff_interval(a.configurations, b.configurations, metric, splitmix64(design.seed ^ 0xB007ULL),
-                                            design.bootstrap_resamples, confidence);
+  r.interval =
+      bootstrap_hausdorff_interval(a.configurations, b.configurations, metric, splitmix64(design.seed ^ 0xB007ULL),
+                                   design.bootstrap_resamples, confidence);
   r.configuration_verdict = equivalence_verdict(r.interval, design.epsilon);
   r.success_difference = success_difference_interval(a.successes, a.configurations.size(), b.successes,
                                                      b.configurations.size(), confidence);
@@ -60,9 +63,10 @@ EquivalenceResult decide_equivalence(const SideOutcomes& a, const SideOutcomes& 
                                      design.permutations);
   if (r.trials < r.minimum_trials) {
     r.trials_needed = r.minimum_trials;
-    r.reason = fmt::format("{} trials per side are fewer than the {} that give power {} to find success rates of {} "
-                           "within {} equivalent",
-                           r.trials, r.minimum_trials, design.power, design.design_success, design.success_margin);
+    r.reason = fmt::format(
+        "{} trials per side are fewer than the {} that give power {} to find success rates of {} "
+        "within {} equivalent",
+        r.trials, r.minimum_trials, design.power, design.design_success, design.success_margin);
     return r;
   }
   if (r.success_verdict == Verdict::different || r.configuration_verdict == Verdict::different) {

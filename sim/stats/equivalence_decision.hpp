@@ -12,12 +12,12 @@
 namespace iinv::sim {
 
 struct EquivalenceDesign {
-  double epsilon = 0.1745;        ///< configuration margin (rad for theta, m for pose)
-  double success_margin = 0.25;   ///< success-rate margin (a difference of proportions)
-  double confidence = 0.95;       ///< overall, for the whole sequence of looks
-  int looks = 1;                  ///< planned looks of a sequential run (1: a fixed number of trials)
+  double epsilon = 0.1745;       ///< configuration margin (rad for theta, m for pose)
+  double success_margin = 0.25;  ///< success-rate margin (a difference of proportions)
+  double confidence = 0.95;      ///< overall, for the whole sequence of looks
+  int looks = 1;                 ///< planned looks of a sequential run (1: a fixed number of trials)
   double power = 0.8;
-  double design_success = 0.9;    ///< the success rate at which the power is computed
+  double design_success = 0.9;  ///< the success rate at which the power is computed
   int bootstrap_resamples = 1000;
   int permutations = 999;
   std::uint64_t seed = 1;
@@ -37,12 +37,12 @@ struct EquivalenceResult {
   double statistic = 0.0;            ///< robust Hausdorff of the final configurations
   Interval interval;                 ///< its bootstrap interval at the look's confidence
   Verdict configuration_verdict = Verdict::inconclusive;
-  Interval success_difference;       ///< p_a - p_b, Newcombe's interval at the look's confidence
+  Interval success_difference;  ///< p_a - p_b, Newcombe's interval at the look's confidence
   Verdict success_verdict = Verdict::inconclusive;
-  PermutationTest energy;            ///< reported beside the verdict, not part of it
+  PermutationTest energy;  ///< reported beside the verdict, not part of it
   Verdict verdict = Verdict::inconclusive;
-  std::uint64_t trials_needed = 0;   ///< an inconclusive verdict: the estimated trials per side that decide it
-  std::string reason;                ///< an inconclusive verdict: why, for people
+  std::uint64_t trials_needed = 0;  ///< an inconclusive verdict: the estimated trials per side that decide it
+  std::string reason;               ///< an inconclusive verdict: why, for people
 };
 
 /// The minimum trials per side for `design` at its look confidence.

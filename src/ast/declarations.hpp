@@ -22,7 +22,7 @@ struct Import {
 /// An attribute written once or more; the grammar keeps every occurrence so elab can report repeats.
 struct ResourceDecl {
   Name name;
-  Name kind;  // checked by elab
+  Name kind;                  // checked by elab
   std::vector<Name> sharing;  // `shared` / `exclusive` occurrences
   std::vector<std::pair<std::uint64_t, Span>> bits;
   std::vector<std::pair<std::uint64_t, Span>> cost;
@@ -163,15 +163,15 @@ struct ClaimDecl {
   Span span;
 };
 
-using Declaration = std::variant<Import, ResourceDecl, RobotDecl, SkillDecl, ProtocolDecl, ProtocolAlias,
-                                 PartDecl, ScenarioDecl, ClaimDecl, CatalogueDecl, DesignDecl>;
+using Declaration = std::variant<Import, ResourceDecl, RobotDecl, SkillDecl, ProtocolDecl, ProtocolAlias, PartDecl,
+                                 ScenarioDecl, ClaimDecl, CatalogueDecl, DesignDecl>;
 
 /// One parsed file.
 struct File {
   diag::FileId file = 0;
   std::vector<Declaration> declarations;
-  std::vector<BrokenDecl> broken;       // declarations dropped after their name was read
-  std::vector<Import> broken_imports;   // imports dropped after their path was read: still followed
+  std::vector<BrokenDecl> broken;      // declarations dropped after their name was read
+  std::vector<Import> broken_imports;  // imports dropped after their path was read: still followed
 };
 
 }  // namespace iinv::ast

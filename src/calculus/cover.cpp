@@ -51,9 +51,7 @@ class CoverEnumerator {
     const HittingSpace::Branch next = space_.branch();
     if (next.dead) return;
     if (next.all_served) {
-      std::vector<ResourceId> set;
-      for (std::size_t c : chosen) set.push_back(space_.candidate(c));
-      std::sort(set.begin(), set.end());
+      std::vector<ResourceId> set = space_.chosen_set(chosen);
       found.insert(std::move(set));
       if (found.size() >= cap_) capped = true;
       return;

@@ -24,14 +24,14 @@ struct CoverList {
   std::vector<Cover> covers;
   bool capped = false;
 };
-CoverList minimal_covers(const ResourceTable& resources, const Demand& demand,
-                         const ResourceCounts* allowed, std::size_t cap = 4096);
+CoverList minimal_covers(const ResourceTable& resources, const Demand& demand, const ResourceCounts* allowed,
+                         std::size_t cap = 4096);
 
 /// The signature's cover of one agent: least cost, then fewest instances, then the alphabetically
 /// first sorted list of names (docs/language.md §5). Empty when the inventory cannot meet the demand.
 struct SignatureCover {
   std::optional<Cover> cover;
-  std::vector<Cover> tied;  // other covers equal in cost and count (the warning names them), up to a cap
+  std::vector<Cover> tied;          // other covers equal in cost and count (the warning names them), up to a cap
   std::vector<ResourceId> missing;  // demands nothing in the inventory can serve
   /// False when the search stopped at signature_search_cap nodes: `cover` is the best found, not proved least.
   bool proved = true;

@@ -313,8 +313,8 @@ std::int64_t DenseCovering::counting_bound(const PartialAssignment& partial) con
     add_class(g, pool, others, std::move(open_or_undecided));
   }
   std::int64_t bound = measure_of(used);
-  for (const Pending& p : pending) bound += class_increment(used, problem_.groups[p.group].pool, covers_[p.group],
-                                                            p.class_covers, p.common, p.agents);
+  for (const Pending& p : pending)
+    bound += class_increment(used, problem_.groups[p.group].pool, covers_[p.group], p.class_covers, p.common, p.agents);
   return bound;
 }
 

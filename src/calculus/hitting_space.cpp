@@ -65,8 +65,17 @@ HittingSpace::Branch HittingSpace::branch() const {
 
 bool HittingSpace::each_serves_alone(const std::vector<std::size_t>& chosen) const {
   return std::all_of(chosen.begin(), chosen.end(), [&](std::size_t c) {
-    return std::any_of(served_by_[c].begin(), served_by_[c].end(), [&](std::size_t d) { return times_served_[d] == 1; });
+    return std::any_of(served_by_[c].begin(), served_by_[c].end(),
+                       [&](std::size_t d) { return times_served_[d] == 1; });
   });
+}
+
+std::vector<ResourceId> HittingSpace::chosen_set(const std::vector<std::size_t>& chosen) const {
+  std::vector<ResourceId> set;
+  set.reserve(chosen.size());
+  for (std::size_t c : chosen) set.push_back(candidates_[c]);
+  std::sort(set.begin(), set.end());
+  return set;
 }
 
 }  // namespace iinv::calc

@@ -15,6 +15,8 @@ class HittingSpace {
 
   std::size_t demand_count() const { return servers_.size(); }
   ResourceId candidate(std::size_t c) const { return candidates_[c]; }
+  /// The resources of the chosen candidates, sorted: a cover as the calculus lists it.
+  std::vector<ResourceId> chosen_set(const std::vector<std::size_t>& chosen) const;
   /// Candidates serving demand d, in the order given at construction (cheapest first for the least cover).
   const std::vector<std::size_t>& servers(std::size_t d) const { return servers_[d]; }
   const std::vector<std::size_t>& served_by(std::size_t c) const { return served_by_[c]; }

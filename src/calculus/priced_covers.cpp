@@ -30,7 +30,8 @@ constexpr WidePrice no_limit = std::numeric_limits<WidePrice>::max();
 // server's price divided by the number of unserved demands it serves (rounded down): a feasible dual of
 // the set-cover LP of the rest (a server's shares add up to at most its price), so at most what any
 // completion pays. Shares given by the prover (LeftOutEvidence) bound it too: their sum over the unserved
-// demands, the larger of the two counting. In `least` mode the limit drops to each set found, so the last one found is least.
+// demands, the larger of the two counting. In `least` mode the limit drops to each set found, so the last one found is
+// least.
 class PricedWalk {
  public:
   PricedWalk(const ResourceTable& resources, const std::vector<ResourceId>& shared, const CoverPrices& prices,
@@ -90,9 +91,7 @@ class PricedWalk {
     if (next.dead) return;
     if (next.all_served) {
       if (price >= below_) return;
-      std::vector<ResourceId> set;
-      for (std::size_t c : chosen) set.push_back(space_.candidate(c));
-      std::sort(set.begin(), set.end());
+      std::vector<ResourceId> set = space_.chosen_set(chosen);
       found.push_back(std::move(set));
       if (least_) below_ = price;
       else if (found.size() >= cap_) capped = true;
@@ -207,7 +206,8 @@ std::string left_out_error(const ResourceTable& resources, const CoveringProblem
         return fmt::format("group {}: a left-out share for {}, which it does not demand", g,
                            d < resources.size() ? resources[d].name : std::to_string(d));
       }
-      if (share > static_cast<std::uint64_t>(largest_price)) return fmt::format("group {}: a left-out share above 2^40", g);
+      if (share > static_cast<std::uint64_t>(largest_price))
+        return fmt::format("group {}: a left-out share above 2^40", g);
       for (ResourceId server : resources.servers_of(d)) servers.insert(server);
     }
     for (ResourceId server : servers) {
@@ -217,7 +217,8 @@ std::string left_out_error(const ResourceTable& resources, const CoveringProblem
       for (const auto& [d, share] : shares) sum += resources.serves(server, d) ? static_cast<WidePrice>(share) : 0;
       auto it = evidence.prices.find(server);
       const WidePrice price = it == evidence.prices.end() ? 0 : static_cast<WidePrice>(it->second);
-      if (sum > price) return fmt::format("group {}: the left-out shares of what {} serves exceed its price", g, r.name);
+      if (sum > price)
+        return fmt::format("group {}: the left-out shares of what {} serves exceed its price", g, r.name);
     }
   }
   return "";

@@ -41,7 +41,7 @@ struct Protocol {
   ResourceCounts offboard;  // the protocol's `uses`
   std::vector<Channel> channels;
   std::vector<Coupling> couplings;
-  bool is_skill = false;    // a bare skill used as a one-agent protocol
+  bool is_skill = false;  // a bare skill used as a one-agent protocol
 };
 
 }  // namespace iinv::calc

@@ -8,8 +8,8 @@
 namespace iinv::calc {
 
 namespace {
-constexpr const char* kind_names[] = {"sensor", "effector", "state", "computation",
-                                      "communication", "clock", "mechanics"};
+constexpr const char* kind_names[] = {"sensor",        "effector", "state",    "computation",
+                                      "communication", "clock",    "mechanics"};
 }
 
 const char* kind_name(Kind k) { return kind_names[static_cast<int>(k)]; }

@@ -24,8 +24,8 @@ struct Resource {
   bool exclusive = false;
   std::uint64_t bits = 0;
   std::uint64_t cost = 1;
-  std::vector<ResourceId> provides;     // direct `provides` list
-  std::optional<SkillId> realizes;      // mechanics only
+  std::vector<ResourceId> provides;  // direct `provides` list
+  std::optional<SkillId> realizes;   // mechanics only
 };
 
 // ResourceCounts (counts.hpp): id -> number of instances (or units of demand). Zero counts are not stored.

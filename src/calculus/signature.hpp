@@ -11,8 +11,8 @@ namespace iinv::calc {
 struct AgentSignature {
   const Agent* agent = nullptr;
   Demand demand;
-  Cover cover;               // least-cost cover from the robot's inventory (empty if unmet)
-  std::vector<Cover> tied;   // covers that tie on cost and count
+  Cover cover;              // least-cost cover from the robot's inventory (empty if unmet)
+  std::vector<Cover> tied;  // covers that tie on cost and count
   std::vector<ResourceId> missing;
 };
 

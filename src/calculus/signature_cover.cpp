@@ -38,6 +38,7 @@ class LeastCoverSearch {
     for (const auto& set : best_sets_) keyed.emplace_back(names_of(set), set);
     std::sort(keyed.begin(), keyed.end());
     std::vector<std::vector<ResourceId>> out;
+    out.reserve(keyed.size());
     for (auto& [names, set] : keyed) out.push_back(std::move(set));
     return out;
   }
@@ -79,15 +80,11 @@ class LeastCoverSearch {
     return {cost, count};
   }
 
-  bool worse_than_best(std::pair<std::uint64_t, std::size_t> key) const {
-    return found() && key > best_;
-  }
+  bool worse_than_best(std::pair<std::uint64_t, std::size_t> key) const { return found() && key > best_; }
 
   void record(const std::vector<std::size_t>& chosen, std::uint64_t cost) {
     const std::pair<std::uint64_t, std::size_t> key{cost, chosen.size()};
-    std::vector<ResourceId> set;
-    for (std::size_t c : chosen) set.push_back(space_.candidate(c));
-    std::sort(set.begin(), set.end());
+    std::vector<ResourceId> set = space_.chosen_set(chosen);
     if (!found() || key < best_) {
       best_ = key;
       best_sets_.clear();
@@ -169,7 +166,8 @@ SignatureCover signature_cover(const ResourceTable& resources, const Demand& dem
   };
   const std::vector<std::vector<ResourceId>> best = search.best_sets();
   out.cover = cover_of(best.front());
-  for (std::size_t i = 1; i < best.size() && out.tied.size() < signature_tie_cap; ++i) out.tied.push_back(cover_of(best[i]));
+  for (std::size_t i = 1; i < best.size() && out.tied.size() < signature_tie_cap; ++i)
+    out.tied.push_back(cover_of(best[i]));
   return out;
 }
 

@@ -54,8 +54,7 @@ std::string wrap(const SkillTable& skills, const Program& p, int context) {
 std::string format_at(const SkillTable& skills, const Program& p, int /*context*/) {
   switch (p.op) {
     case Program::Op::skip: return "skip";
-    case Program::Op::skill:
-      return p.label.empty() ? skills[p.skill].name : skills[p.skill].name + "(" + p.label + ")";
+    case Program::Op::skill: return p.label.empty() ? skills[p.skill].name : skills[p.skill].name + "(" + p.label + ")";
     case Program::Op::sequence:
     case Program::Op::parallel: {
       const bool seq = p.op == Program::Op::sequence;

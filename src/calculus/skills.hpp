@@ -31,10 +31,10 @@ struct Program {
 
 struct Skill {
   std::string name;
-  std::string parameter;     // `goto(position)`: "position"; empty when none
+  std::string parameter;  // `goto(position)`: "position"; empty when none
   bool composite = false;
-  ResourceCounts uses;       // primitive skills
-  Program body;              // composite skills
+  ResourceCounts uses;  // primitive skills
+  Program body;         // composite skills
 };
 
 /// All skills of a program; composite bodies refer to skills by id.

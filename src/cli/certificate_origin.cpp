@@ -1,8 +1,8 @@
 #include "cli/certificate_origin.hpp"
 
-#include "elab/loader.hpp"
 #include "codec/certificate_digest.hpp"
 #include "codec/certificate_json.hpp"
+#include "elab/loader.hpp"
 #include "prover/certificate_trim.hpp"
 
 namespace iinv::cli {

@@ -9,10 +9,10 @@
 
 #include "cli/common.hpp"
 #include "cli/output_format.hpp"
+#include "codec/certificate_json.hpp"
 #include "design/design_check.hpp"
 #include "driver/additions_lint.hpp"
 #include "elab/loader.hpp"
-#include "codec/certificate_json.hpp"
 #include "report/output.hpp"
 #include "report/proof_text.hpp"
 #include "report/style.hpp"
@@ -72,7 +72,8 @@ void drop_claims_checked_elsewhere(driver::CheckedProgram& p, const std::set<fs:
                               [&](const elab::Claim& c) {
                                 if (c.span.file >= p.sources->size()) return false;
                                 std::error_code ec;
-                                const fs::path own = fs::weakly_canonical(fs::absolute(p.sources->file(c.span.file).name(), ec), ec);
+                                const fs::path own =
+                                    fs::weakly_canonical(fs::absolute(p.sources->file(c.span.file).name(), ec), ec);
                                 return own != fs::weakly_canonical(p.root, ec) && checked_roots.count(own) > 0;
                               }),
                claims.end());
@@ -84,7 +85,8 @@ void save_certificates(const CommonOptions& o, const std::vector<driver::Checked
       if (!c.result.certificate) continue;
       const diag::LineColumn lc = p.sources->file(c.source->span.file).line_column(c.source->span.begin);
       const fs::path file = fs::path(o.cert_dir) / fmt::format("{}-{}.cert.json", p.root.stem().string(), lc.line);
-      const std::string err = report::write_atomically(file, codec::to_json_with_digests(*c.result.certificate).dump(1) + "\n");
+      const std::string err =
+          report::write_atomically(file, codec::to_json_with_digests(*c.result.certificate).dump(1) + "\n");
       if (!err.empty()) std::cerr << "iinv: " << err << "\n";
     }
   }
@@ -133,7 +135,8 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
     if (o.format != "text") continue;
     for (const driver::CheckedClaim& c : p.claims) {
       const std::size_t before = as_written;
-      if (!c.result.kernel.accepted() || (c.result.verdict != prover::Verdict::unknown && !c.result.as_written)) ++not_as_written;
+      if (!c.result.kernel.accepted() || (c.result.verdict != prover::Verdict::unknown && !c.result.as_written))
+        ++not_as_written;
       else if (c.result.verdict == prover::Verdict::unknown) ++unknown;
       else ++as_written;
       if (!co.quiet || as_written == before) report::print_claim(text, p, c, style, o.verbose);
@@ -158,11 +161,11 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
       errors += p.diags.error_count();
       simulation += p.model.simulation_claims.size();
     }
-    if (!co.quiet || code != 0) text << fmt::format("{} file(s), {} claim(s): {} as written, {} not as written, {} unknown{}{}{}\n", files.size(),
-                        as_written + not_as_written + unknown, as_written, not_as_written, unknown,
-                        design::designs_summary(designs),
-                        errors ? fmt::format("; {} input error(s)", errors) : "",
-                        simulation ? fmt::format("; {} simulation claim(s) left to `iinv sim`", simulation) : "");
+    if (!co.quiet || code != 0)
+      text << fmt::format("{} file(s), {} claim(s): {} as written, {} not as written, {} unknown{}{}{}\n", files.size(),
+                          as_written + not_as_written + unknown, as_written, not_as_written, unknown,
+                          design::designs_summary(designs), errors ? fmt::format("; {} input error(s)", errors) : "",
+                          simulation ? fmt::format("; {} simulation claim(s) left to `iinv sim`", simulation) : "");
     content = text.str();
   }
   if (!(o.format == "text" ? emit_text(o, content) : emit(o, content))) return 2;

@@ -13,12 +13,12 @@ namespace iinv::cli {
 
 /// Options every reporting command shares.
 struct CommonOptions {
-  std::vector<std::string> spec_files;   // -f, repeatable
-  std::string format;                    // --format, settled by resolve_format (cli/output_format.hpp)
-  std::string output;                    // -o PATH
-  std::string cert_dir;                  // --cert-dir DIR
+  std::vector<std::string> spec_files;            // -f, repeatable
+  std::string format;                             // --format, settled by resolve_format (cli/output_format.hpp)
+  std::string output;                             // -o PATH
+  std::string cert_dir;                           // --cert-dir DIR
   std::uint64_t budget = prover::default_budget;  // --budget N (search nodes per claim)
-  std::optional<double> time_limit;      // --time-limit SECONDS per claim
+  std::optional<double> time_limit;               // --time-limit SECONDS per claim
   bool verbose = false;
 };
 

@@ -14,10 +14,13 @@ namespace iinv::cli {
 namespace fs = std::filesystem;
 
 void add_common(CLI::App& cmd, CommonOptions& o, bool with_files, const std::vector<std::string>& formats) {
-  if (with_files) cmd.add_option("-f,--file", o.spec_files, "Spec file to read (repeatable; default: *.iinv here)")->allow_extra_args(false);
+  if (with_files)
+    cmd.add_option("-f,--file", o.spec_files, "Spec file to read (repeatable; default: *.iinv here)")
+        ->allow_extra_args(false);
   std::string names;
   for (const std::string& f : formats) names += (names.empty() ? "" : "|") + f;
-  cmd.add_option("--format", o.format, "Output format: " + names + " (default: -o's extension, else " + formats.front() + ")");
+  cmd.add_option("--format", o.format,
+                 "Output format: " + names + " (default: -o's extension, else " + formats.front() + ")");
   cmd.add_option("-o,--output", o.output, "Write the result to this file (atomically)");
   cmd.add_option("--cert-dir", o.cert_dir, "Save every claim's certificate in this directory");
   cmd.add_option("--budget", o.budget,
@@ -96,7 +99,9 @@ bool emit(const CommonOptions& o, const std::string& content) {
   return true;
 }
 
-report::Style text_style(const CommonOptions& o) { return o.output.empty() ? report::terminal_style(1) : report::Style{}; }
+report::Style text_style(const CommonOptions& o) {
+  return o.output.empty() ? report::terminal_style(1) : report::Style{};
+}
 
 bool emit_text(const CommonOptions& o, const std::string& text) {
   const std::optional<std::size_t> width = o.output.empty() ? report::terminal_width(1) : std::nullopt;

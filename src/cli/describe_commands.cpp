@@ -11,7 +11,8 @@ namespace iinv::cli {
 
 namespace {
 
-std::optional<std::vector<calc::Protocol>> sides(const driver::CheckedProgram& p, const std::vector<std::string>& names) {
+std::optional<std::vector<calc::Protocol>> sides(const driver::CheckedProgram& p,
+                                                 const std::vector<std::string>& names) {
   std::vector<calc::Protocol> out;
   for (const std::string& n : names) {
     auto s = side_or_error(p, n);
@@ -27,8 +28,9 @@ int run_signature(const std::string& name, const CommonOptions& o) {
   auto side = side_or_error(p, name);
   if (!side) return 2;
   const calc::Signature sig = calc::signature(p.model.resources, p.model.skills, *side);
-  const std::string content = o.format == "json" ? report::signature_json(p.model.resources, p.model.skills, sig).dump(2) + "\n"
-                                                 : report::signature_text(p.model.resources, p.model.skills, sig);
+  const std::string content = o.format == "json"
+                                  ? report::signature_json(p.model.resources, p.model.skills, sig).dump(2) + "\n"
+                                  : report::signature_text(p.model.resources, p.model.skills, sig);
   return emit(o, content) ? 0 : 2;
 }
 
@@ -39,9 +41,11 @@ int run_table(const std::vector<std::string>& names, const CommonOptions& o) {
   if (!protocols) return 2;
   std::vector<report::ProtocolSummary> columns;
   for (const calc::Protocol& pr : *protocols) {
-    columns.push_back(report::summarize(p.model.resources, p.model.skills, calc::signature(p.model.resources, p.model.skills, pr)));
+    columns.push_back(
+        report::summarize(p.model.resources, p.model.skills, calc::signature(p.model.resources, p.model.skills, pr)));
   }
-  const std::string content = o.format == "json" ? report::table_json(columns).dump(2) + "\n" : report::table_text(columns);
+  const std::string content =
+      o.format == "json" ? report::table_json(columns).dump(2) + "\n" : report::table_text(columns);
   return emit(o, content) ? 0 : 2;
 }
 
@@ -56,7 +60,8 @@ int run_lattice(const LatticeOptions& lo, const CommonOptions& o) {
   if (p.input_errors()) return 2;
   auto protocols = sides(p, lo.names);
   if (!protocols) return 2;
-  const report::Lattice l = report::build_lattice(p.model.resources, p.model.skills, *protocols, lo.additions, prover_options(o));
+  const report::Lattice l =
+      report::build_lattice(p.model.resources, p.model.skills, *protocols, lo.additions, prover_options(o));
   const std::string dot = report::lattice_dot(l);
   if (!lo.svg.empty()) {
     std::string svg;

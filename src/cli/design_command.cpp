@@ -9,10 +9,10 @@
 
 #include "cli/common.hpp"
 #include "cli/output_format.hpp"
+#include "codec/certificate_json.hpp"
 #include "design/design_check.hpp"
 #include "design/design_output.hpp"
 #include "design/team_check.hpp"
-#include "codec/certificate_json.hpp"
 #include "report/output.hpp"
 
 namespace iinv::cli {
@@ -38,7 +38,8 @@ nlohmann::json sarif(const driver::CheckedProgram& p, const std::vector<design::
           {"runs", nlohmann::json::array({{{"tool", {{"driver", {{"name", "iinv"}}}}}, {"results", found}}})}};
 }
 
-bool save_certificates(const CommonOptions& o, const elab::Model& model, const std::vector<design::DesignResult>& results) {
+bool save_certificates(const CommonOptions& o, const elab::Model& model,
+                       const std::vector<design::DesignResult>& results) {
   bool ok = true;
   for (std::size_t i = 0; i < results.size(); ++i) {
     const design::DesignResult& r = results[i];
@@ -100,9 +101,9 @@ int verify_trees(const CommonOptions& o, const elab::Model& model, const std::st
       }
       auto tree = design::team_node_from_json(*made.problem, s["tree"]);
       if (auto* e = std::get_if<std::string>(&tree)) return fail(*e);
-      const std::string err = design::check_team_tree(*made.problem, s["max_bodies"].get<std::uint64_t>(),
-                                                      std::get<design::TeamNode>(tree),
-                                                      s["threshold"].get<std::uint64_t>());
+      const std::string err =
+          design::check_team_tree(*made.problem, s["max_bodies"].get<std::uint64_t>(), std::get<design::TeamNode>(tree),
+                                  s["threshold"].get<std::uint64_t>());
       if (!err.empty()) return fail(t.value("task", "") + ": " + err);
       ++trees;
     }

@@ -60,7 +60,8 @@ int run_explain(const std::string& code, const CommonOptions& o) {
 }  // namespace
 
 Action register_explain(CLI::App& app, CommonOptions& o) {
-  CLI::App* cmd = app.add_subcommand("explain", "What a diagnostic code means, an example and the fix (no code: the list)");
+  CLI::App* cmd =
+      app.add_subcommand("explain", "What a diagnostic code means, an example and the fix (no code: the list)");
   auto code = std::make_shared<std::string>();
   cmd->add_option("code", *code, "A code such as E0410");
   cmd->add_option("--format", o.format, "Output format: text");

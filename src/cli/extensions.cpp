@@ -41,15 +41,17 @@ std::optional<std::vector<Eigen::Vector2d>> find_part(const std::vector<std::str
 }  // namespace
 
 void register_extensions(CLI::App& app) {
-  CLI::App* mems = app.add_subcommand("mems", "MEMS actuator arrays: squeeze equilibria, orienting plans, array runs, sorting");
+  CLI::App* mems =
+      app.add_subcommand("mems", "MEMS actuator arrays: squeeze equilibria, orienting plans, array runs, sorting");
   auto files = std::make_shared<std::vector<std::string>>();
-  mems->add_option("-f,--file", *files, "Spec files that declare parts (repeatable; give before the subcommand)")->allow_extra_args(false);
+  mems->add_option("-f,--file", *files, "Spec files that declare parts (repeatable; give before the subcommand)")
+      ->allow_extra_args(false);
   mems->require_subcommand(1);
-  iinv::mems::register_mems_commands(*mems, [files](const std::string& name, std::string& error) {
-    return find_part(*files, name, error);
-  });
+  iinv::mems::register_mems_commands(
+      *mems, [files](const std::string& name, std::string& error) { return find_part(*files, name, error); });
 #ifdef IINV_HAVE_SIM
-  CLI::App* sim = app.add_subcommand("sim", "The Bullet simulator: protocols on simulated robots, equivalence by simulation");
+  CLI::App* sim =
+      app.add_subcommand("sim", "The Bullet simulator: protocols on simulated robots, equivalence by simulation");
   sim->require_subcommand(1);
   iinv::sim::register_sim_commands(*sim);
 #endif

@@ -70,7 +70,8 @@ int format_stdin(bool check) {
 
 int run_fmt(const FmtOptions& f) {
   if (f.inputs.size() == 1 && f.inputs[0] == "-") return format_stdin(f.check);
-  const std::vector<fs::path> files = driver::expand_inputs(f.inputs.empty() ? std::vector<std::string>{"."} : f.inputs);
+  const std::vector<fs::path> files =
+      driver::expand_inputs(f.inputs.empty() ? std::vector<std::string>{"."} : f.inputs);
   if (files.empty()) {
     std::cerr << "iinv fmt: error: no .iinv files in " << (f.inputs.empty() ? "this directory" : "the given paths")
               << "\n  = help: name files or directories, or `-` to format standard input\n";

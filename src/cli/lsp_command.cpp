@@ -21,7 +21,8 @@ Action register_lsp(CLI::App& app, CommonOptions& o) {
     lsp::ServerOptions options;
     options.prover.budget = o.budget;
 #ifdef IINV_HAVE_SIM
-    for (const sim::ScenarioKeyInfo& k : sim::scenario_keys()) options.scenario_keys.push_back({k.key, k.unit, k.meaning});
+    for (const sim::ScenarioKeyInfo& k : sim::scenario_keys())
+      options.scenario_keys.push_back({k.key, k.unit, k.meaning});
 #endif
     lsp::Server server(std::cin, std::cout, std::move(options));
     return server.run();

@@ -76,7 +76,8 @@ std::string man_page(const CLI::App& root) {
   }
   m << ".SH EXIT STATUS\n.TP\n0\neverything as written (or success)\n.TP\n1\nsome claim does not come out as written, "
     << "a certificate is rejected, or (\\fBfmt \\-\\-check\\fR) a file is not in the layout\n.TP\n2\nerrors in the "
-    << "input, or a usage error\n.TP\n3\nsome verdict unknown (search budget, an inconclusive simulation) and none is 1\n"
+    << "input, or a usage error\n.TP\n3\nsome verdict unknown (search budget, an inconclusive simulation) and none is "
+       "1\n"
     << ".SH ENVIRONMENT\n.TP\nNO_COLOR\nno colour even on a terminal\n";
   return m.str();
 }
@@ -93,11 +94,13 @@ std::string bash_completion(const CLI::App& root) {
   b << joined(top) << "\"";
   for (const Command& c : commands_of(root)) {
     std::vector<std::string> subs;
-    for (const CLI::App* s : c.app->get_subcommands([](const CLI::App*) { return true; })) subs.push_back(s->get_name());
+    for (const CLI::App* s : c.app->get_subcommands([](const CLI::App*) { return true; }))
+      subs.push_back(s->get_name());
     if (!subs.empty()) b << " [\"iinv " << c.path << "\"]=\"" << joined(subs) << "\"";
   }
   b << " )\ndeclare -gA _iinv_options=( [iinv]=\"--version\"";
-  for (const Command& c : commands_of(root)) b << " [\"iinv " << c.path << "\"]=\"" << joined(option_words(*c.app)) << "\"";
+  for (const Command& c : commands_of(root))
+    b << " [\"iinv " << c.path << "\"]=\"" << joined(option_words(*c.app)) << "\"";
   b << " )\n"
     << "_iinv() {\n"
     << "  local cur=${COMP_WORDS[COMP_CWORD]} path=iinv w i deeper\n"
@@ -129,10 +132,10 @@ std::string fish_completion(const CLI::App& root) {
   for (const Command& c : commands_of(root)) {
     const auto space = c.path.rfind(' ');
     const std::string name = space == std::string::npos ? c.path : c.path.substr(space + 1);
-    const std::string condition = space == std::string::npos
-                                      ? "__fish_use_subcommand"
-                                      : "__fish_seen_subcommand_from " + c.path.substr(0, space);
-    f << "complete -c iinv -n " << quoted(condition) << " -a " << name << " -d " << quoted(c.app->get_description()) << "\n";
+    const std::string condition =
+        space == std::string::npos ? "__fish_use_subcommand" : "__fish_seen_subcommand_from " + c.path.substr(0, space);
+    f << "complete -c iinv -n " << quoted(condition) << " -a " << name << " -d " << quoted(c.app->get_description())
+      << "\n";
     for (const CLI::Option* o : c.app->get_options()) {
       for (const std::string& l : o->get_lnames()) {
         f << "complete -c iinv -n " << quoted("__fish_seen_subcommand_from " + name) << " -l " << l << " -d "

@@ -9,7 +9,7 @@
 namespace iinv::cli {
 
 namespace {
-constexpr auto quiet_for = std::chrono::seconds(1);          // short claims never show a line
+constexpr auto quiet_for = std::chrono::seconds(1);  // short claims never show a line
 constexpr auto refresh_every = std::chrono::milliseconds(250);
 constexpr std::size_t label_width = 48;
 }  // namespace

@@ -31,15 +31,15 @@ int run_prove(const std::string& claim_text, const CommonOptions& o) {
   programs.push_back(std::move(p));
   const driver::CheckedProgram& checked = programs.front();
   if (!o.cert_dir.empty() && checked.claims.front().result.certificate) {
-    const std::string err = report::write_atomically(std::filesystem::path(o.cert_dir) / "claim.cert.json",
-                                                     codec::to_json_with_digests(*checked.claims.front().result.certificate).dump(1));
+    const std::string err =
+        report::write_atomically(std::filesystem::path(o.cert_dir) / "claim.cert.json",
+                                 codec::to_json_with_digests(*checked.claims.front().result.certificate).dump(1));
     if (!err.empty()) std::cerr << "iinv: " << err << "\n";
   }
   std::string content = report::render_machine_report(o.format, programs);
   if (o.format == "text") {
     std::ostringstream text;
-    report::print_claim(text, checked, checked.claims.front(), text_style(o),
-                        true);
+    report::print_claim(text, checked, checked.claims.front(), text_style(o), true);
     content = text.str();
   }
   if (!(o.format == "text" ? emit_text(o, content) : emit(o, content))) return 2;
@@ -64,7 +64,8 @@ int run_reduce(const std::string& a, const std::string& b, const CommonOptions& 
   const auto ba = least(*pb, *pa);
   std::string content;
   if (o.format == "json") {
-    nlohmann::json j = {{"format", "iinv-reduce"}, {"version", report::report_version},
+    nlohmann::json j = {{"format", "iinv-reduce"},
+                        {"version", report::report_version},
                         {"directions", {report::direction_json(r, ab), report::direction_json(r, ba)}}};
     content = j.dump(2) + "\n";
   } else {

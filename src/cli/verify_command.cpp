@@ -36,7 +36,8 @@ FileOutcome verify_file(const std::string& file, const driver::CheckedProgram* s
   FileOutcome out;
   std::ifstream in(file, std::ios::binary);
   if (!in) {
-    return {FileOutcome::Status::unreadable, "", "", "E1001", "cannot read the certificate", "check the path and its permissions", {}};
+    return {FileOutcome::Status::unreadable,      "", "", "E1001", "cannot read the certificate",
+            "check the path and its permissions", {}};
   }
   std::ostringstream buffer;
   buffer << in.rdbuf();
@@ -93,7 +94,8 @@ int run_verify(const VerifyOptions& vo, const CommonOptions& o) {
     using S = FileOutcome::Status;
     rejected = rejected || f.status == S::rejected;
     unreadable = unreadable || f.status == S::unreadable;
-    if (f.status == S::unreadable) std::cerr << file << ": error: " << f.detail << " [" << f.reason << "]\n  = help: " << f.help << "\n";
+    if (f.status == S::unreadable)
+      std::cerr << file << ": error: " << f.detail << " [" << f.reason << "]\n  = help: " << f.help << "\n";
     if (o.format == "json") {
       nlohmann::json entry = {{"file", file}, {"accepted", f.status == S::accepted}, {"detail", f.detail}};
       if (f.status == S::unreadable) {
@@ -114,9 +116,10 @@ int run_verify(const VerifyOptions& vo, const CommonOptions& o) {
       text << file << ": REJECTED: " << f.reason << ": " << f.detail << "\n";
     }
   }
-  const std::string content = o.format == "json"
-                                  ? nlohmann::json{{"format", "iinv-verify"}, {"version", 1}, {"results", results}}.dump(2) + "\n"
-                                  : text.str();
+  const std::string content =
+      o.format == "json"
+          ? nlohmann::json{{"format", "iinv-verify"}, {"version", 1}, {"results", results}}.dump(2) + "\n"
+          : text.str();
   if (!emit(o, content)) return 2;
   return unreadable ? 2 : rejected ? 1 : 0;
 }

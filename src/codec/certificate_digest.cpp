@@ -7,7 +7,6 @@
 
 #include <fmt/format.h>
 
-
 namespace iinv::codec {
 
 std::string sha256_digest(std::string_view text) {
@@ -31,6 +30,8 @@ nlohmann::json problem_part(const nlohmann::json& certificate) {
   return out;
 }
 
-std::string problem_digest(const nlohmann::json& certificate) { return sha256_digest(problem_part(certificate).dump()); }
+std::string problem_digest(const nlohmann::json& certificate) {
+  return sha256_digest(problem_part(certificate).dump());
+}
 
 }  // namespace iinv::codec

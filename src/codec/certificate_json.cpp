@@ -9,12 +9,12 @@
 
 namespace iinv::codec {
 
-using nlohmann::json;
 using kernel::Certificate;
 using kernel::DirectionEvidence;
 using kernel::SourceDigest;
 using kernel::StatedGroup;
 using kernel::TreeEvidence;
+using nlohmann::json;
 
 namespace {
 
@@ -96,7 +96,8 @@ json tree_to_json(const calc::ResourceTable& r, const calc::BoundNode& n) {
 }
 
 json tree_evidence_to_json(const calc::ResourceTable& r, const TreeEvidence& t) {
-  json out = {{"measure", {{"extra", counts_to_json(r, t.measure.extra)}, {"weights", t.measure.unit_weights ? "unit" : "cost"}}},
+  json out = {{"measure",
+               {{"extra", counts_to_json(r, t.measure.extra)}, {"weights", t.measure.unit_weights ? "unit" : "cost"}}},
               {"threshold", t.threshold},
               {"tree", tree_to_json(r, t.tree)}};
   if (!t.left_out.empty()) {
@@ -112,7 +113,8 @@ json assignment_to_json(const calc::Assignment& x) { return x; }
 class Reader {
  public:
   Certificate read(const json& j) {
-    if (read_string(field(j, "format", "$"), "$.format") != "iinv-certificate") fail("$.format", "not an iinv certificate");
+    if (read_string(field(j, "format", "$"), "$.format") != "iinv-certificate")
+      fail("$.format", "not an iinv certificate");
     const std::uint64_t version = read_uint(field(j, "version", "$"), "$.version");
     // Version 1 leaves have no prices; they are checked by counting alone.
     if (version < 1 || version > static_cast<std::uint64_t>(kernel::certificate_version)) {
@@ -120,7 +122,8 @@ class Reader {
     }
     read_resources(read_array(field(j, "resources", "$"), "$.resources"));
     read_skills(read_array(field(j, "skills", "$"), "$.skills"));
-    for (const json& p : read_array(field(j, "protocols", "$"), "$.protocols")) cert_.protocols.push_back(read_protocol(p));
+    for (const json& p : read_array(field(j, "protocols", "$"), "$.protocols"))
+      cert_.protocols.push_back(read_protocol(p));
     read_claim(field(j, "claim", "$"));
     cert_.verdict = read_string(field(j, "verdict", "$"), "$.verdict");
     std::size_t i = 0;
@@ -180,7 +183,8 @@ class Reader {
       r.cost = read_uint(field(list[i], "cost", w), w + ".cost");
       r.bits = read_uint(field(list[i], "bits", w), w + ".bits");
       std::vector<std::string> names;
-      for (const json& p : read_array(field(list[i], "provides", w), w + ".provides")) names.push_back(read_string(p, w));
+      for (const json& p : read_array(field(list[i], "provides", w), w + ".provides"))
+        names.push_back(read_string(p, w));
       provides.push_back(std::move(names));
       const json& re = field(list[i], "realizes", w);
       realizes.push_back(re.is_null() ? "" : read_string(re, w + ".realizes"));
@@ -229,7 +233,8 @@ class Reader {
     for (const json& conj : read_array(j, where)) {
       std::vector<calc::Predicate> all;
       for (const json& p : read_array(conj, where)) {
-        all.push_back({read_bool(field(p, "not", where), where), skill(read_string(field(p, "skill", where), where), where)});
+        all.push_back(
+            {read_bool(field(p, "not", where), where), skill(read_string(field(p, "skill", where), where), where)});
       }
       if (all.empty()) fail(where, "empty conjunction");
       c.any_of_all.push_back(std::move(all));
@@ -269,7 +274,8 @@ class Reader {
       if (children.size() < min_children || children.size() > max_children) fail(where, "wrong number of children");
       for (const json& c : children) p.children.push_back(program(c, where + ".children", depth + 1));
     }
-    if (p.op == Op::until || p.op == Op::if_then_else) p.condition = condition(field(j, "condition", where), where + ".condition");
+    if (p.op == Op::until || p.op == Op::if_then_else)
+      p.condition = condition(field(j, "condition", where), where + ".condition");
     return p;
   }
 
@@ -355,7 +361,8 @@ class Reader {
       const json& l = j["left_out"];
       const std::string w = where + ".left_out";
       t.left_out.prices = counts(field(l, "prices", w), w + ".prices");
-      for (const json& g : read_array(field(l, "shares", w), w + ".shares")) t.left_out.shares.push_back(counts(g, w + ".shares"));
+      for (const json& g : read_array(field(l, "shares", w), w + ".shares"))
+        t.left_out.shares.push_back(counts(g, w + ".shares"));
     }
     return t;
   }
@@ -379,19 +386,22 @@ class Reader {
       StatedGroup sg;
       sg.count = read_uint(field(g, "count", w), w + ".groups.count");
       sg.demand = counts(field(g, "demand", w), w + ".groups.demand");
-      for (const json& c : read_array(field(g, "covers", w), w + ".groups.covers")) sg.covers.push_back(counts(c, w + ".groups.covers"));
+      for (const json& c : read_array(field(g, "covers", w), w + ".groups.covers"))
+        sg.covers.push_back(counts(c, w + ".groups.covers"));
       d.groups.push_back(std::move(sg));
     }
     if (j.contains("installation")) d.installation = assignment(j["installation"], w + ".installation");
     if (j.contains("infeasible")) d.infeasible = tree_evidence(j["infeasible"], w + ".infeasible");
     const json& ch = field(j, "channels", w);
     for (const json& m : read_array(field(ch, "matching", w), w + ".channels.matching")) {
-      d.channel_matching.push_back({read_uint(field(m, "a", w), w), read_uint(field(m, "b", w), w), read_uint(field(m, "count", w), w)});
+      d.channel_matching.push_back(
+          {read_uint(field(m, "a", w), w), read_uint(field(m, "b", w), w), read_uint(field(m, "count", w), w)});
     }
     d.unmatched_bits = read_uint(field(ch, "unmatched_bits", w), w + ".channels.unmatched_bits");
     if (j.contains("no_cheaper")) d.no_cheaper = tree_evidence(j["no_cheaper"], w + ".no_cheaper");
     if (j.contains("no_smaller")) {
-      for (const json& t : read_array(j["no_smaller"], w + ".no_smaller")) d.no_smaller.push_back(tree_evidence(t, w + ".no_smaller"));
+      for (const json& t : read_array(j["no_smaller"], w + ".no_smaller"))
+        d.no_smaller.push_back(tree_evidence(t, w + ".no_smaller"));
     }
     if (j.contains("better")) d.better = assignment(j["better"], w + ".better");
     return d;
@@ -432,9 +442,13 @@ json to_json(const Certificate& cert) {
   for (const calc::Resource& res : r.all()) {
     json provides = json::array();
     for (calc::ResourceId p : res.provides) provides.push_back(r[p].name);
-    resources.push_back(json{{"name", res.name}, {"kind", calc::kind_name(res.kind)}, {"exclusive", res.exclusive},
-                         {"cost", res.cost}, {"bits", res.bits}, {"provides", std::move(provides)},
-                         {"realizes", res.realizes ? json(cert.skills[*res.realizes].name) : json(nullptr)}});
+    resources.push_back(json{{"name", res.name},
+                             {"kind", calc::kind_name(res.kind)},
+                             {"exclusive", res.exclusive},
+                             {"cost", res.cost},
+                             {"bits", res.bits},
+                             {"provides", std::move(provides)},
+                             {"realizes", res.realizes ? json(cert.skills[*res.realizes].name) : json(nullptr)}});
   }
   json skills = json::array();
   for (const calc::Skill& s : cert.skills.all()) {
@@ -448,32 +462,51 @@ json to_json(const Certificate& cert) {
   for (const calc::Protocol& p : cert.protocols) {
     json agents = json::array();
     for (const calc::Agent& a : p.agents) {
-      agents.push_back(json{{"name", a.name}, {"count", a.count}, {"is_array", a.is_array}, {"robot", a.robot},
-                        {"inventory", counts_to_json(r, a.inventory)}, {"program", program_to_json(cert.skills, a.program)}});
+      agents.push_back(json{{"name", a.name},
+                            {"count", a.count},
+                            {"is_array", a.is_array},
+                            {"robot", a.robot},
+                            {"inventory", counts_to_json(r, a.inventory)},
+                            {"program", program_to_json(cert.skills, a.program)}});
     }
     json channels = json::array();
     for (const calc::Channel& c : p.channels) {
-      channels.push_back(json{{"kind", c.kind == calc::Channel::Kind::link ? "link" : "broadcast"}, {"bits", c.bits},
-                          {"multiplicity", c.multiplicity}, {"label", c.label}});
+      channels.push_back(json{{"kind", c.kind == calc::Channel::Kind::link ? "link" : "broadcast"},
+                              {"bits", c.bits},
+                              {"multiplicity", c.multiplicity},
+                              {"label", c.label}});
     }
-    protocols.push_back(json{{"name", p.name}, {"is_skill", p.is_skill}, {"agents", std::move(agents)},
-                         {"offboard", counts_to_json(r, p.offboard)}, {"channels", std::move(channels)}});
+    protocols.push_back(json{{"name", p.name},
+                             {"is_skill", p.is_skill},
+                             {"agents", std::move(agents)},
+                             {"offboard", counts_to_json(r, p.offboard)},
+                             {"channels", std::move(channels)}});
   }
   const calc::ClaimStatement& c = cert.claim;
-  json claim = {{"text", c.text}, {"negated", c.negated}, {"relation", calc::relation_symbol(c.relation)},
-                {"bits", c.bits ? json(*c.bits) : json(nullptr)}, {"lhs", c.lhs}, {"rhs", c.rhs},
-                {"additions", counts_to_json(r, c.additions)}, {"minimal", c.minimal}};
+  json claim = {{"text", c.text},
+                {"negated", c.negated},
+                {"relation", calc::relation_symbol(c.relation)},
+                {"bits", c.bits ? json(*c.bits) : json(nullptr)},
+                {"lhs", c.lhs},
+                {"rhs", c.rhs},
+                {"additions", counts_to_json(r, c.additions)},
+                {"minimal", c.minimal}};
   json directions = json::array();
   for (const DirectionEvidence& d : cert.directions) {
     json groups = json::array();
     for (const StatedGroup& g : d.groups) {
       json covers = json::array();
       for (const calc::Cover& cv : g.covers) covers.push_back(counts_to_json(r, cv));
-      groups.push_back(json{{"count", g.count}, {"demand", counts_to_json(r, g.demand)}, {"covers", std::move(covers)}});
+      groups.push_back(
+          json{{"count", g.count}, {"demand", counts_to_json(r, g.demand)}, {"covers", std::move(covers)}});
     }
     json matching = json::array();
-    for (const calc::ChannelAssignment& m : d.channel_matching) matching.push_back(json{{"a", m.a}, {"b", m.b}, {"count", m.count}});
-    json out = {{"from", d.from}, {"to", d.to}, {"extra", counts_to_json(r, d.extra)}, {"groups", std::move(groups)},
+    for (const calc::ChannelAssignment& m : d.channel_matching)
+      matching.push_back(json{{"a", m.a}, {"b", m.b}, {"count", m.count}});
+    json out = {{"from", d.from},
+                {"to", d.to},
+                {"extra", counts_to_json(r, d.extra)},
+                {"groups", std::move(groups)},
                 {"channels", {{"matching", std::move(matching)}, {"unmatched_bits", d.unmatched_bits}}}};
     if (d.installation) out["installation"] = assignment_to_json(*d.installation);
     if (d.infeasible) out["infeasible"] = tree_evidence_to_json(r, *d.infeasible);
@@ -486,9 +519,10 @@ json to_json(const Certificate& cert) {
     if (d.better) out["better"] = assignment_to_json(*d.better);
     directions.push_back(std::move(out));
   }
-  json out = {{"format", "iinv-certificate"}, {"version", kernel::certificate_version}, {"claim", std::move(claim)},
-              {"resources", std::move(resources)}, {"skills", std::move(skills)}, {"protocols", std::move(protocols)},
-              {"verdict", cert.verdict}, {"directions", std::move(directions)}};
+  json out = {{"format", "iinv-certificate"}, {"version", kernel::certificate_version},
+              {"claim", std::move(claim)},    {"resources", std::move(resources)},
+              {"skills", std::move(skills)},  {"protocols", std::move(protocols)},
+              {"verdict", cert.verdict},      {"directions", std::move(directions)}};
   return out;
 }
 

@@ -22,8 +22,8 @@ bool checked_elsewhere(const driver::CheckedProgram& p, const elab::Design& d, c
 }
 
 bool fails(const DesignResult& r) {
-  return !r.budget_exhausted && (!r.certificates_ok || (r.as_written && !*r.as_written) ||
-                                 (!r.as_written && r.front.empty()));
+  return !r.budget_exhausted &&
+         (!r.certificates_ok || (r.as_written && !*r.as_written) || (!r.as_written && r.front.empty()));
 }
 
 // How bad an exit code is: input errors, then failures, then unknowns, then success.
@@ -95,10 +95,10 @@ json design_sarif_results(const diag::SourceManager& sources, const std::vector<
       const json pos = report::position(sources, declarations[i]->span);
       std::string uri = pos["file"].get<std::string>();
       if (uri.rfind("./", 0) == 0) uri = uri.substr(2);  // code-scanning services resolve against the root
-      result["locations"] = json::array(
-          {{{"physicalLocation",
-             {{"artifactLocation", {{"uri", uri}}},
-              {"region", {{"startLine", pos["line"]}, {"startColumn", pos["column"]}}}}}}});
+      result["locations"] =
+          json::array({{{"physicalLocation",
+                         {{"artifactLocation", {{"uri", uri}}},
+                          {"region", {{"startLine", pos["line"]}, {"startColumn", pos["column"]}}}}}}});
     }
     out.push_back(std::move(result));
   }

@@ -1,7 +1,7 @@
 #include <fmt/format.h>
 
-#include "design/design_output.hpp"
 #include "codec/certificate_json.hpp"
+#include "design/design_output.hpp"
 
 namespace iinv::design {
 
@@ -12,7 +12,7 @@ namespace {
 json counts_json(const calc::ResourceTable& r, const calc::ResourceCounts& c) { return codec::counts_to_json(r, c); }
 
 std::variant<calc::ResourceCounts, std::string> counts_from_json(const calc::ResourceTable& r, const json& j,
-                                                                  const std::string& where) {
+                                                                 const std::string& where) {
   calc::ResourceCounts out;
   if (!j.is_object()) return where + ": expected an object of counts";
   for (const auto& [name, v] : j.items()) {
@@ -75,8 +75,8 @@ std::variant<calc::BoundNode, std::string> bound_node_from_json(const calc::Reso
     }
     auto child = bound_node_from_json(r, c["node"], at + "/node", depth + 1);
     if (auto* e = std::get_if<std::string>(&child)) return *e;
-    n.children.push_back({{c["lo"].get<std::uint64_t>(), c["hi"].get<std::uint64_t>()},
-                          std::move(std::get<calc::BoundNode>(child))});
+    n.children.push_back(
+        {{c["lo"].get<std::uint64_t>(), c["hi"].get<std::uint64_t>()}, std::move(std::get<calc::BoundNode>(child))});
   }
   return n;
 }
@@ -150,8 +150,8 @@ std::variant<TeamNode, std::string> node_from_json(const TeamProblem& p, const j
     }
     auto child = node_from_json(p, c["node"], at + "/node", depth + 1);
     if (auto* e = std::get_if<std::string>(&child)) return *e;
-    n.children.push_back({{c["lo"].get<std::uint64_t>(), c["hi"].get<std::uint64_t>()},
-                          std::move(std::get<TeamNode>(child))});
+    n.children.push_back(
+        {{c["lo"].get<std::uint64_t>(), c["hi"].get<std::uint64_t>()}, std::move(std::get<TeamNode>(child))});
   }
   return n;
 }
@@ -174,8 +174,10 @@ json serving_json(const prover::ClaimResult& c) {
 json ties_json(const elab::Model& model, const DesignResult& r, const FrontPoint& p) {
   json out = json::array();
   for (const TiedPoint& t : p.ties) {
-    out.push_back({{"task", r.tasks[t.task].task}, {"team", team_json(*r.tasks[t.task].problem, t.team)},
-                   {"additions", counts_json(model.resources, t.additions)}, {"serving", serving_json(t.serving)}});
+    out.push_back({{"task", r.tasks[t.task].task},
+                   {"team", team_json(*r.tasks[t.task].problem, t.team)},
+                   {"additions", counts_json(model.resources, t.additions)},
+                   {"serving", serving_json(t.serving)}});
   }
   return out;
 }
@@ -219,13 +221,17 @@ json team_trees_json(const elab::Model& model, const DesignResult& r) {
   for (const TaskDesign& t : r.tasks) {
     json searches = json::array();
     for (const TaskSolve& s : t.solves) {
-      searches.push_back({{"max_bodies", s.least.max_bodies}, {"threshold", s.least.threshold},
+      searches.push_back({{"max_bodies", s.least.max_bodies},
+                          {"threshold", s.least.threshold},
                           {"tree", team_node_json(*t.problem, s.least.tree)}});
     }
     tasks.push_back({{"task", t.task}, {"searches", std::move(searches)}});
   }
-  return {{"format", "iinv-design-certificate"}, {"version", 1}, {"design", r.query.text},
-          {"catalogue", r.query.catalogue}, {"tasks", std::move(tasks)}};
+  return {{"format", "iinv-design-certificate"},
+          {"version", 1},
+          {"design", r.query.text},
+          {"catalogue", r.query.catalogue},
+          {"tasks", std::move(tasks)}};
 }
 
 json design_json(const elab::Model& model, const DesignResult& r) {
@@ -244,8 +250,8 @@ json design_json(const elab::Model& model, const DesignResult& r) {
     task["excluded_by_bits"] = t.excluded_by_bits;
     json searches = json::array();
     for (const TaskSolve& s : t.solves) {
-      json sj = {{"max_bodies", s.least.max_bodies}, {"status", status_text(s.least.status)},
-                 {"lower_bound", s.least.lower_bound}, {"team_nodes", s.least.nodes},
+      json sj = {{"max_bodies", s.least.max_bodies},      {"status", status_text(s.least.status)},
+                 {"lower_bound", s.least.lower_bound},    {"team_nodes", s.least.nodes},
                  {"tree_nodes", tree_size(s.least.tree)}, {"tree_checked", s.check_error.empty()}};
       if (!s.least.team.empty() && s.least.cost < p.no_team_cost) {
         sj["cost"] = s.least.cost;
@@ -267,22 +273,30 @@ json design_json(const elab::Model& model, const DesignResult& r) {
         no_cheaper.push_back({{"task", other.task}, {"needs_bodies", other.problem->min_bodies}});
       } else {
         const TaskSolve& s = other.solves[nc.solve];
-        no_cheaper.push_back({{"task", other.task}, {"max_bodies", s.least.max_bodies},
-                              {"at_least", s.least.threshold}, {"checked", s.check_error.empty()}});
+        no_cheaper.push_back({{"task", other.task},
+                              {"max_bodies", s.least.max_bodies},
+                              {"at_least", s.least.threshold},
+                              {"checked", s.check_error.empty()}});
       }
     }
-    front.push_back({{"task", r.tasks[p.task].task}, {"cost", p.cost}, {"bits", p.bits}, {"bodies", p.bodies},
-                     {"team", team_json(tp, p.team)}, {"additions", counts_json(model.resources, p.additions)},
-                     {"proved", p.proved}, {"lower_bound", p.lower_bound},
+    front.push_back({{"task", r.tasks[p.task].task},
+                     {"cost", p.cost},
+                     {"bits", p.bits},
+                     {"bodies", p.bodies},
+                     {"team", team_json(tp, p.team)},
+                     {"additions", counts_json(model.resources, p.additions)},
+                     {"proved", p.proved},
+                     {"lower_bound", p.lower_bound},
                      {"serving", serving_json(p.serving)},
                      {"no_cheaper", std::move(no_cheaper)},
                      {"teams_here", p.teams_here},
                      {"ties_complete", p.ties_complete},
                      {"ties", ties_json(model, r, p)}});
   }
-  json j = {{"design", r.query.text}, {"catalogue", r.query.catalogue}, {"tasks", std::move(tasks)},
-            {"front", std::move(front)}, {"budget_exhausted", r.budget_exhausted},
-            {"certificates_ok", r.certificates_ok}, {"nodes", r.nodes}};
+  json j = {
+      {"design", r.query.text},    {"catalogue", r.query.catalogue},         {"tasks", std::move(tasks)},
+      {"front", std::move(front)}, {"budget_exhausted", r.budget_exhausted}, {"certificates_ok", r.certificates_ok},
+      {"nodes", r.nodes}};
   if (r.input_error) j["error"] = r.error;
   if (r.as_written) j["as_written"] = *r.as_written;
   if (!r.verdict_detail.empty()) j["detail"] = r.verdict_detail;

@@ -107,18 +107,19 @@ void print_design(std::ostream& out, const elab::Model& model, const DesignResul
           break;
         case LeastTeam::Status::none: what = "no team serves"; break;
         case LeastTeam::Status::budget:
-          what = s.least.team.empty()
-                     ? fmt::format("budget ran out: no team found yet, every team costs at least {}",
-                                   s.least.lower_bound)
-                     : fmt::format("budget ran out: best {} ({}), every team costs at least {} (gap {})", s.least.cost,
-                                   team_name(p, s.least.team), s.least.lower_bound,
-                                   s.least.cost - std::min(s.least.cost, s.least.lower_bound));
+          what =
+              s.least.team.empty()
+                  ? fmt::format("budget ran out: no team found yet, every team costs at least {}", s.least.lower_bound)
+                  : fmt::format("budget ran out: best {} ({}), every team costs at least {} (gap {})", s.least.cost,
+                                team_name(p, s.least.team), s.least.lower_bound,
+                                s.least.cost - std::min(s.least.cost, s.least.lower_bound));
           break;
       }
-      out << fmt::format("    at most {} bodies: {}; team tree {} nodes ({} priced leaves, {} fixed teams with {} "
-                         "kernel-tree nodes), {}\n",
-                         s.least.max_bodies, what, c.nodes, c.priced, c.fixed, c.kernel_nodes,
-                         s.check_error.empty() ? "checked" : "NOT accepted: " + s.check_error);
+      out << fmt::format(
+          "    at most {} bodies: {}; team tree {} nodes ({} priced leaves, {} fixed teams with {} "
+          "kernel-tree nodes), {}\n",
+          s.least.max_bodies, what, c.nodes, c.priced, c.fixed, c.kernel_nodes,
+          s.check_error.empty() ? "checked" : "NOT accepted: " + s.check_error);
     }
   }
   if (r.front.empty()) return;
@@ -147,10 +148,11 @@ void print_design(std::ostream& out, const elab::Model& model, const DesignResul
         continue;
       }
       const TaskSolve& s = other.solves[nc.solve];
-      out << fmt::format("    nothing cheaper for {} (k* = {}): every team of at most {} bodies costs at least {} "
-                         "(team tree, {})\n",
-                         other.task, other.problem->task_bits, s.least.max_bodies, s.least.threshold,
-                         s.check_error.empty() ? "checked" : "NOT accepted");
+      out << fmt::format(
+          "    nothing cheaper for {} (k* = {}): every team of at most {} bodies costs at least {} "
+          "(team tree, {})\n",
+          other.task, other.problem->task_bits, s.least.max_bodies, s.least.threshold,
+          s.check_error.empty() ? "checked" : "NOT accepted");
     }
   }
 }

@@ -201,7 +201,8 @@ void judge(DesignResult& r, const elab::Design& expected) {
   for (const FrontPoint& p : r.front) found.push_back({p.cost, p.bits, p.bodies});
   auto points_text = [](const std::vector<elab::FrontPoint>& ps) {
     std::string s;
-    for (const elab::FrontPoint& p : ps) s += fmt::format("{}({}, {}, {})", s.empty() ? "" : ", ", p.cost, p.bits, p.bodies);
+    for (const elab::FrontPoint& p : ps)
+      s += fmt::format("{}({}, {}, {})", s.empty() ? "" : ", ", p.cost, p.bits, p.bodies);
     return s.empty() ? std::string("none") : s;
   };
   if (!r.certificates_ok) {

@@ -31,16 +31,16 @@ struct TaskSolve {
 
 struct TaskDesign {
   std::string task;
-  std::string error;                 // the task cannot be designed for (then nothing else is set)
+  std::string error;  // the task cannot be designed for (then nothing else is set)
   std::optional<TeamProblem> problem;
-  bool excluded_by_bits = false;     // its k* exceeds max-bits: not searched
-  std::vector<TaskSolve> solves;     // body bounds decreasing
+  bool excluded_by_bits = false;  // its k* exceeds max-bits: not searched
+  std::vector<TaskSolve> solves;  // body bounds decreasing
 };
 
 /// Evidence that no team cheaper than a point serves a task at no more bits and bodies.
 struct NoCheaper {
   std::size_t task = 0;
-  std::size_t solve = 0;   // which of the task's solves covers the point's body count
+  std::size_t solve = 0;        // which of the task's solves covers the point's body count
   bool too_few_bodies = false;  // the point has fewer bodies than the task has agents: nothing to prove
 };
 
@@ -49,7 +49,7 @@ struct TiedPoint {
   std::size_t task = 0;
   Team team;
   calc::ResourceCounts additions;
-  prover::ClaimResult serving;       // `TASK <=k TEAM + R`, decided and kernel-checked like the point's
+  prover::ClaimResult serving;  // `TASK <=k TEAM + R`, decided and kernel-checked like the point's
 };
 
 struct FrontPoint {
@@ -59,9 +59,9 @@ struct FrontPoint {
   std::uint64_t bodies = 0;
   Team team;
   calc::ResourceCounts additions;
-  bool proved = false;               // found by a complete search (false: the best found within budget)
-  std::uint64_t lower_bound = 0;     // what is proved of this point's cost
-  prover::ClaimResult serving;       // `TASK <=k TEAM + R`, decided and kernel-checked
+  bool proved = false;            // found by a complete search (false: the best found within budget)
+  std::uint64_t lower_bound = 0;  // what is proved of this point's cost
+  prover::ClaimResult serving;    // `TASK <=k TEAM + R`, decided and kernel-checked
   std::vector<NoCheaper> no_cheaper;
   /// Ties (proved points only): the other teams here, the first tie_list_cap of them; `teams_here` counts
   /// every team at the point, this one included, and is a lower bound when `ties_complete` is false.
@@ -73,11 +73,11 @@ struct FrontPoint {
 struct DesignResult {
   DesignQuery query;
   std::vector<TaskDesign> tasks;
-  std::vector<FrontPoint> front;     // by cost, then bits, then bodies
+  std::vector<FrontPoint> front;  // by cost, then bits, then bodies
   bool budget_exhausted = false;
   bool input_error = false;
   std::string error;
-  bool certificates_ok = true;       // every serving certificate and no-cheaper tree accepted
+  bool certificates_ok = true;  // every serving certificate and no-cheaper tree accepted
   std::uint64_t nodes = 0;
   /// Against a `design` declaration's expectation: true as written, false not, nullopt unknown (budget).
   std::optional<bool> as_written;

@@ -13,21 +13,22 @@ std::string write_front_picture(const DesignResult& r, const std::filesystem::pa
   plot::Panel& panel = figure.add_panel("design " + r.query.text, "added communication k* [bits]", "total cost");
   // One series per body count, so the legend reads "2 bodies", "3 bodies"; the mark's shape is the count.
   const plot::Marker marks[] = {plot::Marker::circle, plot::Marker::square, plot::Marker::triangle,
-                                plot::Marker::star, plot::Marker::cross, plot::Marker::plus};
+                                plot::Marker::star,   plot::Marker::cross,  plot::Marker::plus};
   std::map<std::uint64_t, std::size_t> series_of;
   double top = 0, right = 0;
   for (const FrontPoint& p : r.front) {
     auto [it, inserted] = series_of.emplace(p.bodies, panel.series.size());
     if (inserted) {
       const std::size_t k = panel.series.size();
-      panel.series.push_back(plot::scatter_series({}, {}, fmt::format("{} bod{}", p.bodies, p.bodies == 1 ? "y" : "ies"),
+      panel.series.push_back(plot::scatter_series({}, {},
+                                                  fmt::format("{} bod{}", p.bodies, p.bodies == 1 ? "y" : "ies"),
                                                   static_cast<plot::Colour>(1 + k % 10), marks[k % 6]));
     }
     plot::Series& s = panel.series[it->second];
     s.x.push_back(static_cast<double>(p.bits));
     s.y.push_back(static_cast<double>(p.cost));
-    panel.annotations.push_back({static_cast<double>(p.bits), static_cast<double>(p.cost),
-                                 "  " + r.tasks[p.task].task});
+    panel.annotations.push_back(
+        {static_cast<double>(p.bits), static_cast<double>(p.cost), "  " + r.tasks[p.task].task});
     top = std::max(top, static_cast<double>(p.cost));
     right = std::max(right, static_cast<double>(p.bits));
   }

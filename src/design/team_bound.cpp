@@ -31,8 +31,7 @@ std::string team_price_error(const TeamProblem& p, const std::array<calc::Resour
   return "";
 }
 
-std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRegion& region,
-                                              std::uint64_t max_bodies,
+std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRegion& region, std::uint64_t max_bodies,
                                               const std::array<calc::ResourceCounts, 2>& prices) {
   // A's side: each group's agents at their cheapest cover.
   Wide value = 0;
@@ -50,8 +49,8 @@ std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRe
   std::uint64_t high_total = 0;
   std::vector<std::pair<Wide, std::size_t>> reduced;
   for (std::size_t r = 0; r < p.types.size(); ++r) {
-    const Wide rc = static_cast<Wide>(p.types[r].cost) * calc::price_scale -
-                    priced(prices[calc::on_body], p.types[r].supply);
+    const Wide rc =
+        static_cast<Wide>(p.types[r].cost) * calc::price_scale - priced(prices[calc::on_body], p.types[r].supply);
     value += rc * static_cast<Wide>(region[r].lo);
     low_total += region[r].lo;
     high_total += region[r].hi;

@@ -16,8 +16,7 @@ namespace iinv::design {
 
 /// The bound rounded up (costs are integers), or nullopt when the region holds no team whose body count
 /// lies within [min_bodies, max_bodies] (then every bound holds).
-std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRegion& region,
-                                              std::uint64_t max_bodies,
+std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRegion& region, std::uint64_t max_bodies,
                                               const std::array<calc::ResourceCounts, 2>& prices);
 
 /// Why `prices` may not be used (a price above its resource's weight), or "".

@@ -102,13 +102,14 @@ TeamLpSolution TeamLp::solve(const TeamRegion& region, std::uint64_t max_bodies)
     const auto limit = static_cast<double>(p_.weighted[types_[t]].cost) * static_cast<double>(calc::price_scale);
     for (int pool = 0; pool < 2; ++pool) {
       // The dual of a <= row in a minimisation is <= 0: more supply, less cost.
-      const double price = -dual[groups + 2 * t + static_cast<std::size_t>(pool)] *
-                           static_cast<double>(calc::price_scale);
+      const double price =
+          -dual[groups + 2 * t + static_cast<std::size_t>(pool)] * static_cast<double>(calc::price_scale);
       const auto numerator = static_cast<std::int64_t>(std::floor(std::clamp(price, 0.0, limit)));
       if (numerator > 0) out.prices[static_cast<std::size_t>(pool)][types_[t]] = static_cast<std::uint64_t>(numerator);
     }
   }
-  for (std::size_t r = 0; r < p_.types.size(); ++r) out.bodies.push_back(primal[first_body_column_ + static_cast<int>(r)]);
+  for (std::size_t r = 0; r < p_.types.size(); ++r)
+    out.bodies.push_back(primal[first_body_column_ + static_cast<int>(r)]);
   const double* column = primal;  // the cover columns come first, group by group
   for (const calc::DemandGroup& g : p_.base.groups) {
     out.covers.emplace_back(column, column + g.covers.size());

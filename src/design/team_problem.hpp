@@ -17,9 +17,9 @@ using Team = std::vector<std::uint64_t>;
 struct RobotType {
   std::string robot;
   std::uint64_t cost = 0;
-  std::uint64_t limit = 0;        // the catalogue's limit, or the problem's body bound
-  calc::ResourceCounts supply;    // what one body brings: its signature when it uses its whole inventory
-  calc::SkillId body_skill = 0;   // the synthetic skill that demands the inventory (see team_protocol)
+  std::uint64_t limit = 0;       // the catalogue's limit, or the problem's body bound
+  calc::ResourceCounts supply;   // what one body brings: its signature when it uses its whole inventory
+  calc::SkillId body_skill = 0;  // the synthetic skill that demands the inventory (see team_protocol)
 };
 
 struct TeamProblem {
@@ -27,13 +27,13 @@ struct TeamProblem {
   /// The same resources weighted for the search: a catalogue part at its catalogue price, anything else at
   /// `no_team_cost` (it cannot be added, so a team that lacks it does not serve).
   calc::ResourceTable weighted;
-  calc::SkillTable skills;        // the program's skills plus one body skill per robot type
+  calc::SkillTable skills;  // the program's skills plus one body skill per robot type
   calc::Protocol task;
-  calc::CoveringProblem base;     // A's groups and covers, nothing available
+  calc::CoveringProblem base;  // A's groups and covers, nothing available
   std::vector<RobotType> types;
-  std::uint64_t min_bodies = 0;   // one body per agent of A (array elements counted)
-  std::uint64_t max_bodies = 0;   // the query's bound, or the default of docs/design.md
-  std::uint64_t task_bits = 0;    // k*: a team brings no channels, so every bit of A's channels is added
+  std::uint64_t min_bodies = 0;  // one body per agent of A (array elements counted)
+  std::uint64_t max_bodies = 0;  // the query's bound, or the default of docs/design.md
+  std::uint64_t task_bits = 0;   // k*: a team brings no channels, so every bit of A's channels is added
   /// More than any team of the search space costs with least additions: a cost at or above it means the
   /// team lacks a resource that cannot be added.
   std::uint64_t no_team_cost = 0;

@@ -75,9 +75,8 @@ class Search {
     }
     std::vector<std::size_t> order(region.size());
     for (std::size_t r = 0; r < order.size(); ++r) order[r] = r;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return p_.types[a].cost < p_.types[b].cost;
-    });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return p_.types[a].cost < p_.types[b].cost; });
     std::uint64_t total = TeamProblem::bodies(t);
     for (std::size_t r : order) {
       while (total < p_.min_bodies && t[r] < region[r].hi) ++t[r], ++total;

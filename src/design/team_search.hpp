@@ -13,16 +13,16 @@ namespace iinv::design {
 /// brute-force baselines' price of a team (tests, bench/design). The search never asks for it: its
 /// incumbents come from the team LP and its fixed teams from "below this?" questions (docs/design.md).
 struct TeamEvaluation {
-  bool complete = false;         // false: the budget ran out
-  std::uint64_t cost = 0;        // robots plus least additions (>= no_team_cost: it does not serve)
+  bool complete = false;   // false: the budget ran out
+  std::uint64_t cost = 0;  // robots plus least additions (>= no_team_cost: it does not serve)
   calc::ResourceCounts additions;
 };
 TeamEvaluation evaluate_team(const TeamProblem& p, const Team& team, prover::Budget& budget);
 
 struct LeastTeam {
   enum class Status { found, none, budget } status = Status::budget;
-  std::uint64_t cost = 0;          // the least cost (found) or the best found so far (budget)
-  std::uint64_t lower_bound = 0;   // what is proved: every team costs at least this much
+  std::uint64_t cost = 0;         // the least cost (found) or the best found so far (budget)
+  std::uint64_t lower_bound = 0;  // what is proved: every team costs at least this much
   Team team;
   calc::ResourceCounts additions;
   /// Proves that every team of at most `max_bodies` bodies costs at least `threshold` (= cost when found,
@@ -30,7 +30,7 @@ struct LeastTeam {
   TeamNode tree;
   std::uint64_t threshold = 0;
   std::uint64_t max_bodies = 0;
-  std::uint64_t nodes = 0;         // team nodes searched (the prover's nodes are in the budget too)
+  std::uint64_t nodes = 0;  // team nodes searched (the prover's nodes are in the budget too)
 };
 
 LeastTeam least_team(const TeamProblem& p, std::uint64_t max_bodies, prover::Budget& budget);

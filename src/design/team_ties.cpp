@@ -14,8 +14,13 @@ class TieSearch {
  public:
   TieSearch(const TeamProblem& p, std::uint64_t bodies, std::uint64_t cost, const Team& known, std::size_t list_cap,
             std::uint64_t budget_nodes)
-      : p_(exactly(p, bodies)), bodies_(bodies), cost_(cost), known_(known), list_cap_(list_cap),
-        budget_(budget_nodes), lp_(p_) {}
+      : p_(exactly(p, bodies)),
+        bodies_(bodies),
+        cost_(cost),
+        known_(known),
+        list_cap_(list_cap),
+        budget_(budget_nodes),
+        lp_(p_) {}
 
   Ties run() {
     TeamRegion region = full_region(p_);
@@ -89,8 +94,8 @@ class TieSearch {
 
 }  // namespace
 
-Ties tied_teams(const TeamProblem& p, std::uint64_t bodies, std::uint64_t cost, const Team& known,
-                std::size_t list_cap, std::uint64_t budget_nodes) {
+Ties tied_teams(const TeamProblem& p, std::uint64_t bodies, std::uint64_t cost, const Team& known, std::size_t list_cap,
+                std::uint64_t budget_nodes) {
   return TieSearch(p, bodies, cost, known, list_cap, budget_nodes).run();
 }
 

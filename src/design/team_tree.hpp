@@ -22,10 +22,10 @@ struct TeamNode {
     open,    // not decided: the budget ran out here (an incomplete tree proves nothing)
   };
   Kind kind = Kind::priced;
-  std::uint64_t bound = 0;  // what the leaf claims (priced, fixed), or the best bound known (open)
+  std::uint64_t bound = 0;                     // what the leaf claims (priced, fixed), or the best bound known (open)
   std::array<calc::ResourceCounts, 2> prices;  // numerators over calc::price_scale, per pool
   calc::BoundNode additions;
-  std::uint64_t additions_threshold = 0;       // the kernel tree's threshold (0: robots alone suffice)
+  std::uint64_t additions_threshold = 0;  // the kernel tree's threshold (0: robots alone suffice)
   std::size_t type = 0;
   std::vector<TeamChild> children;
 };

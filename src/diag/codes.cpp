@@ -13,6 +13,8 @@ namespace {
 constexpr std::string_view lang = "docs/language.md §10";
 constexpr std::string_view sim = "docs/simulator.md, \"Scenario keys\"";
 
+// The table is laid out by hand, one field a line where a field is long: clang-format would pack them.
+// clang-format off
 constexpr std::array<CodeInfo, 77> codes = {{
     {"E0001", "syntax error: something else was expected here",
      "the caret marks the first token that does not fit; compare the statement with docs/language.md §3",
@@ -301,6 +303,7 @@ constexpr std::array<CodeInfo, 77> codes = {{
      "`iinv verify` of JSON without `\"format\": \"iinv-certificate\"` (tests/cli)",
      "The file is JSON but not a certificate of a supported version (schemas/certificate.schema.json).", lang},
 }};
+// clang-format on
 
 }  // namespace
 
@@ -308,8 +311,7 @@ std::span<const CodeInfo> all_codes() { return codes; }
 
 const CodeInfo* find_code(std::string_view code) {
   auto same = [&](const CodeInfo& c) {
-    return c.code.size() == code.size() &&
-           std::equal(c.code.begin(), c.code.end(), code.begin(), [](char a, char b) {
+    return c.code.size() == code.size() && std::equal(c.code.begin(), c.code.end(), code.begin(), [](char a, char b) {
              return std::toupper(static_cast<unsigned char>(a)) == std::toupper(static_cast<unsigned char>(b));
            });
   };

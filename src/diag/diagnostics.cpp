@@ -22,14 +22,12 @@ Diagnostic& Diagnostics::warning(Span span, std::string code, std::string messag
 bool Diagnostics::has_errors() const { return error_count() > 0; }
 
 std::size_t Diagnostics::error_count() const {
-  return static_cast<std::size_t>(std::count_if(
-      items_.begin(), items_.end(), [](const Diagnostic& d) { return d.severity == Severity::error; }));
+  return static_cast<std::size_t>(
+      std::count_if(items_.begin(), items_.end(), [](const Diagnostic& d) { return d.severity == Severity::error; }));
 }
 
 void Diagnostics::sort_and_unique() {
-  auto key = [](const Diagnostic& d) {
-    return std::tie(d.span.file, d.span.begin, d.severity, d.code, d.message);
-  };
+  auto key = [](const Diagnostic& d) { return std::tie(d.span.file, d.span.begin, d.severity, d.code, d.message); };
   std::stable_sort(items_.begin(), items_.end(),
                    [&](const Diagnostic& a, const Diagnostic& b) { return key(a) < key(b); });
   items_.erase(std::unique(items_.begin(), items_.end(),

@@ -45,10 +45,8 @@ class Diagnostics {
 };
 
 /// Renders `file:line:col: error: message [code]`, the source line and a caret.
-void print_diagnostic(std::ostream& out, const SourceManager& sources, const Diagnostic& d,
-                      bool colour);
-void print_all(std::ostream& out, const SourceManager& sources, const Diagnostics& diags,
-               bool colour);
+void print_diagnostic(std::ostream& out, const SourceManager& sources, const Diagnostic& d, bool colour);
+void print_all(std::ostream& out, const SourceManager& sources, const Diagnostics& diags, bool colour);
 
 /// `name:line:col` of a span's start.
 std::string location(const SourceManager& sources, Span span);

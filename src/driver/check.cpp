@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
+#include "codec/certificate_digest.hpp"
 #include "elab/elaborate.hpp"
 #include "elab/loader.hpp"
-#include "codec/certificate_digest.hpp"
 #include "lint/lint.hpp"
 #include "scenario/scenario.hpp"
 
@@ -71,8 +71,8 @@ void decide_all(CheckedProgram& program, const prover::ProverOptions& options) {
     auto rhs = m.side(c.rhs);
     if (!lhs || !rhs) continue;  // reported by elab
     if (options.observer) options.observer->begin("claim " + c.text);
-    program.claims.push_back({&c, prover::decide_claim(m.resources, m.skills, c, std::move(*lhs),
-                                                       std::move(*rhs), options)});
+    program.claims.push_back(
+        {&c, prover::decide_claim(m.resources, m.skills, c, std::move(*lhs), std::move(*rhs), options)});
     if (options.observer) options.observer->end();
     if (auto& cert = program.claims.back().result.certificate) cert->sources = source_digests(*program.sources);
   }

@@ -25,8 +25,8 @@ void elaborate_catalogue(Context& ctx, const ast::CatalogueDecl& c) {
   auto first_time = [&](const ast::Name& n) {
     auto [it, inserted] = seen.emplace(n.text, n.span);
     if (inserted) return true;
-    diag::Diagnostic& d = ctx.diags.error(n.span, "E0805", fmt::format("'{}' is listed twice in catalogue '{}'",
-                                                                       n.text, c.name.text));
+    diag::Diagnostic& d =
+        ctx.diags.error(n.span, "E0805", fmt::format("'{}' is listed twice in catalogue '{}'", n.text, c.name.text));
     d.notes.push_back({it->second, "first listed here"});
     d.help = "list each robot and resource once; a limit bounds how many bodies of a robot a team may take";
     return false;
@@ -86,12 +86,13 @@ bool task_exists(Context& ctx, const ast::Name& n) {
   }
   std::vector<std::string> candidates = names_of(ctx, DeclKind::skill);
   for (const std::string& p : names_of(ctx, DeclKind::protocol)) candidates.push_back(p);
-  diag::Diagnostic& d = ctx.diags.error(n.span, "E0808", fmt::format("unknown task '{}': a design's tasks are "
-                                                                     "protocols or skills",
-                                                                     n.text));
+  diag::Diagnostic& d = ctx.diags.error(n.span, "E0808",
+                                        fmt::format("unknown task '{}': a design's tasks are "
+                                                    "protocols or skills",
+                                                    n.text));
   if (auto s = diag::closest_name(n.text, candidates)) d.message += fmt::format("; did you mean '{}'?", *s);
-  if (it != ctx.names.end()) d.notes.push_back({it->second.span, fmt::format("'{}' is a {}", n.text,
-                                                                             decl_kind_name(it->second.kind))});
+  if (it != ctx.names.end())
+    d.notes.push_back({it->second.span, fmt::format("'{}' is a {}", n.text, decl_kind_name(it->second.kind))});
   d.help = "name the protocol the team must run";
   return false;
 }
@@ -124,10 +125,10 @@ bool check_front(Context& ctx, const ast::DesignDecl& d) {
       const auto& a = d.front[i];
       const auto& b = d.front[j];
       if (i == j) continue;
-      const bool weakly = a.cost.first <= b.cost.first && a.bits.first <= b.bits.first &&
-                          a.bodies.first <= b.bodies.first;
-      if (!weakly || (i > j && a.cost.first == b.cost.first && a.bits.first == b.bits.first &&
-                      a.bodies.first == b.bodies.first)) {
+      const bool weakly =
+          a.cost.first <= b.cost.first && a.bits.first <= b.bits.first && a.bodies.first <= b.bodies.first;
+      if (!weakly ||
+          (i > j && a.cost.first == b.cost.first && a.bits.first == b.bits.first && a.bodies.first == b.bodies.first)) {
         continue;
       }
       diag::Diagnostic& diag = ctx.diags.error(b.span, "E0810", "this point is dominated by another of the front");

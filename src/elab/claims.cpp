@@ -17,9 +17,9 @@ bool side_exists(Context& ctx, const ast::Name& n) {
     return false;
   }
   if (it != ctx.names.end()) {
-    diag::Diagnostic& d = ctx.diags.error(n.span, "E0601",
-                                          fmt::format("'{}' is a {}; a claim compares skills or protocols", n.text,
-                                                      decl_kind_name(it->second.kind)));
+    diag::Diagnostic& d = ctx.diags.error(
+        n.span, "E0601",
+        fmt::format("'{}' is a {}; a claim compares skills or protocols", n.text, decl_kind_name(it->second.kind)));
     d.notes.push_back({it->second.span, "declared here"});
     return false;
   }
@@ -33,7 +33,8 @@ bool side_exists(Context& ctx, const ast::Name& n) {
 
 std::string claim_text(const ast::ClaimDecl& c) {
   std::string out = c.negated ? "not " : "";
-  out += c.lhs.text + " " + calc::relation_symbol(c.relation) + (c.bits ? std::to_string(*c.bits) : "") + " " + c.rhs.text;
+  out +=
+      c.lhs.text + " " + calc::relation_symbol(c.relation) + (c.bits ? std::to_string(*c.bits) : "") + " " + c.rhs.text;
   for (std::size_t i = 0; i < c.additions.size(); ++i) {
     out += i == 0 ? " + " : ", ";
     if (c.additions[i].count_written) out += std::to_string(c.additions[i].count) + " ";
@@ -52,17 +53,22 @@ void elaborate_claims(Context& ctx) {
     if (c.by_simulation) {
       if (!ctx.model.scenario(c.scenario.text) && ctx.names.count(c.scenario.text) == 0) {
         bool declared = false;
-        for_each_decl<ast::ScenarioDecl>(ctx, [&](const ast::ScenarioDecl& s) { declared = declared || s.name.text == c.scenario.text; });
+        for_each_decl<ast::ScenarioDecl>(
+            ctx, [&](const ast::ScenarioDecl& s) { declared = declared || s.name.text == c.scenario.text; });
         if (!declared) unknown_name(ctx, c.scenario, DeclKind::scenario, "E0603");
       }
-      if (ok) ctx.model.simulation_claims.push_back({fmt::format("{}{} ~ {} by simulation {}", c.negated ? "not " : "", c.lhs.text, c.rhs.text, c.scenario.text),
-                                                     c.negated, c.lhs.text, c.rhs.text, c.scenario.text, c.overrides, c.span});
+      if (ok)
+        ctx.model.simulation_claims.push_back({fmt::format("{}{} ~ {} by simulation {}", c.negated ? "not " : "",
+                                                           c.lhs.text, c.rhs.text, c.scenario.text),
+                                               c.negated, c.lhs.text, c.rhs.text, c.scenario.text, c.overrides,
+                                               c.span});
       return;
     }
     if (c.relation != calc::Relation::reduces && !c.additions.empty()) {
-      ctx.diags.error(c.additions_span, "E0604",
-                      fmt::format("additions go with '<=' only; '{}' compares the two sides with nothing added",
-                                  calc::relation_symbol(c.relation)))
+      ctx.diags
+          .error(c.additions_span, "E0604",
+                 fmt::format("additions go with '<=' only; '{}' compares the two sides with nothing added",
+                             calc::relation_symbol(c.relation)))
           .help = "write the reduction in one direction: `claim A <= B + R;`";
       ok = false;
     }

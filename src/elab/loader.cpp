@@ -24,8 +24,8 @@ class Loader {
     std::string text;
     if (!read(path, text)) {
       const diag::FileId id = sources_.add(path.string(), "");
-      diags_.error({id, 0, 0}, "E0100", "cannot read '" + path.string() + "'")
-          .help = "check that the file exists and is readable";
+      diags_.error({id, 0, 0}, "E0100", "cannot read '" + path.string() + "'").help =
+          "check that the file exists and is readable";
       return;
     }
     visit(path.string(), canonical, std::move(text));
@@ -117,8 +117,8 @@ LoadedProgram load_program(const fs::path& root, diag::SourceManager& sources, d
   return loader.result();
 }
 
-LoadedProgram load_text(const std::string& name, std::string text, const fs::path& base,
-                        diag::SourceManager& sources, diag::Diagnostics& diags, const UnsavedFiles* unsaved) {
+LoadedProgram load_text(const std::string& name, std::string text, const fs::path& base, diag::SourceManager& sources,
+                        diag::Diagnostics& diags, const UnsavedFiles* unsaved) {
   Loader loader(sources, diags, unsaved);
   loader.load_memory(name, std::move(text), base);
   return loader.result();

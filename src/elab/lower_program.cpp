@@ -24,7 +24,10 @@ calc::Condition lower_condition(Context& ctx, const ast::Condition& c, bool& ok)
     std::vector<calc::Predicate> all;
     for (const ast::ConditionTerm& t : conj) {
       auto id = resolve(ctx, t.predicate);
-      if (!id) { ok = false; continue; }
+      if (!id) {
+        ok = false;
+        continue;
+      }
       all.push_back({t.negated, *id});
     }
     if (!all.empty()) out.any_of_all.push_back(std::move(all));

@@ -40,9 +40,9 @@ void unknown_name(Context& ctx, const ast::Name& name, DeclKind kind, const char
     return;
   }
   if (it != ctx.names.end()) {
-    diag::Diagnostic& d = ctx.diags.error(name.span, code,
-                                          fmt::format("'{}' is a {}, not a {}", name.text,
-                                                      decl_kind_name(it->second.kind), decl_kind_name(kind)));
+    diag::Diagnostic& d = ctx.diags.error(
+        name.span, code,
+        fmt::format("'{}' is a {}, not a {}", name.text, decl_kind_name(it->second.kind), decl_kind_name(kind)));
     d.notes.push_back({it->second.span, fmt::format("'{}' is declared here", name.text)});
     return;
   }
@@ -52,7 +52,8 @@ void unknown_name(Context& ctx, const ast::Name& name, DeclKind kind, const char
     note_passed_over(ctx);
     return;
   }
-  diag::Diagnostic& d = ctx.diags.error(name.span, code, fmt::format("unknown {} '{}'", decl_kind_name(kind), name.text));
+  diag::Diagnostic& d =
+      ctx.diags.error(name.span, code, fmt::format("unknown {} '{}'", decl_kind_name(kind), name.text));
   if (auto s = diag::closest_name(name.text, names_of(ctx, kind))) {
     d.message += fmt::format("; did you mean '{}'?", *s);
     d.help = fmt::format("replace '{}' with '{}', or declare it", name.text, *s);
@@ -68,7 +69,8 @@ constexpr std::optional<DeclKind> kind_of() {
   if constexpr (std::is_same_v<T, ast::ResourceDecl>) return DeclKind::resource;
   else if constexpr (std::is_same_v<T, ast::RobotDecl>) return DeclKind::robot;
   else if constexpr (std::is_same_v<T, ast::SkillDecl>) return DeclKind::skill;
-  else if constexpr (std::is_same_v<T, ast::ProtocolDecl> || std::is_same_v<T, ast::ProtocolAlias>) return DeclKind::protocol;
+  else if constexpr (std::is_same_v<T, ast::ProtocolDecl> || std::is_same_v<T, ast::ProtocolAlias>)
+    return DeclKind::protocol;
   else if constexpr (std::is_same_v<T, ast::PartDecl>) return DeclKind::part;
   else if constexpr (std::is_same_v<T, ast::ScenarioDecl>) return DeclKind::scenario;
   else if constexpr (std::is_same_v<T, ast::CatalogueDecl>) return DeclKind::catalogue;

@@ -14,7 +14,8 @@ void elaborate_parts_and_scenarios(Context& ctx) {
     for (const ast::Point& pt : p.polygon) {
       for (const ast::Quantity* q : {&pt.x, &pt.y}) {
         if (!q->unit.empty() && q->unit != "mm" && q->unit != "cm" && q->unit != "m" && q->unit != "um") {
-          ctx.diags.error(q->span, "E0701", fmt::format("a polygon vertex is a length; '{}' is not a length unit", q->unit))
+          ctx.diags
+              .error(q->span, "E0701", fmt::format("a polygon vertex is a length; '{}' is not a length unit", q->unit))
               .help = "use um, mm, cm or m";
           ok = false;
         }
@@ -22,7 +23,8 @@ void elaborate_parts_and_scenarios(Context& ctx) {
       part.polygon.emplace_back(pt.x.value, pt.y.value);
     }
     if (part.polygon.size() < 3) {
-      ctx.diags.error(p.name.span, "E0702", fmt::format("part '{}' needs a polygon of at least 3 vertices", p.name.text));
+      ctx.diags.error(p.name.span, "E0702",
+                      fmt::format("part '{}' needs a polygon of at least 3 vertices", p.name.text));
       ok = false;
     }
     if (ok) {

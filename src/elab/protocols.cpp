@@ -54,9 +54,9 @@ class ProtocolBuilder {
     const bool whole = program_whole && !is_incomplete(ctx_, item.robot.text);
     for (const ast::AgentName& n : item.names) {
       if (auto prev = agents_.find(n.name.text); prev != agents_.end()) {
-        diag::Diagnostic& d = ctx_.diags.error(n.name.span, "E0512",
-                                               fmt::format("agent '{}' is declared twice in protocol '{}'", n.name.text,
-                                                           decl_.name.text));
+        diag::Diagnostic& d = ctx_.diags.error(
+            n.name.span, "E0512",
+            fmt::format("agent '{}' is declared twice in protocol '{}'", n.name.text, decl_.name.text));
         d.notes.push_back({prev->second.span, "first declared here"});
         continue;
       }
@@ -86,21 +86,24 @@ class ProtocolBuilder {
       const std::uint64_t need = d.units.at(missing);
       const auto have_it = agent.inventory.find(missing);
       const std::uint64_t have = have_it == agent.inventory.end() ? 0 : have_it->second;
-      std::string what = r[missing].exclusive && have > 0
-                             ? fmt::format("{} x {} at once but robot '{}' has {}", need, r[missing].name, agent.robot, have)
-                             : fmt::format("'{}' but robot '{}' has nothing that serves it", r[missing].name, agent.robot);
+      std::string what =
+          r[missing].exclusive && have > 0
+              ? fmt::format("{} x {} at once but robot '{}' has {}", need, r[missing].name, agent.robot, have)
+              : fmt::format("'{}' but robot '{}' has nothing that serves it", r[missing].name, agent.robot);
       Shortfall& s = shortfalls_[{agent.robot, what}];
       if (s.agents.empty()) {
         s.span = span;
-        s.help = fmt::format("add '{}' to robot '{}', or run a program that does not need it", r[missing].name, agent.robot);
+        s.help =
+            fmt::format("add '{}' to robot '{}', or run a program that does not need it", r[missing].name, agent.robot);
       }
       s.agents.push_back(agent.name);
     }
     if (cover.cover && !cover.proved) {
-      ctx_.diags.warning(span, "W0517",
-                         fmt::format("agent '{}': the least cover of its demand was not proved in {} search nodes; "
-                                     "the signature takes the best found, {{{}}}",
-                                     agent.name, calc::signature_search_cap, calc::format_counts(r, *cover.cover)))
+      ctx_.diags
+          .warning(span, "W0517",
+                   fmt::format("agent '{}': the least cover of its demand was not proved in {} search nodes; "
+                               "the signature takes the best found, {{{}}}",
+                               agent.name, calc::signature_search_cap, calc::format_counts(r, *cover.cover)))
           .help = "give the robot fewer interchangeable resources, or fewer `provides` among them";
     }
     if (cover.cover && !cover.tied.empty()) {
@@ -119,8 +122,8 @@ class ProtocolBuilder {
       note_passed_over(ctx_);  // its agent item had a syntax error, reported there
       return nullptr;
     }
-    diag::Diagnostic& d = ctx_.diags.error(n.span, "E0521",
-                                           fmt::format("unknown agent '{}' in protocol '{}'", n.text, decl_.name.text));
+    diag::Diagnostic& d =
+        ctx_.diags.error(n.span, "E0521", fmt::format("unknown agent '{}' in protocol '{}'", n.text, decl_.name.text));
     std::vector<std::string> names;
     for (const auto& [name, info] : agents_) names.push_back(name);
     for (const std::string& name : ctx_.broken_agents[decl_.name.text]) names.push_back(name);
@@ -158,15 +161,17 @@ class ProtocolBuilder {
         const calc::Agent& a = protocol_.agents[from->index];
         const calc::Agent& b = protocol_.agents[to->index];
         if (a.is_array && b.is_array) {
-          ctx_.diags.error(to_name.span, "E0523",
-                           fmt::format("a link between two arrays ('{}' and '{}') is not supported in this version",
-                                       a.name, b.name))
+          ctx_.diags
+              .error(to_name.span, "E0523",
+                     fmt::format("a link between two arrays ('{}' and '{}') is not supported in this version", a.name,
+                                 b.name))
               .help = "link each array to an agent that relays, or use a broadcast";
           continue;
         }
         // One channel per pair: an agent and an n-element array are n channels, each way.
         const std::uint64_t n = a.is_array ? a.count : b.is_array ? b.count : 1;
-        calc::Channel ch{calc::Channel::Kind::link, bits, n * (seg.both_ways ? 2 : 1), item.label.text, a.name, {b.name}};
+        calc::Channel ch{calc::Channel::Kind::link, bits,   n * (seg.both_ways ? 2 : 1),
+                         item.label.text,           a.name, {b.name}};
         protocol_.channels.push_back(std::move(ch));
       }
     }
@@ -204,8 +209,8 @@ class ProtocolBuilder {
         for (std::size_t i = 0; i < s.agents.size() && i < shown; ++i) who += (i ? ", '" : "'") + s.agents[i] + "'";
         if (s.agents.size() > shown) who += fmt::format(" and {} more", s.agents.size() - shown);
       }
-      ctx_.diags.error(s.span, "E0514", fmt::format("{} need{} {}", who, s.agents.size() > 1 ? "" : "s", key.second)).help =
-          s.help;
+      ctx_.diags.error(s.span, "E0514", fmt::format("{} need{} {}", who, s.agents.size() > 1 ? "" : "s", key.second))
+          .help = s.help;
     }
   }
 
@@ -248,7 +253,8 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
     // Named references, not structured bindings: clang 14 cannot capture those in the lambda below.
     const ast::Name& agent_name = rebinding.first;
     const ast::Name& robot_name = rebinding.second;
-    auto agent = std::find_if(p.agents.begin(), p.agents.end(), [&](const calc::Agent& a) { return a.name == agent_name.text; });
+    auto agent =
+        std::find_if(p.agents.begin(), p.agents.end(), [&](const calc::Agent& a) { return a.name == agent_name.text; });
     if (agent == p.agents.end()) {
       if (broken.count(agent_name.text) > 0) {
         note_passed_over(ctx);  // the base's agent item had a syntax error, reported there

@@ -12,8 +12,8 @@ template <typename T>
 void at_most_once(Context& ctx, const std::vector<T>& occurrences, const char* attribute,
                   diag::Span (*span_of)(const T&)) {
   for (std::size_t i = 1; i < occurrences.size(); ++i) {
-    diag::Diagnostic& d = ctx.diags.error(span_of(occurrences[i]), "E0302",
-                                          fmt::format("'{}' is given more than once", attribute));
+    diag::Diagnostic& d =
+        ctx.diags.error(span_of(occurrences[i]), "E0302", fmt::format("'{}' is given more than once", attribute));
     d.notes.push_back({span_of(occurrences[0]), "first given here"});
     d.help = "each attribute of a resource may appear at most once";
   }
@@ -23,8 +23,8 @@ diag::Span name_span(const ast::Name& n) { return n.span; }
 diag::Span pair_span(const std::pair<std::uint64_t, diag::Span>& p) { return p.second; }
 diag::Span list_span(const std::vector<ast::Name>& l) { return l.empty() ? diag::Span{} : l.front().span; }
 
-const std::vector<std::string> kind_names = {"sensor", "effector", "state", "computation", "communication",
-                                             "clock", "mechanics"};
+const std::vector<std::string> kind_names = {"sensor",        "effector", "state",    "computation",
+                                             "communication", "clock",    "mechanics"};
 
 }  // namespace
 
@@ -39,7 +39,8 @@ void elaborate_resources(Context& ctx) {
     if (auto kind = calc::kind_from_name(r.kind.text)) {
       res.kind = *kind;
     } else {
-      diag::Diagnostic& d = ctx.diags.error(r.kind.span, "E0301", fmt::format("unknown resource kind '{}'", r.kind.text));
+      diag::Diagnostic& d =
+          ctx.diags.error(r.kind.span, "E0301", fmt::format("unknown resource kind '{}'", r.kind.text));
       if (auto s = diag::closest_name(r.kind.text, kind_names)) d.message += fmt::format("; did you mean '{}'?", *s);
       d.help = "a kind is one of sensor, effector, state, computation, communication, clock, mechanics";
     }
@@ -70,8 +71,9 @@ void elaborate_resources(Context& ctx) {
     calc::Resource res = table[static_cast<calc::ResourceId>(i)];
     if (!r.provides.empty()) {
       if (res.exclusive) {
-        ctx.diags.error(r.provides.front().front().span, "E0304",
-                        fmt::format("'{}' is exclusive and cannot provide other resources", r.name.text))
+        ctx.diags
+            .error(r.provides.front().front().span, "E0304",
+                   fmt::format("'{}' is exclusive and cannot provide other resources", r.name.text))
             .help = "`provides` joins shared resources only; declare the resource `shared`, or drop `provides`";
       }
       if (res.kind == calc::Kind::mechanics) {
@@ -89,7 +91,9 @@ void elaborate_resources(Context& ctx) {
         }
         const calc::Resource& target = table[*id];
         if (target.exclusive) {
-          ctx.diags.error(p.span, "E0304", fmt::format("'{}' is exclusive and cannot be provided by another resource", p.text))
+          ctx.diags
+              .error(p.span, "E0304",
+                     fmt::format("'{}' is exclusive and cannot be provided by another resource", p.text))
               .help = "`provides` joins shared resources only";
         } else if (target.kind == calc::Kind::mechanics) {
           ctx.diags.error(p.span, "E0305", fmt::format("'{}' is mechanics and cannot be provided", p.text));
@@ -99,8 +103,9 @@ void elaborate_resources(Context& ctx) {
       }
     }
     if (!r.realizes.empty() && res.kind != calc::Kind::mechanics) {
-      ctx.diags.error(r.realizes.front().span, "E0307",
-                      fmt::format("'realizes' needs a mechanics resource; '{}' is a {}", r.name.text, r.kind.text))
+      ctx.diags
+          .error(r.realizes.front().span, "E0307",
+                 fmt::format("'realizes' needs a mechanics resource; '{}' is a {}", r.name.text, r.kind.text))
           .help = "only task mechanics perform a skill with no other resource";
     }
     resolved.add(std::move(res));

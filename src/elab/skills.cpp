@@ -58,9 +58,10 @@ void resolve_uses(Context& ctx, const ast::SkillDecl& s, calc::Skill& skill) {
       continue;
     }
     if (u.count > 1 && !resources[*id].exclusive) {
-      ctx.diags.error(u.span, "E0402",
-                      fmt::format("'{}' is shared: one instance serves every use on its body, so '{} {}' means nothing",
-                                  u.name.text, u.count, u.name.text))
+      ctx.diags
+          .error(u.span, "E0402",
+                 fmt::format("'{}' is shared: one instance serves every use on its body, so '{} {}' means nothing",
+                             u.name.text, u.count, u.name.text))
           .help = fmt::format("declare distinct resources (e.g. 'front-{0}' and 'rear-{0}') or make '{0}' exclusive",
                               u.name.text);
       continue;

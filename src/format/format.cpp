@@ -21,7 +21,8 @@ bool same_tokens(const std::vector<Token>& a, const std::vector<Token>& b) {
 
 }  // namespace
 
-std::optional<std::string> format_file(const diag::SourceManager& sources, diag::FileId file, diag::Diagnostics& diags) {
+std::optional<std::string> format_file(const diag::SourceManager& sources, diag::FileId file,
+                                       diag::Diagnostics& diags) {
   diag::Diagnostics syntax;
   const ast::File tree = grammar::parse(sources, file, syntax);
   const bool broken = syntax.has_errors();

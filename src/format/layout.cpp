@@ -139,8 +139,6 @@ class Layout {
 
 }  // namespace
 
-std::vector<Line> lay_out(const std::vector<Token>& tokens, const Hints& hints) {
-  return Layout(tokens, hints).run();
-}
+std::vector<Line> lay_out(const std::vector<Token>& tokens, const Hints& hints) { return Layout(tokens, hints).run(); }
 
 }  // namespace iinv::format

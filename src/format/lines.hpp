@@ -14,11 +14,11 @@ struct Piece {
 struct Line {
   int indent = 0;
   std::vector<Piece> pieces;
-  std::string_view comment;    // a trailing comment, or the whole line when there are no pieces
+  std::string_view comment;  // a trailing comment, or the whole line when there are no pieces
   bool blank_before = false;
-  bool continuation = false;   // carries on the statement begun on a line above
-  int statements_begun = 0;    // statements that begin on this line
-  bool ends_statement = false; // the line's last piece ends a statement
+  bool continuation = false;    // carries on the statement begun on a line above
+  int statements_begun = 0;     // statements that begin on this line
+  bool ends_statement = false;  // the line's last piece ends a statement
 };
 
 /// Pads the names of runs of like declarations into columns, and the trailing comments of consecutive lines.

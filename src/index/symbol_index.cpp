@@ -104,7 +104,8 @@ class IndexBuilder {
     if (d.by_simulation) use(d.scenario, SymbolKind::scenario);
     const std::string& text = sources_.file(file_).text();
     std::string written;
-    if (d.span.end <= text.size() && d.span.begin < d.span.end) written = text.substr(d.span.begin, d.span.end - d.span.begin);
+    if (d.span.end <= text.size() && d.span.begin < d.span.end)
+      written = text.substr(d.span.begin, d.span.end - d.span.begin);
     // One line for outlines and lenses: whitespace runs (line breaks too) become one space.
     std::string flat;
     for (char c : written) {
@@ -118,7 +119,7 @@ class IndexBuilder {
 
   void broken(const ast::BrokenDecl& b) {
     static constexpr SymbolKind kinds[] = {SymbolKind::resource, SymbolKind::robot, SymbolKind::skill,
-                                           SymbolKind::protocol, SymbolKind::part, SymbolKind::scenario};
+                                           SymbolKind::protocol, SymbolKind::part,  SymbolKind::scenario};
     def(b.name, kinds[static_cast<int>(b.kind)], b.span);
   }
 
@@ -162,7 +163,8 @@ SymbolIndex::SymbolIndex(const std::vector<ast::File>& files, const diag::Source
   // declares them (the chain is cut at a repeat, so a cyclic alias, already an error, cannot loop).
   for (Occurrence& o : occurrences_) {
     std::set<std::string> seen;
-    while (!o.scope.empty() && alias_base_.count(o.scope) && seen.insert(o.scope).second) o.scope = alias_base_[o.scope];
+    while (!o.scope.empty() && alias_base_.count(o.scope) && seen.insert(o.scope).second)
+      o.scope = alias_base_[o.scope];
   }
   std::stable_sort(occurrences_.begin(), occurrences_.end(), [](const Occurrence& a, const Occurrence& b) {
     return std::tie(a.span.file, a.span.begin) < std::tie(b.span.file, b.span.begin);

@@ -39,13 +39,13 @@ struct DirectionEvidence {
   std::string to;
   calc::ResourceCounts extra;
   std::vector<StatedGroup> groups;
-  std::optional<calc::Assignment> installation;   // holds: counts per group and cover
-  std::optional<TreeEvidence> infeasible;         // refuted: measure >= 1 with extra
+  std::optional<calc::Assignment> installation;  // holds: counts per group and cover
+  std::optional<TreeEvidence> infeasible;        // refuted: measure >= 1 with extra
   std::vector<calc::ChannelAssignment> channel_matching;
   std::uint64_t unmatched_bits = 0;
   // For `minimal`: no cheaper addition works, and no smaller one does either.
   std::optional<TreeEvidence> no_cheaper;
-  std::vector<TreeEvidence> no_smaller;           // zero-cost items of R: without each, infeasible
+  std::vector<TreeEvidence> no_smaller;  // zero-cost items of R: without each, infeasible
   /// Refutes `minimal`: an installation whose additions cost less than R, or are strictly inside R.
   std::optional<calc::Assignment> better;
 };

@@ -86,7 +86,8 @@ class TreeChecker {
                std::all_of(decided.begin(), decided.end(), [](CountInterval c) { return c.lo == c.hi; })) {
       std::uint64_t used = 0;
       for (CountInterval c : decided) used += c.lo;
-      if (used > p.groups[node.group].count) throw Failure{Rejection::tree_incomplete, path + ": counts exceed the group"};
+      if (used > p.groups[node.group].count)
+        throw Failure{Rejection::tree_incomplete, path + ": counts exceed the group"};
       range = {0, p.groups[node.group].count - used};
     } else {
       throw Failure{Rejection::tree_incomplete, path + ": split out of order"};
@@ -96,7 +97,8 @@ class TreeChecker {
     for (std::size_t i = 0; i < node.children.size(); ++i) {
       const CountInterval c = node.children[i].range;
       if (c.lo != next || c.hi < c.lo || c.hi > range.hi) {
-        throw Failure{Rejection::tree_incomplete, fmt::format("{}: child {} does not continue the cases at {}", path, i, next)};
+        throw Failure{Rejection::tree_incomplete,
+                      fmt::format("{}: child {} does not continue the cases at {}", path, i, next)};
       }
       next = c.hi + 1;
       if (refine) decided.back() = c;
@@ -106,7 +108,8 @@ class TreeChecker {
       else decided.pop_back();
     }
     if (node.children.empty() || next != range.hi + 1) {
-      throw Failure{Rejection::tree_incomplete, fmt::format("{}: cases from {} to {} are missing", path, next, range.hi)};
+      throw Failure{Rejection::tree_incomplete,
+                    fmt::format("{}: cases from {} to {} are missing", path, next, range.hi)};
     }
   }
 
@@ -190,28 +193,30 @@ DirectionTruth check_direction(const Certificate& cert, const DirectionEvidence&
   const calc::Signature sig = calc::signature(cert.resources, cert.skills, *to);
   for (const calc::AgentSignature& a : sig.agents) {
     if (!a.missing.empty()) {
-      throw Failure{Rejection::demand_unserved, fmt::format("{}: robot {} cannot meet the demand of its program",
-                                                            a.agent->name, a.agent->robot)};
+      throw Failure{Rejection::demand_unserved,
+                    fmt::format("{}: robot {} cannot meet the demand of its program", a.agent->name, a.agent->robot)};
     }
   }
   calc::CoveringProblem problem = calc::make_covering_problem(cert.resources, cert.skills, *from, sig);
   if (d.groups.size() != problem.groups.size()) {
-    throw Failure{Rejection::demand_mismatch, fmt::format("{} groups stated, {} recomputed", d.groups.size(),
-                                                          problem.groups.size())};
+    throw Failure{Rejection::demand_mismatch,
+                  fmt::format("{} groups stated, {} recomputed", d.groups.size(), problem.groups.size())};
   }
   for (std::size_t g = 0; g < problem.groups.size(); ++g) {
     calc::DemandGroup& mine = problem.groups[g];
     // A list other than every minimal cover (a demand with more than the enumeration lists, or a prover
     // that listed fewer): it stands if it is a sorted list of minimal covers, and trees over it then need
     // left-out evidence (require_tree).
-    if (d.groups[g].covers != mine.covers && d.groups[g].count == mine.count && d.groups[g].demand == mine.demand.units) {
+    if (d.groups[g].covers != mine.covers && d.groups[g].count == mine.count &&
+        d.groups[g].demand == mine.demand.units) {
       const auto& stated = d.groups[g].covers;
       const bool valid = !stated.empty() && std::is_sorted(stated.begin(), stated.end()) &&
                          std::adjacent_find(stated.begin(), stated.end()) == stated.end() &&
                          std::all_of(stated.begin(), stated.end(), [&](const calc::Cover& c) {
                            return calc::is_minimal_cover(cert.resources, c, mine.demand);
                          });
-      if (!valid) throw Failure{Rejection::demand_mismatch, fmt::format("group {}: a stated cover is not a minimal cover", g)};
+      if (!valid)
+        throw Failure{Rejection::demand_mismatch, fmt::format("group {}: a stated cover is not a minimal cover", g)};
       mine.covers = stated;
       mine.all_listed = false;
       problem.covers_capped = true;
@@ -243,7 +248,8 @@ DirectionTruth check_direction(const Certificate& cert, const DirectionEvidence&
   }
 
   const auto stated = calc::check_matching(from->channels, to->channels, d.channel_matching);
-  if (!stated) throw Failure{Rejection::channel_invalid, "a channel is matched to one of another kind, fewer bits, or twice"};
+  if (!stated)
+    throw Failure{Rejection::channel_invalid, "a channel is matched to one of another kind, fewer bits, or twice"};
   if (*stated != d.unmatched_bits) throw Failure{Rejection::channel_invalid, "the unmatched bits do not add up"};
   const std::uint64_t least = calc::match_channels(from->channels, to->channels).unmatched_bits;
   const std::uint64_t allowed = cert.claim.bits.value_or(UINT64_MAX);
@@ -263,7 +269,8 @@ DirectionTruth check_direction(const Certificate& cert, const DirectionEvidence&
       std::size_t k = 0;
       for (const auto& [id, n] : d.extra) {
         if (cert.resources[id].kind == calc::Kind::mechanics || cert.resources[id].cost != 0) continue;
-        if (k >= d.no_smaller.size()) throw Failure{Rejection::evidence_missing, "no-smaller for " + cert.resources[id].name};
+        if (k >= d.no_smaller.size())
+          throw Failure{Rejection::evidence_missing, "no-smaller for " + cert.resources[id].name};
         calc::ResourceCounts less = d.extra;
         if (--less[id] == 0) less.erase(id);
         require_tree(cert.resources, problem, d.no_smaller[k++], calc::Measure{less, true}, 1, "no-smaller");
@@ -304,20 +311,22 @@ KernelResult check_certificate(const Certificate& cert) {
         cert.directions[0].extra != c.additions) {
       throw Failure{Rejection::evidence_missing, "the first direction is not the claim's"};
     }
-    if (expected_directions == 2 && (cert.directions[1].from != c.rhs || cert.directions[1].to != c.lhs ||
-                                     !cert.directions[1].extra.empty())) {
+    if (expected_directions == 2 &&
+        (cert.directions[1].from != c.rhs || cert.directions[1].to != c.lhs || !cert.directions[1].extra.empty())) {
       throw Failure{Rejection::evidence_missing, "the second direction is not the claim's converse"};
     }
     bool truth = true;
     for (std::size_t i = 0; i < cert.directions.size(); ++i) {
       const bool want_minimal = c.minimal && i == 0;
       const DirectionTruth t = check_direction(cert, cert.directions[i], want_minimal);
-      truth = truth && t.resources_ok && t.channels_ok && (!want_minimal || !t.resources_ok || t.minimal_ok.value_or(false));
+      truth = truth && t.resources_ok && t.channels_ok &&
+              (!want_minimal || !t.resources_ok || t.minimal_ok.value_or(false));
     }
     const bool stated = cert.verdict == "holds";
     if (cert.verdict != "holds" && cert.verdict != "refuted") throw Failure{Rejection::malformed, "verdict"};
     if (truth != stated) {
-      throw Failure{Rejection::verdict_wrong, fmt::format("the evidence shows the claim {}", truth ? "holds" : "is refuted")};
+      throw Failure{Rejection::verdict_wrong,
+                    fmt::format("the evidence shows the claim {}", truth ? "holds" : "is refuted")};
     }
   } catch (const Failure& f) {
     return {f.rejection, f.detail};

@@ -20,9 +20,9 @@ enum class Rejection {
   bound_too_low,         // a leaf's bound does not exceed what the claim allows
   tree_incomplete,       // a split whose children miss or overlap cases
   tree_too_large,
-  evidence_missing,      // no evidence for a part of the verdict
-  verdict_wrong,         // the evidence proves the other verdict
-  covers_incomplete,     // a tree over a problem whose cover enumeration was capped
+  evidence_missing,   // no evidence for a part of the verdict
+  verdict_wrong,      // the evidence proves the other verdict
+  covers_incomplete,  // a tree over a problem whose cover enumeration was capped
 };
 
 const char* rejection_name(Rejection r);

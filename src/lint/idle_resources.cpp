@@ -52,9 +52,10 @@ void idle_resources(const diag::SourceManager& sources, const elab::LoadedProgra
       }
       if (idle.empty()) continue;
       const auto at = agents.find({p.name, a.agent->name});
-      diags.warning(at == agents.end() ? span->second : at->second, "W0612",
-                    fmt::format("agent '{}' of '{}' runs on '{}', whose {} {} never used by its program", a.agent->name,
-                                p.name, a.agent->robot, fmt::join(idle, ", "), idle.size() == 1 ? "is" : "are"))
+      diags
+          .warning(at == agents.end() ? span->second : at->second, "W0612",
+                   fmt::format("agent '{}' of '{}' runs on '{}', whose {} {} never used by its program", a.agent->name,
+                               p.name, a.agent->robot, fmt::join(idle, ", "), idle.size() == 1 ? "is" : "are"))
           .help = "a robot without them would serve (cheaper in a design), or silence this with `# iinv: allow(W0612)`";
     }
   }

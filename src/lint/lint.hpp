@@ -11,8 +11,8 @@ namespace iinv::lint {
 
 /// W0611: names the root file declares and nothing uses, in a file that states claims or designs (a file
 /// without them is a library, whose every name is for its importers).
-void unused_declarations(const diag::SourceManager& sources, const elab::LoadedProgram& loaded, const elab::Model& model,
-                         diag::Diagnostics& diags);
+void unused_declarations(const diag::SourceManager& sources, const elab::LoadedProgram& loaded,
+                         const elab::Model& model, diag::Diagnostics& diags);
 
 /// W0612: an agent of the root file whose robot carries resources that no least cover of its demand uses.
 void idle_resources(const diag::SourceManager& sources, const elab::LoadedProgram& loaded, const elab::Model& model,

@@ -11,9 +11,10 @@ void trivial_claims(const elab::LoadedProgram& loaded, const elab::Model& model,
   for (const elab::Claim& c : model.claims) {
     if (c.span.file != root || c.lhs != c.rhs) continue;
     // `A <=k A + R` and `A =k A` hold by reflexivity whatever A needs; under `not` they can only fail.
-    diags.warning(c.span, "W0613",
-                  fmt::format("'{}' compares '{}' with itself: it {} whatever the calculus says", c.text, c.lhs,
-                              c.negated ? "fails" : "holds"))
+    diags
+        .warning(c.span, "W0613",
+                 fmt::format("'{}' compares '{}' with itself: it {} whatever the calculus says", c.text, c.lhs,
+                             c.negated ? "fails" : "holds"))
         .help = "compare two different protocols or skills";
   }
 }

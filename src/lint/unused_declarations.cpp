@@ -21,17 +21,15 @@ bool used_in_specs(index::SymbolKind k) {
     case index::SymbolKind::skill:
     case index::SymbolKind::protocol:
     case index::SymbolKind::scenario:
-    case index::SymbolKind::catalogue:
-      return true;
-    default:
-      return false;
+    case index::SymbolKind::catalogue: return true;
+    default: return false;
   }
 }
 
 }  // namespace
 
-void unused_declarations(const diag::SourceManager& sources, const elab::LoadedProgram& loaded, const elab::Model& model,
-                         diag::Diagnostics& diags) {
+void unused_declarations(const diag::SourceManager& sources, const elab::LoadedProgram& loaded,
+                         const elab::Model& model, diag::Diagnostics& diags) {
   if (loaded.files.empty()) return;
   const diag::FileId root = root_file(loaded);
   if (!states_goals(model, root)) return;
@@ -42,7 +40,9 @@ void unused_declarations(const diag::SourceManager& sources, const elab::LoadedP
   for (const index::Occurrence& o : names.occurrences()) {
     if (!o.definition || o.span.file != root || !o.kind || !used_in_specs(*o.kind)) continue;
     if (occurrences[{o.scope, o.name}] > 1) continue;
-    diags.warning(o.span, "W0611", fmt::format("{} '{}' is declared but never used", index::symbol_kind_name(*o.kind), o.name))
+    diags
+        .warning(o.span, "W0611",
+                 fmt::format("{} '{}' is declared but never used", index::symbol_kind_name(*o.kind), o.name))
         .help = "remove it, use it in a claim, or move it to a library file (a file without claims)";
   }
 }

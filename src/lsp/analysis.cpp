@@ -17,7 +17,8 @@ json Analysis::range(diag::Span span, PositionEncoding encoding) const {
   const LineIndex& li = lines.at(span.file);
   const Position b = li.position(span.begin, encoding);
   const Position e = li.position(std::max(span.begin, span.end), encoding);
-  return {{"start", {{"line", b.line}, {"character", b.character}}}, {"end", {{"line", e.line}, {"character", e.character}}}};
+  return {{"start", {{"line", b.line}, {"character", b.character}}},
+          {"end", {{"line", e.line}, {"character", e.character}}}};
 }
 
 json Analysis::location(diag::Span span, PositionEncoding encoding) const {
@@ -113,7 +114,8 @@ json lsp_diagnostics(const Analysis& a, PositionEncoding encoding) {
       item["range"] = a.range(d.span, encoding);
     } else if (auto imp = import_leading_to(a, d.span.file); imp && !a.paths.at(d.span.file).empty()) {
       item["range"] = a.range(*imp, encoding);
-      item["message"] = "in imported file " + a.paths.at(d.span.file).filename().string() + ": " + item["message"].get<std::string>();
+      item["message"] =
+          "in imported file " + a.paths.at(d.span.file).filename().string() + ": " + item["message"].get<std::string>();
       related.push_back({{"location", a.location(d.span, encoding)}, {"message", d.message}});
     } else {
       continue;  // a file that could not be read has no place to show it but the import, handled above
@@ -127,7 +129,8 @@ json lsp_diagnostics(const Analysis& a, PositionEncoding encoding) {
       // The suggestion's declaration as related information, and the name for the quick fix.
       const Occurrence probe{*name, "", {}, false, std::nullopt};
       if (const Occurrence* def = a.index->definition_of(probe)) {
-        related.push_back({{"location", a.location(def->span, encoding)}, {"message", "did you mean '" + *name + "'? declared here"}});
+        related.push_back({{"location", a.location(def->span, encoding)},
+                           {"message", "did you mean '" + *name + "'? declared here"}});
       }
       if (d.span.file == a.root_file) item["data"] = {{"replacement", *name}};
     }

@@ -21,9 +21,9 @@ using index::ClaimSite;
 using index::DeclaredSymbol;
 using index::ImportSite;
 using index::Occurrence;
+using index::symbol_kind_name;
 using index::SymbolIndex;
 using index::SymbolKind;
-using index::symbol_kind_name;
 
 struct Analysis {
   driver::CheckedProgram program;  // sources, diagnostics, model
@@ -47,8 +47,8 @@ struct Analysis {
 
 /// Checks `text` as the file at `path` (absolute; imports resolve beside it), known to the client as `uri`;
 /// an import of a file in `unsaved` (the client's other open documents) reads that text, not the disk.
-std::shared_ptr<const Analysis> analyze(const std::filesystem::path& path, std::string text, const std::string& uri = "",
-                                        const elab::UnsavedFiles* unsaved = nullptr);
+std::shared_ptr<const Analysis> analyze(const std::filesystem::path& path, std::string text,
+                                        const std::string& uri = "", const elab::UnsavedFiles* unsaved = nullptr);
 
 /// The root file's diagnostics in LSP form. An error inside an imported file is shown on the import that
 /// brought it in, pointing at the error as related information.

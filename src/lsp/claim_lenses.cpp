@@ -40,8 +40,8 @@ std::map<std::uint32_t, ClaimVerdict> decide_claims(const Analysis& a, const pro
     auto lhs = m.side(c.lhs);
     auto rhs = m.side(c.rhs);
     if (!lhs || !rhs) continue;
-    driver::CheckedClaim checked{&c, prover::decide_claim(m.resources, m.skills, c, std::move(*lhs),
-                                                          std::move(*rhs), options)};
+    driver::CheckedClaim checked{
+        &c, prover::decide_claim(m.resources, m.skills, c, std::move(*lhs), std::move(*rhs), options)};
     std::ostringstream proof;
     report::print_claim(proof, program, checked, report::Style{}, /*verbose=*/true);
     out[c.span.begin] = {summary_of(program, checked.result), proof.str()};
@@ -83,7 +83,7 @@ void ClaimChecker::forget(const std::string& uri) {
 }
 
 std::optional<std::map<std::uint32_t, ClaimVerdict>> ClaimChecker::verdicts(const std::string& uri,
-                                                                             const Analysis* analysis) const {
+                                                                            const Analysis* analysis) const {
   std::lock_guard lock(mutex_);
   const auto it = done_.find(uri);
   if (it == done_.end() || it->second.analysis != analysis) return std::nullopt;

@@ -67,7 +67,7 @@ class ClaimChecker {
   std::map<std::string, std::uint64_t> generation_;
   std::map<std::string, Done> done_;
   bool stopping_ = false;
-  std::string running_;                 // the document whose claims are being decided
+  std::string running_;                      // the document whose claims are being decided
   std::atomic<bool> cancel_running_{false};  // stops that search at its next budget tick
   std::thread thread_;
 };

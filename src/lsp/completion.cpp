@@ -32,13 +32,13 @@ bool name_char(char c) {
 
 /// What the place before the cursor expects, read off the statement so far (which may not parse yet).
 struct Place {
-  bool unit = false;         // right after a number
-  bool kind = false;         // `resource NAME :`
-  bool scenario_key = false; // inside `scenario NAME { ... }` or a claim's overrides, at a key
+  bool unit = false;          // right after a number
+  bool kind = false;          // `resource NAME :`
+  bool scenario_key = false;  // inside `scenario NAME { ... }` or a claim's overrides, at a key
   std::set<SymbolKind> names;
   bool keywords = true;
-  bool program = false;      // in a skill expression: only its keywords apply
-  std::string scope;         // the protocol around the cursor, for its agents
+  bool program = false;  // in a skill expression: only its keywords apply
+  std::string scope;     // the protocol around the cursor, for its agents
 };
 
 /// The words of the statement around the cursor, from its start (after `;`, `{` or `}`) to `end`.
@@ -158,10 +158,10 @@ json item(const std::string& label, int kind, const std::string& detail, const s
 
 const std::vector<std::string>& keywords() {
   static const std::vector<std::string> words = {
-      "resource", "robot",    "skill",     "protocol", "claim",     "import", "scenario", "part",
-      "has",      "uses",     "runs",      "agent",    "link",      "broadcast", "couple", "through",
-      "with",     "provides", "realizes",  "shared",   "exclusive", "bits",   "cost",     "not",
-      "minimal",  "repeat",   "if",        "then",     "else",      "until",  "skip",     "or",
+      "resource", "robot",    "skill",      "protocol",  "claim",     "import",    "scenario", "part",
+      "has",      "uses",     "runs",       "agent",     "link",      "broadcast", "couple",   "through",
+      "with",     "provides", "realizes",   "shared",    "exclusive", "bits",      "cost",     "not",
+      "minimal",  "repeat",   "if",         "then",      "else",      "until",     "skip",     "or",
       "and",      "by",       "simulation", "catalogue", "design"};
   return words;
 }
@@ -204,7 +204,8 @@ json complete(const Analysis& a, std::uint32_t offset, const std::vector<Scenari
   }
   if (place.scenario_key) {
     for (const ScenarioKey& k : scenario_keys) {
-      if (offer(k.key)) items.push_back(item(k.key, item_property, k.unit.empty() ? k.meaning : k.unit + ": " + k.meaning, "0"));
+      if (offer(k.key))
+        items.push_back(item(k.key, item_property, k.unit.empty() ? k.meaning : k.unit + ": " + k.meaning, "0"));
     }
     return items;
   }
@@ -220,7 +221,8 @@ json complete(const Analysis& a, std::uint32_t offset, const std::vector<Scenari
     items.push_back(item(o.name, item_kind(*o.kind), symbol_kind_name(*o.kind), "0"));
   }
   if (place.keywords) {
-    static const std::set<std::string> program_keywords = {"repeat", "if", "then", "else", "until", "skip", "not", "and", "or"};
+    static const std::set<std::string> program_keywords = {"repeat", "if",  "then", "else", "until",
+                                                           "skip",   "not", "and",  "or"};
     for (const std::string& k : keywords()) {
       if (place.program && !program_keywords.count(k)) continue;
       if (offer(k)) items.push_back(item(k, item_keyword, "keyword", "1"));

@@ -4,7 +4,8 @@
 
 namespace iinv::lsp {
 
-std::optional<nlohmann::json> formatting_edits(const std::string& name, const std::string& text, PositionEncoding encoding) {
+std::optional<nlohmann::json> formatting_edits(const std::string& name, const std::string& text,
+                                               PositionEncoding encoding) {
   diag::SourceManager sources;
   const diag::FileId id = sources.add(name, text);
   diag::Diagnostics diags;
@@ -14,10 +15,10 @@ std::optional<nlohmann::json> formatting_edits(const std::string& name, const st
   if (*out == text) return edits;
   const LineIndex lines(text);
   const Position end = lines.position(static_cast<std::uint32_t>(text.size()), encoding);
-  edits.push_back({{"range",
-                    {{"start", {{"line", 0}, {"character", 0}}},
-                     {"end", {{"line", end.line}, {"character", end.character}}}}},
-                   {"newText", *out}});
+  edits.push_back(
+      {{"range",
+        {{"start", {{"line", 0}, {"character", 0}}}, {"end", {{"line", end.line}, {"character", end.character}}}}},
+       {"newText", *out}});
   return edits;
 }
 

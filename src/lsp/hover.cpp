@@ -37,7 +37,8 @@ std::string resource_hover(const elab::Model& m, calc::ResourceId id) {
   for (calc::ResourceId d = 0; d < r.size(); ++d) {
     if (d != id && r.serves(id, d)) serves.push_back(static_cast<calc::ResourceId>(d));
   }
-  if (!serves.empty() && serves.size() != res.provides.size()) out += "serves (transitively) " + names(r, serves) + "\n\n";
+  if (!serves.empty() && serves.size() != res.provides.size())
+    out += "serves (transitively) " + names(r, serves) + "\n\n";
   std::vector<calc::ResourceId> servers;
   for (calc::ResourceId s : r.servers_of(id)) {
     if (s != id) servers.push_back(s);
@@ -70,7 +71,8 @@ std::string skill_hover(const elab::Model& m, calc::SkillId id) {
   std::vector<calc::DemandStep> trace;
   const calc::Demand d = calc::peak_demand(m.resources, m.skills, p, {}, &trace);
   out += "peak demand D(" + s.name + ") = " + calc::format_demand(m.resources, d) + "\n\n";
-  if (trace.size() > 1 || (trace.size() == 1 && !trace.front().law.empty())) out += fenced(demand_trace(m.resources, trace));
+  if (trace.size() > 1 || (trace.size() == 1 && !trace.front().law.empty()))
+    out += fenced(demand_trace(m.resources, trace));
   return out;
 }
 
@@ -87,11 +89,13 @@ std::string agent_hover(const elab::Model& m, const std::string& protocol, const
   const calc::Signature sig = calc::signature(m.resources, m.skills, *p);
   for (const calc::AgentSignature& a : sig.agents) {
     if (a.agent->name != agent) continue;
-    std::string out = fmt::format("**agent {}{}** of protocol {}, on robot {}\n\n", agent,
-                                  a.agent->is_array ? fmt::format("[{}]", a.agent->count) : "", protocol, a.agent->robot);
-    out += fenced(fmt::format("runs    {}\ndemand  {}\nuses    {{{}}}{}", calc::format_program(m.skills, a.agent->program),
-                              calc::format_demand(m.resources, a.demand), calc::format_counts(m.resources, a.cover),
-                              a.missing.empty() ? "" : "\nmissing " + names(m.resources, a.missing)));
+    std::string out =
+        fmt::format("**agent {}{}** of protocol {}, on robot {}\n\n", agent,
+                    a.agent->is_array ? fmt::format("[{}]", a.agent->count) : "", protocol, a.agent->robot);
+    out +=
+        fenced(fmt::format("runs    {}\ndemand  {}\nuses    {{{}}}{}", calc::format_program(m.skills, a.agent->program),
+                           calc::format_demand(m.resources, a.demand), calc::format_counts(m.resources, a.cover),
+                           a.missing.empty() ? "" : "\nmissing " + names(m.resources, a.missing)));
     return out;
   }
   return "**agent " + agent + "** of protocol " + protocol;
@@ -112,7 +116,8 @@ std::optional<std::string> hover_name(const Analysis& a, const Occurrence& def) 
       break;
     case SymbolKind::robot:
       if (auto it = m.robots.find(name); it != m.robots.end()) {
-        return fmt::format("**robot {}** has {}\n\ncost {} ({} instances)", name, calc::format_counts(m.resources, it->second.inventory),
+        return fmt::format("**robot {}** has {}\n\ncost {} ({} instances)", name,
+                           calc::format_counts(m.resources, it->second.inventory),
                            calc::total_cost(m.resources, calc::without_mechanics(m.resources, it->second.inventory)),
                            calc::total_count(it->second.inventory));
       }
@@ -122,10 +127,12 @@ std::optional<std::string> hover_name(const Analysis& a, const Occurrence& def) 
       break;
     case SymbolKind::agent: return agent_hover(m, def.scope, name);
     case SymbolKind::part:
-      if (const elab::Part* p = m.part(name)) return fmt::format("**part {}**: a polygon of {} vertices", name, p->polygon.size());
+      if (const elab::Part* p = m.part(name))
+        return fmt::format("**part {}**: a polygon of {} vertices", name, p->polygon.size());
       break;
     case SymbolKind::scenario:
-      if (const elab::Scenario* s = m.scenario(name)) return fmt::format("**scenario {}**: {} entries", name, s->entries.size());
+      if (const elab::Scenario* s = m.scenario(name))
+        return fmt::format("**scenario {}**: {} entries", name, s->entries.size());
       break;
     case SymbolKind::catalogue: return fmt::format("**catalogue {}**: robot types and parts for `iinv design`", name);
   }

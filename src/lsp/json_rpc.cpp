@@ -72,7 +72,8 @@ Frame FrameReader::next() {
   if (*length > max_body_bytes) {
     in_.ignore(static_cast<std::streamsize>(*length));
     if (static_cast<std::size_t>(in_.gcount()) != *length) return {};  // the stream ended inside it
-    return {Frame::Status::malformed, {},
+    return {Frame::Status::malformed,
+            {},
             "message of " + std::to_string(*length) + " bytes is larger than the limit of " +
                 std::to_string(max_body_bytes)};
   }
@@ -103,9 +104,7 @@ void FrameWriter::write(const json& message) {
   out_.flush();
 }
 
-json response(const json& id, json result) {
-  return {{"jsonrpc", "2.0"}, {"id", id}, {"result", std::move(result)}};
-}
+json response(const json& id, json result) { return {{"jsonrpc", "2.0"}, {"id", id}, {"result", std::move(result)}}; }
 
 json error_response(const json& id, int code, const std::string& message) {
   return {{"jsonrpc", "2.0"}, {"id", id}, {"error", {{"code", code}, {"message", message}}}};

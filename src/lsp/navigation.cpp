@@ -96,7 +96,8 @@ std::string rename_problem(const Programs& programs, const Target& t, const std:
   const char* b = new_name.data();
   const char* e = b + new_name.size();
   if (new_name.empty() || !grammar::lex::is_name_start(*b) || grammar::lex::scan_identifier(b, e) != e) {
-    return "'" + new_name + "' is not a name: a letter, then letters, digits, '_' or '-' between them, and an optional final '?'";
+    return "'" + new_name +
+           "' is not a name: a letter, then letters, digits, '_' or '-' between them, and an optional final '?'";
   }
   if (grammar::lex::is_keyword(new_name)) return "'" + new_name + "' is a reserved word";
   if (new_name == t.name) return "";
@@ -130,7 +131,9 @@ json document_symbols(const Analysis& a, PositionEncoding encoding) {
   json out = json::array();
   for (const DeclaredSymbol& s : a.index->symbols(a.root_file)) out.push_back(symbol(a, s, encoding));
   for (const ClaimSite& c : a.index->claims(a.root_file)) {
-    out.push_back({{"name", c.text}, {"kind", symbol_event}, {"range", a.range(c.span, encoding)},
+    out.push_back({{"name", c.text},
+                   {"kind", symbol_event},
+                   {"range", a.range(c.span, encoding)},
                    {"selectionRange", a.range(c.span, encoding)}});
   }
   return out;

@@ -33,7 +33,6 @@ std::string string_field(const json& j, const char* name) {
 
 std::string uri_of(const json& params) { return string_field(field(params, "textDocument"), "uri"); }
 
-
 /// The path a document is checked as: its file, or for a URI that names no file (`untitled:`), a name in
 /// the working directory, so that imports resolve somewhere sensible.
 fs::path path_for(const std::string& uri) {
@@ -81,7 +80,8 @@ int Server::run() {
 
 void Server::handle(const json& message) {
   if (!message.is_object()) {
-    writer_.write(error_response(nullptr, error_code::invalid_request, "a message must be a JSON object (batches are not part of LSP)"));
+    writer_.write(error_response(nullptr, error_code::invalid_request,
+                                 "a message must be a JSON object (batches are not part of LSP)"));
     return;
   }
   const json& id = field(message, "id");
@@ -194,7 +194,9 @@ json Server::initialize(const json& params) {
   if (options_.check_claims) {
     checker_ = std::make_unique<ClaimChecker>(options_.prover, [this](const std::string&) {
       if (lens_refresh_) {
-        writer_.write({{"jsonrpc", "2.0"}, {"id", "lens-" + std::to_string(next_request_id_++)}, {"method", "workspace/codeLens/refresh"}});
+        writer_.write({{"jsonrpc", "2.0"},
+                       {"id", "lens-" + std::to_string(next_request_id_++)},
+                       {"method", "workspace/codeLens/refresh"}});
       }
     });
   }
@@ -240,7 +242,8 @@ void Server::change(const json& params) {
     const LineIndex li(d.text);
     const auto start = position_of(field(range, "start"));
     const auto end = position_of(field(range, "end"));
-    if (!start || !end) throw RequestError{error_code::invalid_params, "a change's range needs start and end positions"};
+    if (!start || !end)
+      throw RequestError{error_code::invalid_params, "a change's range needs start and end positions"};
     const std::uint32_t b = li.offset(*start, encoding_);
     const std::uint32_t e = std::max(b, li.offset(*end, encoding_));
     d.text.replace(b, e - b, text);
@@ -303,7 +306,8 @@ Server::Document& Server::document(const json& params) {
 std::pair<const Analysis*, std::uint32_t> Server::cursor(const json& params) {
   const Analysis* a = document(params).analysis.get();
   const auto p = position_of(field(params, "position"));
-  if (!p) throw RequestError{error_code::invalid_params, "'position' must be {line, character} with non-negative integers"};
+  if (!p)
+    throw RequestError{error_code::invalid_params, "'position' must be {line, character} with non-negative integers"};
   return {a, a->offset(a->root_file, *p, encoding_)};
 }
 
@@ -373,9 +377,12 @@ json Server::prepare_rename(const json& params) {
 json Server::rename(const json& params) {
   const auto [a, offset] = cursor(params);
   const Occurrence* o = a->index->at(a->root_file, offset);
-  if (!o) throw RequestError{error_code::request_failed, "there is no name here to rename (keywords cannot be renamed)"};
+  if (!o)
+    throw RequestError{error_code::request_failed, "there is no name here to rename (keywords cannot be renamed)"};
   const auto t = target_of(*a, *o);
-  if (!t) throw RequestError{error_code::request_failed, "'" + o->name + "' is declared nowhere; declare it before renaming it"};
+  if (!t)
+    throw RequestError{error_code::request_failed,
+                       "'" + o->name + "' is declared nowhere; declare it before renaming it"};
   const std::string new_name = string_field(params, "newName");
   const Programs all = programs();
   if (const std::string problem = rename_problem(all, *t, new_name); !problem.empty()) {
@@ -404,8 +411,10 @@ json Server::code_lens(const json& params) {
       title = it == verdicts->end() ? "not checked" : it->second.summary;
     }
     json range = a->range({c.span.file, c.span.begin, c.span.begin}, encoding_);
-    lenses.push_back({{"range", std::move(range)},
-                      {"command", {{"title", title}, {"command", "iinv.claimProof"}, {"arguments", json::array({uri, c.span.begin})}}}});
+    lenses.push_back(
+        {{"range", std::move(range)},
+         {"command",
+          {{"title", title}, {"command", "iinv.claimProof"}, {"arguments", json::array({uri, c.span.begin})}}}});
   }
   return lenses;
 }

@@ -44,7 +44,8 @@ void add_run(const ArrayGeometry& array, const SqueezeLine& line, int row, int f
   if (same(last)) low = last;
   while (high - low > 1) {
     const int middle = low + (high - low) / 2;
-    if (same(middle)) low = middle; else high = middle;
+    if (same(middle)) low = middle;
+    else high = middle;
   }
   const int split = low;  // columns first..split share first's side
   const Point normal(-std::sin(line.angle), std::cos(line.angle));

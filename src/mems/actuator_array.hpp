@@ -26,9 +26,7 @@ struct ArrayGeometry {
   double cell_height = 240e-6;  ///< along y (m)
   double cell_force = 10e-6;    ///< N
   /// Centre of the cell in `row`, `column` (the array's lower-left corner is the origin).
-  Point cell_centre(int row, int column) const {
-    return {(column + 0.5) * cell_width, (row + 0.5) * cell_height};
-  }
+  Point cell_centre(int row, int column) const { return {(column + 0.5) * cell_width, (row + 0.5) * cell_height}; }
   Point centre() const { return {0.5 * columns * cell_width, 0.5 * rows * cell_height}; }
   double diagonal() const;
   std::int64_t cell_count() const { return static_cast<std::int64_t>(rows) * columns; }
@@ -46,10 +44,10 @@ struct SqueezeLine {
 
 /// The size of the broadcast message and how it is split.
 struct BroadcastBudget {
-  int angle_bits = 0;         ///< angle in [0, pi) to a resolution min(slack, pitch / diagonal)
-  int offset_bits = 0;        ///< offset in [-diagonal/2, diagonal/2] to half the smallest pitch
-  int bits_per_step = 0;      ///< angle_bits + offset_bits: one message per squeeze
-  std::int64_t steps = 0;     ///< squeezes in the plan
+  int angle_bits = 0;           ///< angle in [0, pi) to a resolution min(slack, pitch / diagonal)
+  int offset_bits = 0;          ///< offset in [-diagonal/2, diagonal/2] to half the smallest pitch
+  int bits_per_step = 0;        ///< angle_bits + offset_bits: one message per squeeze
+  std::int64_t steps = 0;       ///< squeezes in the plan
   std::int64_t total_bits = 0;  ///< bits_per_step * steps
   double angle_resolution = 0.0;
   double offset_resolution = 0.0;
@@ -97,17 +95,17 @@ struct Pose {
 
 /// Settings of the motion.
 struct MotionSettings {
-  double speed_scale = 1e-3;    ///< m/s under a fully one-sided field
-  double time_step = 0.02;      ///< s
-  int max_steps = 20000;        ///< 400 s; a part still moving then is reported unsettled
-  int settle_steps = 200;       ///< window (4 s): a candidate when the net motion over a window is below the thresholds
-  int min_steps = 1500;         ///< never settle earlier: a part starting near an unstable angle turns slowly at first
-  double settle_angle = 1e-4;   ///< rad of net turn per window (a part creeping at 2.5e-5 rad/s is still moving)
+  double speed_scale = 1e-3;   ///< m/s under a fully one-sided field
+  double time_step = 0.02;     ///< s
+  int max_steps = 20000;       ///< 400 s; a part still moving then is reported unsettled
+  int settle_steps = 200;      ///< window (4 s): a candidate when the net motion over a window is below the thresholds
+  int min_steps = 1500;        ///< never settle earlier: a part starting near an unstable angle turns slowly at first
+  double settle_angle = 1e-4;  ///< rad of net turn per window (a part creeping at 2.5e-5 rad/s is still moving)
   double settle_distance = 1e-7;  ///< m of net travel per window
   /// A candidate has settled when the continuous field's moment grows across +-settle_probe (rad) about its line
   /// angle (a convex potential there): slow motion near an unstable equilibrium is therefore never taken for rest.
   double settle_probe = 1e-4;
-  bool naive = false;           ///< use the every-cell baseline (for benchmarks and cross-checks)
+  bool naive = false;  ///< use the every-cell baseline (for benchmarks and cross-checks)
   /// Compare the array's wrench with the continuous field's at every step (array_error.hpp); costs one clip per step.
   bool measure_error = false;
 };
@@ -117,8 +115,8 @@ struct ArrayRun {
   Pose final_pose;
   int steps = 0;
   bool settled = false;
-  bool left_the_array = false;  ///< some cells under the part fell off the array's edge
-  std::vector<Pose> trajectory;  ///< every 10th pose, for pictures
+  bool left_the_array = false;        ///< some cells under the part fell off the array's edge
+  std::vector<Pose> trajectory;       ///< every 10th pose, for pictures
   double largest_moment_error = 0.0;  ///< max |M_array - M_continuous| over the steps (N m), with measure_error
   double largest_force_error = 0.0;   ///< max |F_array - F_continuous| over the steps (N), with measure_error
 };

@@ -39,7 +39,7 @@ ArrayAngleError array_angle_error(const ArrayGeometry& array, const Polygon& par
     error.stiffness = std::min(error.stiffness, curvature);
   }
   error.angle = error.stiffness > 0.0 && std::isfinite(error.stiffness) ? error.moment_error / error.stiffness
-                                                                         : std::numeric_limits<double>::infinity();
+                                                                        : std::numeric_limits<double>::infinity();
   return error;
 }
 

@@ -37,8 +37,8 @@ class BisectorPiece {
   };
   std::shared_ptr<const std::vector<Point>> centred_;
   double half_area_ = 0.0;
-  double chain_area2_ = 0.0;              // sum of cross(a, b) over edges with both ends below
-  Point chain_moment6_ = Point::Zero();   // sum of cross(a, b) (a + b) over those edges
+  double chain_area2_ = 0.0;             // sum of cross(a, b) over edges with both ends below
+  Point chain_moment6_ = Point::Zero();  // sum of cross(a, b) (a + b) over those edges
   std::vector<CrossedEdge> crossed_;
   double scale_ = 1.0;
 };
@@ -53,9 +53,9 @@ struct BisectorSweep {
     std::size_t piece = 0;  ///< the piece valid on [previous sample, this sample]
   };
   std::vector<BisectorPiece> pieces;
-  std::vector<Sample> samples;        ///< sorted by theta, first at 0, last at pi
-  std::vector<double> breakpoints;    ///< where the bisecting line passes a vertex, located to 1e-14 rad
-  bool complete = false;              ///< false when the piece count ran away (degenerate input): use dense sampling
+  std::vector<Sample> samples;      ///< sorted by theta, first at 0, last at pi
+  std::vector<double> breakpoints;  ///< where the bisecting line passes a vertex, located to 1e-14 rad
+  bool complete = false;            ///< false when the piece count ran away (degenerate input): use dense sampling
 };
 
 /// Marches over [0, pi] with step pi / (4 max(n, 16)), checking every vertex's side at each step; a side change

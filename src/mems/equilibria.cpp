@@ -6,8 +6,8 @@
 #include <memory>
 #include <numbers>
 
-#include "gripper.hpp"
 #include "bisector_sweep.hpp"
+#include "gripper.hpp"
 #include "squeeze_field.hpp"
 
 namespace iinv::mems {
@@ -192,7 +192,8 @@ std::vector<Equilibrium> find_equilibria(const OrientationModel& model, std::siz
   signs_from_neighbours(sampled, zero);
   sampled.slope_in = [&model](std::size_t, double theta) { return model.slope(theta); };
   std::vector<Equilibrium> equilibria;
-  for (const auto& [angle, stable] : circle_roots(sampled, zero)) equilibria.push_back({angle, stable, model.potential(angle)});
+  for (const auto& [angle, stable] : circle_roots(sampled, zero))
+    equilibria.push_back({angle, stable, model.potential(angle)});
   return equilibria;
 }
 
@@ -219,7 +220,8 @@ std::vector<Equilibrium> find_squeeze_equilibria(const Polygon& part) {
     const auto& before = k == 0 ? sweep.samples.back() : sample;
     const double left_stiffness =
         sweep.pieces[before.piece].evaluate(k == 0 ? pi : sample.theta, before.offset).stiffness;
-    const double right_stiffness = sweep.pieces[sweep.samples[k + 1].piece].evaluate(sample.theta, sample.offset).stiffness;
+    const double right_stiffness =
+        sweep.pieces[sweep.samples[k + 1].piece].evaluate(sample.theta, sample.offset).stiffness;
     sampled.left[k] = -sign_of(left_stiffness, unit_slope_zero);
     sampled.right[k] = sign_of(right_stiffness, unit_slope_zero);
   }
@@ -252,7 +254,8 @@ std::vector<Equilibrium> find_gripper_equilibria(const Polygon& part) {
 }
 
 double symmetry_period(const OrientationModel& model, const std::vector<Equilibrium>& equilibria) {
-  const long stable_count = std::count_if(equilibria.begin(), equilibria.end(), [](const Equilibrium& e) { return e.stable; });
+  const long stable_count =
+      std::count_if(equilibria.begin(), equilibria.end(), [](const Equilibrium& e) { return e.stable; });
   if (stable_count == 0) return pi;
   double scale = 0.0;
   constexpr int probes = 97;

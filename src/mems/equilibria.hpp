@@ -27,8 +27,8 @@ const char* device_name(Device device);
 struct OrientationModel {
   Device device = Device::squeeze_field;
   std::function<double(double)> potential;
-  std::function<double(double)> slope;   ///< dU/dtheta (right derivative where U has kinks)
-  std::size_t vertex_count = 0;          ///< sets the sampling density
+  std::function<double(double)> slope;  ///< dU/dtheta (right derivative where U has kinks)
+  std::size_t vertex_count = 0;         ///< sets the sampling density
 };
 
 /// The squeeze field acting on `part` (potential: squeeze_field.hpp).
@@ -41,7 +41,7 @@ OrientationModel orientation_model(const Polygon& part, Device device);
 /// One equilibrium angle on [0, pi).
 struct Equilibrium {
   double angle = 0.0;
-  bool stable = false;     ///< a local minimum of the potential
+  bool stable = false;  ///< a local minimum of the potential
   double potential = 0.0;
 };
 

@@ -27,7 +27,8 @@ Support supports(const std::vector<Point>& hull, double theta) {
   for (const Point& vertex : hull) {
     const double height = normal.dot(vertex);
     const double rate = -direction.dot(vertex);
-    if (height > support.highest + scale || (std::abs(height - support.highest) <= scale && rate > support.highest_rate)) {
+    if (height > support.highest + scale ||
+        (std::abs(height - support.highest) <= scale && rate > support.highest_rate)) {
       support.highest = std::max(height, support.highest);
       support.highest_rate = rate;
     }
@@ -103,7 +104,8 @@ std::vector<WidthExtremum> diameter_equilibria(const std::vector<Point>& hull, d
       extrema.push_back({std::fmod(angle, pi), false, difference[k].norm()});
     }
   }
-  std::sort(extrema.begin(), extrema.end(), [](const WidthExtremum& a, const WidthExtremum& b) { return a.angle < b.angle; });
+  std::sort(extrema.begin(), extrema.end(),
+            [](const WidthExtremum& a, const WidthExtremum& b) { return a.angle < b.angle; });
   return extrema;
 }
 

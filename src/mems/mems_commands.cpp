@@ -40,7 +40,8 @@ struct CommonOptions {
 
 void add_common(CLI::App& command, CommonOptions& options) {
   command.add_option("--part", options.part_names, "part declared in the spec files (repeatable for sort)");
-  command.add_option("--polygon", options.polygon_file, "JSON part file: {\"units\": \"mm\", \"polygon\": [[x, y], ...]}");
+  command.add_option("--polygon", options.polygon_file,
+                     "JSON part file: {\"units\": \"mm\", \"polygon\": [[x, y], ...]}");
   command.add_option("--device", options.device, "squeeze or gripper")->check(CLI::IsMember({"squeeze", "gripper"}));
   command.add_option("--format", options.format, "text or json")->check(CLI::IsMember({"text", "json"}));
   command.add_option("-o,--output", options.output, "picture to write (.svg or .png)");
@@ -70,13 +71,16 @@ std::vector<std::pair<std::string, Polygon>> load_parts(const CommonOptions& opt
                                                          std::to_string(description.column)
                                                    : source;
     if (!result.polygon) fail(2, where + ": part '" + description.name + "': " + result.error);
-    for (const auto& note : result.normalisations) std::cerr << where << ": part '" << description.name << "': note: " << note << "\n";
+    for (const auto& note : result.normalisations)
+      std::cerr << where << ": part '" << description.name << "': note: " << note << "\n";
     parts.emplace_back(description.name, *result.polygon);
   }
   return parts;
 }
 
-Device device_of(const CommonOptions& options) { return options.device == "gripper" ? Device::gripper : Device::squeeze_field; }
+Device device_of(const CommonOptions& options) {
+  return options.device == "gripper" ? Device::gripper : Device::squeeze_field;
+}
 
 void write_picture(const plot::Figure& figure, const std::string& path) {
   if (path.empty()) return;
@@ -102,7 +106,8 @@ void potential_panel(plot::Figure& figure, const DeviceAnalysis& analysis, const
     (e.stable ? stable_y : unstable_y).push_back(e.potential);
   }
   panel.series.push_back(plot::scatter_series(stable_x, stable_y, "stable", plot::Colour::green, plot::Marker::circle));
-  panel.series.push_back(plot::scatter_series(unstable_x, unstable_y, "unstable", plot::Colour::red, plot::Marker::cross));
+  panel.series.push_back(
+      plot::scatter_series(unstable_x, unstable_y, "unstable", plot::Colour::red, plot::Marker::cross));
 }
 
 void squeeze_function_panel(plot::Figure& figure, const SqueezeFunction& function) {
@@ -127,9 +132,11 @@ void run_equilibria(const CommonOptions& options, const MemsPartLookup& lookup) 
       entry["equilibria"].push_back({{"angle_rad", e.angle}, {"stable", e.stable}, {"potential", e.potential}});
     out.push_back(entry);
     if (options.format == "text") {
-      std::cout << name << " (" << device_name(device_of(options)) << "): symmetry period " << analysis.period << " rad\n";
+      std::cout << name << " (" << device_name(device_of(options)) << "): symmetry period " << analysis.period
+                << " rad\n";
       for (const auto& e : analysis.equilibria)
-        std::cout << "  " << (e.stable ? "stable  " : "unstable") << " theta = " << e.angle << " rad  U = " << e.potential << "\n";
+        std::cout << "  " << (e.stable ? "stable  " : "unstable") << " theta = " << e.angle
+                  << " rad  U = " << e.potential << "\n";
     }
     potential_panel(figure, analysis, name + ": potential and equilibria");
   }
@@ -147,20 +154,29 @@ void run_plan(const CommonOptions& options, const MemsPartLookup& lookup, int ce
     const DeviceAnalysis analysis = analyse(part, device_of(options));
     Plan plan;
     if (analysis.squeeze_function) {
-      plan = plan_orientation(*analysis.squeeze_function, options.slack > 0 ? std::optional(options.slack) : std::nullopt);
+      plan =
+          plan_orientation(*analysis.squeeze_function, options.slack > 0 ? std::optional(options.slack) : std::nullopt);
       squeeze_function_panel(figure, *analysis.squeeze_function);
     } else {
       plan.reason = "no finite plan: " + analysis.error;
     }
     potential_panel(figure, analysis, name + ": potential");
-    const BroadcastBudget budget = broadcast_budget(array_with_cells(cells), static_cast<std::int64_t>(plan.length()), plan.slack);
-    nlohmann::json entry{{"part", name}, {"device", device_name(device_of(options))}, {"exists", plan.exists},
-                         {"length", plan.length()}, {"length_bound", plan.length_bound},
-                         {"linear_bound", plan.linear_bound}, {"linear_bound_proven", plan.stable_count <= 2},
+    const BroadcastBudget budget =
+        broadcast_budget(array_with_cells(cells), static_cast<std::int64_t>(plan.length()), plan.slack);
+    nlohmann::json entry{{"part", name},
+                         {"device", device_name(device_of(options))},
+                         {"exists", plan.exists},
+                         {"length", plan.length()},
+                         {"length_bound", plan.length_bound},
+                         {"linear_bound", plan.linear_bound},
+                         {"linear_bound_proven", plan.stable_count <= 2},
                          {"line_angles_rad", plan.line_angles},
-                         {"final_orientation_rad", plan.final_orientation}, {"period_rad", plan.period},
-                         {"slack_rad", plan.slack}, {"broadcast_bits_per_step", budget.bits_per_step},
-                         {"broadcast_total_bits", budget.total_bits}, {"array_cells", cells}};
+                         {"final_orientation_rad", plan.final_orientation},
+                         {"period_rad", plan.period},
+                         {"slack_rad", plan.slack},
+                         {"broadcast_bits_per_step", budget.bits_per_step},
+                         {"broadcast_total_bits", budget.total_bits},
+                         {"array_cells", cells}};
     if (!plan.exists) {
       entry["reason"] = plan.reason;
       code = 1;
@@ -177,9 +193,9 @@ void run_plan(const CommonOptions& options, const MemsPartLookup& lookup, int ce
                 << " at zero slack, " << (plan.stable_count <= 2 ? "proven" : "conjectured") << "; proven bound "
                 << plan.length_bound << "), angles [rad]:";
       for (double a : plan.line_angles) std::cout << " " << a;
-      std::cout << "\n  final orientation " << plan.final_orientation << " rad modulo " << plan.period
-                << "; broadcast " << budget.bits_per_step << " bits per step on " << cells << " cells, "
-                << budget.total_bits << " in all\n";
+      std::cout << "\n  final orientation " << plan.final_orientation << " rad modulo " << plan.period << "; broadcast "
+                << budget.bits_per_step << " bits per step on " << cells << " cells, " << budget.total_bits
+                << " in all\n";
     }
   }
   if (options.format == "json") std::cout << out.dump(2) << "\n";
@@ -246,23 +262,33 @@ void run_simulate(const CommonOptions& options, const MemsPartLookup& lookup, in
   const bool agree = spread <= tolerance;
   const bool within_bound = moment_error <= error_bound.moment && force_error <= error_bound.force;
   if (options.format == "json") {
-    const nlohmann::json discretisation{
-        {"moment_bound_Nm", error_bound.moment},       {"force_bound_N", error_bound.force},
-        {"moment_scale_Nm", error_bound.moment_scale}, {"relative_bound", error_bound.relative},
-        {"boundary_cells", error_bound.boundary_cells}, {"line_cells", error_bound.line_cells},
-        {"largest_moment_error_Nm", moment_error},     {"largest_force_error_N", force_error},
-        {"within_bound", within_bound}};
-    std::cout << nlohmann::json{{"part", name}, {"cells", array.cell_count()}, {"plan_rad", plan.line_angles},
+    const nlohmann::json discretisation{{"moment_bound_Nm", error_bound.moment},
+                                        {"force_bound_N", error_bound.force},
+                                        {"moment_scale_Nm", error_bound.moment_scale},
+                                        {"relative_bound", error_bound.relative},
+                                        {"boundary_cells", error_bound.boundary_cells},
+                                        {"line_cells", error_bound.line_cells},
+                                        {"largest_moment_error_Nm", moment_error},
+                                        {"largest_force_error_N", force_error},
+                                        {"within_bound", within_bound}};
+    std::cout << nlohmann::json{{"part", name},
+                                {"cells", array.cell_count()},
+                                {"plan_rad", plan.line_angles},
                                 {"plan_source", angles.empty() ? "planner" : "--angles"},
-                                {"runs", runs}, {"spread_rad", spread}, {"tolerance_rad", tolerance},
-                                {"unsettled_runs", unsettled}, {"agree", agree}, {"discretisation", discretisation}}
+                                {"runs", runs},
+                                {"spread_rad", spread},
+                                {"tolerance_rad", tolerance},
+                                {"unsettled_runs", unsettled},
+                                {"agree", agree},
+                                {"discretisation", discretisation}}
                      .dump(2)
               << "\n";
   } else {
     std::cout << name << " on " << array.cell_count() << " cells (" << array.rows << " x " << array.columns
-              << "), plan of " << plan.length() << " squeezes, " << trials << " random starts: final orientations spread "
-              << spread << " rad (tolerance " << tolerance << "), " << unsettled << " runs not settled by the time limit: "
-              << (agree ? "one orientation" : "NOT one orientation") << "\n";
+              << "), plan of " << plan.length() << " squeezes, " << trials
+              << " random starts: final orientations spread " << spread << " rad (tolerance " << tolerance << "), "
+              << unsettled
+              << " runs not settled by the time limit: " << (agree ? "one orientation" : "NOT one orientation") << "\n";
     std::cout << "  discretisation: |M_array - M_continuous| <= " << error_bound.moment << " N m ("
               << error_bound.relative << " of the largest continuous moment " << error_bound.moment_scale
               << " N m), measured at most " << moment_error << " N m; |F| error <= " << error_bound.force
@@ -306,18 +332,23 @@ void run_simulate(const CommonOptions& options, const MemsPartLookup& lookup, in
 
 void run_sort(const CommonOptions& options, const MemsPartLookup& lookup, double gate_tolerance, int bound, int grid) {
   const auto parts = load_parts(options, lookup);
-  if (parts.size() < 2) fail(2, "sort needs at least two parts (a --polygon file with \"parts\": [...], or several --part)");
+  if (parts.size() < 2)
+    fail(2, "sort needs at least two parts (a --polygon file with \"parts\": [...], or several --part)");
   const auto length = static_cast<std::size_t>(std::max(bound, 0));
   // Exact by default; --grid N runs the old grid search (the baseline) instead.
   const SortingResult result = grid > 0 ? find_sorting_program_grid(parts, gate_tolerance, length, grid)
                                         : find_sorting_program(parts, gate_tolerance, length);
-  nlohmann::json out{{"found", result.found}, {"line_angles_rad", result.line_angles}, {"gate_widths_m", result.gate_widths},
-                     {"length_bound", result.length_bound}, {"programs_tried", result.programs_tried},
+  nlohmann::json out{{"found", result.found},
+                     {"line_angles_rad", result.line_angles},
+                     {"gate_widths_m", result.gate_widths},
+                     {"length_bound", result.length_bound},
+                     {"programs_tried", result.programs_tried},
                      {"search", grid > 0 ? "grid of " + std::to_string(grid) + " angles" : std::string("exact")},
                      {"exhaustive", result.exhaustive}};
   if (result.found) out["separation_m"] = result.separation;
   for (const auto& interval : result.intervals)
-    out["intervals"].push_back({{"part", interval.part}, {"narrowest_m", interval.narrowest}, {"widest_m", interval.widest}});
+    out["intervals"].push_back(
+        {{"part", interval.part}, {"narrowest_m", interval.narrowest}, {"widest_m", interval.widest}});
   if (!result.found) out["reason"] = result.reason;
   if (options.format == "json") {
     std::cout << out.dump(2) << "\n";
@@ -328,7 +359,8 @@ void run_sort(const CommonOptions& options, const MemsPartLookup& lookup, double
     for (double a : result.line_angles) std::cout << " " << a;
     std::cout << "\n  smallest gap between the parts' widths " << result.separation << " m\n";
     for (const auto& interval : result.intervals)
-      std::cout << "  " << interval.part << ": width across the line " << interval.narrowest << " .. " << interval.widest << " m\n";
+      std::cout << "  " << interval.part << ": width across the line " << interval.narrowest << " .. "
+                << interval.widest << " m\n";
     for (double gate : result.gate_widths) std::cout << "  gate (slot width) " << gate << " m\n";
   } else {
     std::cout << result.reason << "\n";
@@ -341,16 +373,17 @@ void run_sort(const CommonOptions& options, const MemsPartLookup& lookup, double
     for (std::size_t i = 0; i < result.intervals.size(); ++i) {
       const auto& interval = result.intervals[i];
       const double y = static_cast<double>(i);
-      panel.series.push_back(plot::line_series({1e3 * interval.narrowest, 1e3 * interval.widest}, {y, y},
-                                               interval.part, static_cast<plot::Colour>(1 + i % 9)));
+      panel.series.push_back(plot::line_series({1e3 * interval.narrowest, 1e3 * interval.widest}, {y, y}, interval.part,
+                                               static_cast<plot::Colour>(1 + i % 9)));
     }
     for (double gate : result.gate_widths) {
-      auto slot = plot::line_series({1e3 * gate, 1e3 * gate}, {-0.5, static_cast<double>(result.intervals.size()) - 0.5},
-                                    "", plot::Colour::red);
+      auto slot = plot::line_series({1e3 * gate, 1e3 * gate},
+                                    {-0.5, static_cast<double>(result.intervals.size()) - 0.5}, "", plot::Colour::red);
       slot.dashed = true;
       panel.series.push_back(slot);
     }
-    if (result.intervals.empty()) panel.series.push_back(plot::line_series({0.0, 1.0}, {0.0, 0.0}, "", plot::Colour::red));
+    if (result.intervals.empty())
+      panel.series.push_back(plot::line_series({0.0, 1.0}, {0.0, 0.0}, "", plot::Colour::red));
     write_picture(figure, options.output);
   }
   if (!result.found) throw CLI::RuntimeError(1);
@@ -363,7 +396,8 @@ void register_mems_commands(CLI::App& mems_app, MemsPartLookup lookup) {
   mems_app.require_subcommand(1);
 
   auto equilibria_options = std::make_shared<CommonOptions>();
-  auto* equilibria = mems_app.add_subcommand("equilibria", "stable and unstable orientations, symmetry period, potential plot");
+  auto* equilibria =
+      mems_app.add_subcommand("equilibria", "stable and unstable orientations, symmetry period, potential plot");
   add_common(*equilibria, *equilibria_options);
   equilibria->callback([=] { run_equilibria(*equilibria_options, *shared_lookup); });
 
@@ -381,12 +415,14 @@ void register_mems_commands(CLI::App& mems_app, MemsPartLookup lookup) {
   auto angles = std::make_shared<std::vector<double>>();
   auto* simulate = mems_app.add_subcommand("simulate", "run the plan on a discrete actuator array from random starts");
   add_common(*simulate, *simulate_options);
-  simulate->add_option("--cells", *simulate_cells, "number of actuators (180 x 240 um, 10 uN)")->check(CLI::Range(16, 2000000));
+  simulate->add_option("--cells", *simulate_cells, "number of actuators (180 x 240 um, 10 uN)")
+      ->check(CLI::Range(16, 2000000));
   simulate->add_option("--seed", *seed, "seed of the random starts");
   simulate->add_option("--trials", *trials, "number of random starts")->check(CLI::Range(1, 10000));
   simulate->add_option("--angles", *angles, "run these squeeze angles (rad, world frame) instead of the planned ones")
       ->delimiter(',');
-  simulate->callback([=] { run_simulate(*simulate_options, *shared_lookup, *simulate_cells, *seed, *trials, *angles); });
+  simulate->callback(
+      [=] { run_simulate(*simulate_options, *shared_lookup, *simulate_cells, *seed, *trials, *angles); });
 
   auto sort_options = std::make_shared<CommonOptions>();
   auto gate = std::make_shared<double>(1e-4);

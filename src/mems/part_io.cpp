@@ -19,7 +19,8 @@ std::optional<double> unit_scale(const std::string& unit) {
 
 std::optional<PartDescription> parse_part(const nlohmann::json& object, const std::string& where, std::string& error) {
   if (!object.is_object()) {
-    error = where + " must be an object like {\"name\": \"p\", \"units\": \"mm\", \"polygon\": [[0, 0], [1, 0], [0, 1]]}";
+    error =
+        where + " must be an object like {\"name\": \"p\", \"units\": \"mm\", \"polygon\": [[0, 0], [1, 0], [0, 1]]}";
     return std::nullopt;
   }
   PartDescription part;
@@ -132,7 +133,8 @@ std::optional<std::vector<PartDescription>> read_parts_file(const std::string& p
   text << file.rdbuf();
   auto parts = parse_parts_json(text.str(), error);
   // Located errors ("LINE:COL: ...") join the path as "PATH:LINE:COL: ...".
-  if (!parts) error = path + (!error.empty() && std::isdigit(static_cast<unsigned char>(error[0])) ? ":" : ": ") + error;
+  if (!parts)
+    error = path + (!error.empty() && std::isdigit(static_cast<unsigned char>(error[0])) ? ":" : ": ") + error;
   return parts;
 }
 

@@ -14,7 +14,7 @@ namespace iinv::mems {
 struct PartDescription {
   std::string name;
   std::vector<Point> vertices;
-  int line = 0;    ///< where its "polygon" key is in the JSON text (1-based; 0 when not from JSON)
+  int line = 0;  ///< where its "polygon" key is in the JSON text (1-based; 0 when not from JSON)
   int column = 0;
 };
 

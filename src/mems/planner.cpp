@@ -127,8 +127,8 @@ double integrate_squeeze(const OrientationModel& model, double alpha, double phi
   return alpha - theta;
 }
 
-PlanCheck verify_plan_brute_force(const OrientationModel& model, const std::vector<double>& line_angles,
-                                  double period, std::size_t starts, std::uint64_t seed, double tolerance) {
+PlanCheck verify_plan_brute_force(const OrientationModel& model, const std::vector<double>& line_angles, double period,
+                                  std::size_t starts, std::uint64_t seed, double tolerance) {
   PlanCheck check;
   std::mt19937_64 generator(seed);
   std::uniform_real_distribution<double> uniform(0.0, 2.0 * pi);

@@ -21,17 +21,18 @@ namespace iinv::mems {
 /// The outcome of planning.
 struct Plan {
   bool exists = false;
-  std::vector<double> line_angles;   ///< world squeeze angles, first to last (rad, [0, pi))
-  double final_orientation = 0.0;    ///< the part's world orientation afterwards, modulo `period`
+  std::vector<double> line_angles;  ///< world squeeze angles, first to last (rad, [0, pi))
+  double final_orientation = 0.0;   ///< the part's world orientation afterwards, modulo `period`
   double period = 0.0;
-  std::size_t stable_count = 0;      ///< stable angles per period
-  std::size_t length_bound = 0;      ///< stable_count^2 + 1: each back-chaining level adds a new basin pair
+  std::size_t stable_count = 0;  ///< stable angles per period
+  std::size_t length_bound = 0;  ///< stable_count^2 + 1: each back-chaining level adds a new basin pair
   /// stable_count: the linear bound on plan length Goldberg conjectured, for zero slack and squeeze functions in
   /// general position. Proven here for up to two stable angles, checked (never exceeded) on generated parts and
-  /// random squeeze functions, not proven in general; an exact tie or slack can exceed it (docs/mems.md, "Plan length").
+  /// random squeeze functions, not proven in general; an exact tie or slack can exceed it (docs/mems.md, "Plan
+  /// length").
   std::size_t linear_bound = 0;
   double slack = 0.0;
-  std::string reason;                ///< why no plan exists
+  std::string reason;  ///< why no plan exists
   std::size_t length() const { return line_angles.size(); }
 };
 
@@ -45,15 +46,15 @@ Plan plan_orientation(const Polygon& part, Device device, std::optional<double> 
 struct PlanCheck {
   bool all_agree = false;
   std::size_t starts = 0;
-  double largest_spread = 0.0;   ///< largest angular distance (mod period) between final orientations
-  std::vector<double> finals;    ///< final world orientation per start, modulo the period
+  double largest_spread = 0.0;  ///< largest angular distance (mod period) between final orientations
+  std::vector<double> finals;   ///< final world orientation per start, modulo the period
 };
 
 /// Runs the plan from `starts` evenly spaced plus `starts` seeded random world orientations by integrating the
 /// rotation d(phi)/dt = U'(alpha - phi) for each squeeze (independent of the basin table), and checks that every
 /// run ends at the same orientation modulo `period` within `tolerance` rad.
-PlanCheck verify_plan_brute_force(const OrientationModel& model, const std::vector<double>& line_angles,
-                                  double period, std::size_t starts, std::uint64_t seed, double tolerance = 1e-6);
+PlanCheck verify_plan_brute_force(const OrientationModel& model, const std::vector<double>& line_angles, double period,
+                                  std::size_t starts, std::uint64_t seed, double tolerance = 1e-6);
 
 /// The world orientation after one squeeze at line angle alpha, by integrating the rotation (see above).
 double integrate_squeeze(const OrientationModel& model, double alpha, double phi);

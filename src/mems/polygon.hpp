@@ -54,7 +54,7 @@ inline constexpr double largest_part_size = 1e50;
 /// Outcome of validation: a polygon, or an error saying what is wrong; plus the normalisations applied.
 struct PolygonResult {
   std::optional<Polygon> polygon;
-  std::string error;                       ///< empty when `polygon` holds
+  std::string error;                        ///< empty when `polygon` holds
   std::vector<std::string> normalisations;  ///< e.g. "reversed clockwise vertex order"
 };
 

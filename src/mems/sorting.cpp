@@ -92,8 +92,9 @@ std::vector<double> squeeze_set(const SqueezeFunction& function, const std::vect
 
 }  // namespace
 
-SortingResult find_sorting_program_grid(const std::vector<std::pair<std::string, Polygon>>& parts, double gate_tolerance,
-                                        std::size_t length_bound, int angle_steps, double slack) {
+SortingResult find_sorting_program_grid(const std::vector<std::pair<std::string, Polygon>>& parts,
+                                        double gate_tolerance, std::size_t length_bound, int angle_steps,
+                                        double slack) {
   SortingResult result;
   const auto models = sorting_detail::build_models(parts, length_bound, slack, result);
   if (!models) return result;
@@ -125,9 +126,8 @@ SortingResult find_sorting_program_grid(const std::vector<std::pair<std::string,
       return result;
     }
   }
-  result.reason = "no program of at most " + std::to_string(result.length_bound) +
-                  " squeezes on the grid of " + std::to_string(angle_steps) +
-                  " angles separates the parts by the gate tolerance";
+  result.reason = "no program of at most " + std::to_string(result.length_bound) + " squeezes on the grid of " +
+                  std::to_string(angle_steps) + " angles separates the parts by the gate tolerance";
   return result;
 }
 

@@ -47,10 +47,12 @@ struct SortingResult {
 /// is as good), shortest first, then widest gap. `length_bound` 0 uses the largest plan-length bound of the parts,
 /// capped at 4. At most `state_budget` distinct outcomes are kept per length (then `exhaustive` is false).
 SortingResult find_sorting_program(const std::vector<std::pair<std::string, Polygon>>& parts, double gate_tolerance,
-                                   std::size_t length_bound = 0, double slack = 1e-3, std::size_t state_budget = 200000);
+                                   std::size_t length_bound = 0, double slack = 1e-3,
+                                   std::size_t state_budget = 200000);
 
 /// The baseline: later squeezes on a grid of `angle_steps` angles in [0, pi), first program found.
-SortingResult find_sorting_program_grid(const std::vector<std::pair<std::string, Polygon>>& parts, double gate_tolerance,
-                                        std::size_t length_bound = 0, int angle_steps = 36, double slack = 1e-3);
+SortingResult find_sorting_program_grid(const std::vector<std::pair<std::string, Polygon>>& parts,
+                                        double gate_tolerance, std::size_t length_bound = 0, int angle_steps = 36,
+                                        double slack = 1e-3);
 
 }  // namespace iinv::mems

@@ -104,8 +104,8 @@ SortingResult find_sorting_program(const std::vector<std::pair<std::string, Poly
     double best_gap = -1.0;
     for (long index : level) {
       ++result.programs_tried;
-      const auto outcome =
-          sorting_detail::gate_outcome(*models, stable_angles_of(*models, nodes[static_cast<std::size_t>(index)].state));
+      const auto outcome = sorting_detail::gate_outcome(
+          *models, stable_angles_of(*models, nodes[static_cast<std::size_t>(index)].state));
       if (outcome.gap >= gate_tolerance && outcome.gap > best_gap) {
         best = index;
         best_gap = outcome.gap;

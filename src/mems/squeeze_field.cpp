@@ -7,7 +7,6 @@
 namespace iinv::mems {
 namespace {
 
-
 // The bisecting offset of the unit copy (centroid at the origin). Sweeping the line across the part, the chord
 // length is linear in the offset between two vertex heights, so the area below is quadratic there. The chord is
 // evaluated afresh at both ends of each slab from the edges that span it (interpolated within each edge), never
@@ -31,8 +30,8 @@ double unit_bisecting_offset(const std::vector<Point>& vertices, double theta) {
     if (level_a == level_b) continue;  // along the line: bounds no chord over a range of positive width
     // Counter-clockwise: an edge going up (in n) bounds the chord on the right (+), one going down on the left (-).
     const bool up = level_b > level_a;
-    edges.push_back({up ? level_a : level_b, up ? level_b : level_a, direction.dot(up ? a : b), direction.dot(up ? b : a),
-                     up ? 1.0 : -1.0});
+    edges.push_back({up ? level_a : level_b, up ? level_b : level_a, direction.dot(up ? a : b),
+                     direction.dot(up ? b : a), up ? 1.0 : -1.0});
     const int id = static_cast<int>(edges.size());
     events.emplace_back(edges.back().level_low, id);
     events.emplace_back(edges.back().level_high, -id);
@@ -45,7 +44,8 @@ double unit_bisecting_offset(const std::vector<Point>& vertices, double theta) {
   std::vector<int> active;
   auto chord = [&](double level) {
     double sum = 0.0;
-    for (int id : active) sum += edges[static_cast<std::size_t>(id)].sign * along(edges[static_cast<std::size_t>(id)], level);
+    for (int id : active)
+      sum += edges[static_cast<std::size_t>(id)].sign * along(edges[static_cast<std::size_t>(id)], level);
     return sum;
   };
   // Slab k: [events[k].level, events[k + 1].level] with the edges active after event k; chord linear across it.

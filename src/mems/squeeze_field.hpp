@@ -1,6 +1,6 @@
 #pragma once
-/// The continuous squeeze field (docs/mems.md, "Model and units"): every point of the part is pushed perpendicularly toward a
-/// line l. Angles are the direction of l in the part's own frame, radians; lengths in metres.
+/// The continuous squeeze field (docs/mems.md, "Model and units"): every point of the part is pushed perpendicularly
+/// toward a line l. Angles are the direction of l in the part's own frame, radians; lengths in metres.
 ///
 /// With d = (cos theta, sin theta) along l and n = (-sin theta, cos theta) across it, the part below l
 /// (n.p < c) is pushed along +n and the part above along -n, each with a force proportional to its area.
@@ -14,14 +14,14 @@ namespace iinv::mems {
 
 /// Everything the field does to a part at one line angle, for the area-bisecting line.
 struct SqueezeState {
-  double theta = 0.0;          ///< line direction in the part frame (rad)
-  double offset = 0.0;         ///< c: the line is {p : n.p = c}, part frame, metres
-  double area_below = 0.0;     ///< area with n.p < c (m^2)
+  double theta = 0.0;       ///< line direction in the part frame (rad)
+  double offset = 0.0;      ///< c: the line is {p : n.p = c}, part frame, metres
+  double area_below = 0.0;  ///< area with n.p < c (m^2)
   double area_above = 0.0;
   Point centroid_below = Point::Zero();
   Point centroid_above = Point::Zero();
-  double moment = 0.0;         ///< dU/dtheta = (A/2) d.(c_below - c_above)  (m^3, per unit force density)
-  double potential = 0.0;      ///< U = integral |n.p - c| dA  (m^3)
+  double moment = 0.0;     ///< dU/dtheta = (A/2) d.(c_below - c_above)  (m^3, per unit force density)
+  double potential = 0.0;  ///< U = integral |n.p - c| dA  (m^3)
 };
 
 /// The offset c of the line with direction theta that bisects the part's area (exact, by a sweep over the

@@ -2,12 +2,12 @@
 // because PLplot's error path calls exit().
 #include <plstream.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <mutex>
 #include <system_error>
-#include <unistd.h>
 
 #include "plot.hpp"
 
@@ -17,8 +17,18 @@ namespace {
 constexpr int palette_size = 11;
 // Colour-blind-friendly list (Tableau 10 plus black); index 0 of PLplot's map 0 is the white background.
 constexpr std::array<std::array<int, 3>, palette_size + 1> palette_rgb{{
-    {255, 255, 255}, {0, 0, 0},      {31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
-    {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207},
+    {255, 255, 255},
+    {0, 0, 0},
+    {31, 119, 180},
+    {255, 127, 14},
+    {44, 160, 44},
+    {214, 39, 40},
+    {148, 103, 189},
+    {140, 86, 75},
+    {227, 119, 194},
+    {127, 127, 127},
+    {188, 189, 34},
+    {23, 190, 207},
 }};
 
 int colour_index(Colour colour) { return 1 + static_cast<int>(colour) % palette_size; }
@@ -142,9 +152,7 @@ void draw_series(plstream& stream, const Series& series, const Range& y_range) {
       draw_markers(stream, markers);
       break;
     }
-    case SeriesKind::scatter:
-      draw_markers(stream, series);
-      break;
+    case SeriesKind::scatter: draw_markers(stream, series); break;
     case SeriesKind::polygon:
     case SeriesKind::filled_polygon: {
       if (count >= 3 && series.kind == SeriesKind::filled_polygon) {
@@ -199,10 +207,10 @@ void draw_legend(plstream& stream, const Panel& panel) {
   PLFLT legend_width = 0.0, legend_height = 0.0;
   stream.legend(&legend_width, &legend_height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
                 PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.01, 0.01, 0.08, 0, 1, 1, 0, 0,
-                static_cast<PLINT>(n), options.data(), 0.8, 0.7, 1.6, 0.0, text_colours.data(),
-                text_pointers.data(), box_colours.data(), box_patterns.data(), box_scales.data(),
-                box_line_widths.data(), line_colours.data(), line_styles.data(), line_widths.data(),
-                symbol_colours.data(), symbol_scales.data(), symbol_numbers.data(), symbol_pointers.data());
+                static_cast<PLINT>(n), options.data(), 0.8, 0.7, 1.6, 0.0, text_colours.data(), text_pointers.data(),
+                box_colours.data(), box_patterns.data(), box_scales.data(), box_line_widths.data(), line_colours.data(),
+                line_styles.data(), line_widths.data(), symbol_colours.data(), symbol_scales.data(),
+                symbol_numbers.data(), symbol_pointers.data());
 }
 
 void draw_table(plstream& stream, const Panel& panel) {
@@ -290,8 +298,7 @@ void write_figure(const Figure& figure, const std::filesystem::path& path) {
   else if (extension == ".png") device = "pngcairo";
   else throw PlotError(path.string() + ": unknown picture format '" + extension + "' (use .svg or .png)");
 
-  const std::filesystem::path temporary =
-      path.string() + ".tmp" + std::to_string(static_cast<long>(::getpid()));
+  const std::filesystem::path temporary = path.string() + ".tmp" + std::to_string(static_cast<long>(::getpid()));
   {
     // Checked here because PLplot exits the process when it cannot open its output file.
     std::ofstream probe(temporary);

@@ -38,13 +38,13 @@ enum class Marker { none, dot, cross, plus, circle, square, triangle, star };
 
 /// How a series' points are drawn.
 enum class SeriesKind {
-  line,             ///< straight segments between consecutive points
-  step,             ///< y[i] holds on [x[i], x[i+1]); x may have one more entry than y (bin edges),
-                    ///< otherwise the last value is drawn as a single marker
-  scatter,          ///< markers only
-  polygon,          ///< closed outline through the points
-  filled_polygon,   ///< closed, filled, with an outline
-  vertical_lines,   ///< a vertical line at each x (y ignored), e.g. to mark equilibria
+  line,            ///< straight segments between consecutive points
+  step,            ///< y[i] holds on [x[i], x[i+1]); x may have one more entry than y (bin edges),
+                   ///< otherwise the last value is drawn as a single marker
+  scatter,         ///< markers only
+  polygon,         ///< closed outline through the points
+  filled_polygon,  ///< closed, filled, with an outline
+  vertical_lines,  ///< a vertical line at each x (y ignored), e.g. to mark equilibria
 };
 
 /// One data series of a panel. Texts are literal (PLplot's '#' escapes are neutralised).
@@ -52,9 +52,9 @@ struct Series {
   SeriesKind kind = SeriesKind::line;
   std::vector<double> x;
   std::vector<double> y;
-  std::string label;                 ///< shown in the legend when not empty
+  std::string label;  ///< shown in the legend when not empty
   Colour colour = Colour::black;
-  Marker marker = Marker::none;      ///< drawn at every point (also for line, step and polygons)
+  Marker marker = Marker::none;  ///< drawn at every point (also for line, step and polygons)
   double line_width = 1.0;
   bool dashed = false;
 };
@@ -74,10 +74,10 @@ struct Panel {
   std::string y_label;
   std::vector<Series> series;
   std::vector<Annotation> annotations;
-  std::optional<std::array<double, 2>> x_range;   ///< default: the data's extent with a margin
+  std::optional<std::array<double, 2>> x_range;  ///< default: the data's extent with a margin
   std::optional<std::array<double, 2>> y_range;
-  bool equal_aspect = false;    ///< one unit in x equals one unit in y (for shapes)
-  bool show_legend = true;      ///< legend of the labelled series, top right
+  bool equal_aspect = false;  ///< one unit in x equals one unit in y (for shapes)
+  bool show_legend = true;    ///< legend of the labelled series, top right
   /// Table-as-plot: when not empty the panel draws these rows of cells (first row = header) instead of axes.
   std::vector<std::vector<std::string>> table_rows;
 };
@@ -85,7 +85,7 @@ struct Panel {
 /// A page of panels laid out in a grid, row by row.
 struct Figure {
   std::vector<Panel> panels;
-  int columns = 1;              ///< panels per row; rows follow from the panel count
+  int columns = 1;  ///< panels per row; rows follow from the panel count
   int width_pixels = 800;
   int height_pixels = 600;
 
@@ -94,11 +94,9 @@ struct Figure {
 };
 
 /// A line through (x[i], y[i]).
-Series line_series(std::vector<double> x, std::vector<double> y, std::string label = {},
-                   Colour colour = Colour::black);
+Series line_series(std::vector<double> x, std::vector<double> y, std::string label = {}, Colour colour = Colour::black);
 /// A step function: value y[i] on [x[i], x[i+1]).
-Series step_series(std::vector<double> x, std::vector<double> y, std::string label = {},
-                   Colour colour = Colour::black);
+Series step_series(std::vector<double> x, std::vector<double> y, std::string label = {}, Colour colour = Colour::black);
 /// Markers at (x[i], y[i]).
 Series scatter_series(std::vector<double> x, std::vector<double> y, std::string label = {},
                       Colour colour = Colour::blue, Marker marker = Marker::circle);

@@ -31,16 +31,15 @@ Series step_series(std::vector<double> x, std::vector<double> y, std::string lab
   return series;
 }
 
-Series scatter_series(std::vector<double> x, std::vector<double> y, std::string label, Colour colour,
-                      Marker marker) {
+Series scatter_series(std::vector<double> x, std::vector<double> y, std::string label, Colour colour, Marker marker) {
   Series series = line_series(std::move(x), std::move(y), std::move(label), colour);
   series.kind = SeriesKind::scatter;
   series.marker = marker == Marker::none ? Marker::circle : marker;
   return series;
 }
 
-Series polygon_series(std::vector<double> x, std::vector<double> y, std::string label, Colour colour,
-                      bool filled, Marker marker) {
+Series polygon_series(std::vector<double> x, std::vector<double> y, std::string label, Colour colour, bool filled,
+                      Marker marker) {
   Series series = line_series(std::move(x), std::move(y), std::move(label), colour);
   series.kind = filled ? SeriesKind::filled_polygon : SeriesKind::polygon;
   series.marker = marker;

@@ -27,8 +27,8 @@ void mark_unknown(DirectionResult& d, const std::string& why) {
 Budget claim_budget(const ProverOptions& options) {
   Budget b{options.budget};
   if (options.time_limit) {
-    b.deadline = std::chrono::steady_clock::now() +
-                 std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(*options.time_limit));
+    b.deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                        std::chrono::duration<double>(*options.time_limit));
   }
   b.observer = options.observer;
   b.cancel = options.cancel;
@@ -36,8 +36,9 @@ Budget claim_budget(const ProverOptions& options) {
 }
 
 DirectionResult prepare_direction(const calc::ResourceTable& resources, const calc::SkillTable& skills,
-                                  const calc::Protocol& from, const calc::Protocol& to, const calc::ResourceCounts& extra,
-                                  std::optional<std::uint64_t> bits, std::size_t cover_cap) {
+                                  const calc::Protocol& from, const calc::Protocol& to,
+                                  const calc::ResourceCounts& extra, std::optional<std::uint64_t> bits,
+                                  std::size_t cover_cap) {
   DirectionResult d;
   d.from = &from;
   d.to = &to;
@@ -85,7 +86,8 @@ bool search_direction(const calc::ResourceTable& resources, DirectionResult& d, 
                       const ProverOptions& options, Budget& budget) {
   budget.progress = {"installation", std::nullopt, 0};
   d.feasibility = find_installation(resources, d.problem, d.extra, budget, options.lp_from_counts);
-  if (d.feasibility.status == Feasibility::Status::budget) mark_unknown(d, std::string("installation search: ") + budget.why());
+  if (d.feasibility.status == Feasibility::Status::budget)
+    mark_unknown(d, std::string("installation search: ") + budget.why());
   if (d.feasibility.status == Feasibility::Status::infeasible) {
     // An installation over listed covers is an installation; a refutation must speak for the covers left out.
     switch (fit_lists(resources, d, calc::Measure{d.extra, true}, 1, d.infeasible_left_out)) {
@@ -176,7 +178,8 @@ void decide_direction(const calc::ResourceTable& resources, DirectionResult& d, 
 // R* and its cost, with what is left of the budget. Explains a verdict; never changes one. Over incomplete
 // cover lists the least over the lists is the least only when no left-out cover could come in at or below
 // it: the lists (a copy: the trees above are over the direction's own) grow until none can.
-void find_least(const calc::ResourceTable& resources, DirectionResult& d, const ProverOptions& options, Budget& budget) {
+void find_least(const calc::ResourceTable& resources, DirectionResult& d, const ProverOptions& options,
+                Budget& budget) {
   const std::uint64_t before = budget.nodes_used;
   const calc::Measure by_cost{{}, false};
   if (!d.problem.covers_capped) {
@@ -199,7 +202,8 @@ void find_least(const calc::ResourceTable& resources, DirectionResult& d, const 
 }
 
 // The evidence the searches kept: installations, refutation trees, the no-cheaper and no-smaller trees.
-kernel::DirectionEvidence evidence_of(const calc::ResourceTable& resources, const DirectionResult& d, bool want_minimal) {
+kernel::DirectionEvidence evidence_of(const calc::ResourceTable& resources, const DirectionResult& d,
+                                      bool want_minimal) {
   kernel::DirectionEvidence e;
   e.from = d.from->name;
   e.to = d.to->name;
@@ -283,7 +287,8 @@ ClaimResult decide_claim(const calc::ResourceTable& resources, const calc::Skill
   }
   const Outcome o = outcome_of(r);
   r.verdict = !o.truth ? Verdict::refuted : o.unknown ? Verdict::unknown : Verdict::holds;
-  if (r.verdict == Verdict::refuted && o.unknown) r.verdict = Verdict::unknown;  // no certificate without every direction
+  if (r.verdict == Verdict::refuted && o.unknown)
+    r.verdict = Verdict::unknown;  // no certificate without every direction
   r.as_written = r.verdict != Verdict::unknown && ((r.verdict == Verdict::holds) != claim.negated);
   if (options.least == LeastAdditions::always || !r.as_written) {
     for (DirectionResult& d : r.directions) find_least(resources, d, options, budget);

@@ -29,7 +29,7 @@ struct ProverOptions {
   /// Minimal covers listed per demand before its list is grown by pricing instead (cover_generation.hpp);
   /// tests lower it to take that path on problems brute force can check.
   std::size_t cover_cap = 4096;
-  BudgetObserver* observer = nullptr;     // progress of long searches
+  BudgetObserver* observer = nullptr;         // progress of long searches
   const std::atomic<bool>* cancel = nullptr;  // stops the claim's searches when set (docs/editors.md)
 };
 
@@ -41,12 +41,12 @@ struct DirectionResult {
   calc::Signature to_signature;
   calc::CoveringProblem problem;
   Feasibility feasibility;
-  Optimum least;                       // R* and its cost (nothing added, weights = cost)
-  calc::ChannelMatching channels;      // the matching that leaves the fewest bits: k*
+  Optimum least;                   // R* and its cost (nothing added, weights = cost)
+  calc::ChannelMatching channels;  // the matching that leaves the fewest bits: k*
   bool channels_ok = false;
-  std::optional<bool> minimal_ok;      // when `minimal` was asked and R works
+  std::optional<bool> minimal_ok;  // when `minimal` was asked and R works
   std::optional<calc::Assignment> better;
-  calc::BoundNode minimal_tree;        // when minimal: no addition cheaper than R serves
+  calc::BoundNode minimal_tree;  // when minimal: no addition cheaper than R serves
   /// When minimal and R holds zero-cost items: for each, R without it, and the tree proving it does not serve.
   std::vector<std::pair<calc::ResourceCounts, calc::BoundNode>> no_smaller;
   /// Over incomplete cover lists (problem.covers_capped), the left-out evidence of each tree above
@@ -57,19 +57,19 @@ struct DirectionResult {
 
   bool unknown = false;
   std::string unknown_reason;
-  std::uint64_t nodes = 0;             // search nodes spent on this direction
+  std::uint64_t nodes = 0;  // search nodes spent on this direction
 };
 
 struct ClaimResult {
   calc::ClaimStatement claim;
-  Verdict verdict = Verdict::unknown;   // of the relation without `not`
-  bool as_written = false;              // holds, or refuted under `not`
+  Verdict verdict = Verdict::unknown;  // of the relation without `not`
+  bool as_written = false;             // holds, or refuted under `not`
   std::unique_ptr<calc::Protocol> lhs;
   std::unique_ptr<calc::Protocol> rhs;
   std::vector<DirectionResult> directions;
   std::optional<kernel::Certificate> certificate;
-  kernel::KernelResult kernel;          // the kernel's word on the certificate
-  std::uint64_t nodes = 0;              // search nodes spent
+  kernel::KernelResult kernel;  // the kernel's word on the certificate
+  std::uint64_t nodes = 0;      // search nodes spent
 };
 
 /// Decides one claim between two elaborated sides, builds its certificate and has the kernel check it.

@@ -36,7 +36,8 @@ calc::ResourceCounts set_cover_shares(const calc::ResourceTable& resources, cons
   std::map<calc::ResourceId, std::vector<int>> rows_of;  // server -> rows of the demands it serves
   for (std::size_t d = 0; d < shared.size(); ++d) {
     for (calc::ResourceId s : resources.servers_of(shared[d])) {
-      if (!resources[s].exclusive && resources[s].kind != calc::Kind::mechanics) rows_of[s].push_back(static_cast<int>(d));
+      if (!resources[s].exclusive && resources[s].kind != calc::Kind::mechanics)
+        rows_of[s].push_back(static_cast<int>(d));
     }
   }
   std::vector<CoinBigIndex> starts{0};
@@ -63,8 +64,8 @@ calc::ResourceCounts set_cover_shares(const calc::ResourceTable& resources, cons
   const double* dual = model.dualRowSolution();
   std::vector<std::int64_t> share(shared.size(), 0);
   for (std::size_t d = 0; d < shared.size(); ++d) {
-    share[d] = static_cast<std::int64_t>(
-        std::floor(std::clamp(dual[d], 0.0, 1e12) * static_cast<double>(calc::price_scale)));
+    share[d] =
+        static_cast<std::int64_t>(std::floor(std::clamp(dual[d], 0.0, 1e12) * static_cast<double>(calc::price_scale)));
     share[d] = std::min<std::int64_t>(share[d], calc::largest_price);
   }
   std::size_t column = 0;
@@ -139,7 +140,8 @@ calc::LeftOutEvidence free_at_zero(const calc::ResourceTable& resources, const c
   }
   evidence.prices = std::move(kept);
   for (std::size_t i = 0; i < problem.groups.size(); ++i) {
-    if (!problem.groups[i].all_listed) evidence.shares[i] = set_cover_shares(resources, problem.groups[i].demand, evidence.prices);
+    if (!problem.groups[i].all_listed)
+      evidence.shares[i] = set_cover_shares(resources, problem.groups[i].demand, evidence.prices);
   }
   return evidence;
 }

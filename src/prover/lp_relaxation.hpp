@@ -13,8 +13,8 @@ namespace iinv::prover {
 
 struct LpSolution {
   bool solved = false;
-  calc::ResourceCounts prices;           // numerators over calc::price_scale, each within [0, weight]
-  std::vector<std::vector<double>> x;    // group -> cover -> fractional count
+  calc::ResourceCounts prices;         // numerators over calc::price_scale, each within [0, weight]
+  std::vector<std::vector<double>> x;  // group -> cover -> fractional count
 };
 
 /// One model per search: each solve changes only the count bounds and warm-starts from the last basis.

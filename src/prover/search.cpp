@@ -204,7 +204,10 @@ Assignment greedy(const DenseCovering& dense) {
       Assignment x = complete_assignment(p, partial);
       const std::uint64_t val = dense.value(x);
       unset_variable(partial, v);
-      if (val < best_value) { best_value = val; best = {value, value}; }
+      if (val < best_value) {
+        best_value = val;
+        best = {value, value};
+      }
     }
     set_variable(partial, v, best);
   }
@@ -241,9 +244,15 @@ class Minimizer {
         bool contained = true;
         for (const auto& [id, n] : b) {
           auto it = a.find(id);
-          if (it == a.end() || it->second < n) { contained = false; break; }
+          if (it == a.end() || it->second < n) {
+            contained = false;
+            break;
+          }
         }
-        if (contained) { minimal = false; break; }
+        if (contained) {
+          minimal = false;
+          break;
+        }
       }
       if (minimal) out.least_additions.push_back(a);
     }
@@ -251,9 +260,7 @@ class Minimizer {
   }
 
  private:
-  bool trivially_optimal() const {
-    return best_ == 0 && alternatives_.size() == 1 && alternatives_.begin()->empty();
-  }
+  bool trivially_optimal() const { return best_ == 0 && alternatives_.size() == 1 && alternatives_.begin()->empty(); }
 
   calc::ResourceCounts additions_of(const Assignment& x) const {
     return calc::without_mechanics(resources_, calc::additions_needed(bounder_.dense().problem(), x));

@@ -89,8 +89,8 @@ LowerBoundProof prove_lower_bound(const calc::DenseCovering& dense, std::uint64_
 /// The least measure, one assignment achieving it, and every distinct least addition multiset
 /// (minimal under inclusion), up to `alternative_cap`.
 struct Optimum {
-  bool searched = false;   // false: not searched (the verdict did not need it)
-  bool complete = false;   // false: budget ran out; `value` and the list are the best found, not the least
+  bool searched = false;  // false: not searched (the verdict did not need it)
+  bool complete = false;  // false: budget ran out; `value` and the list are the best found, not the least
   std::uint64_t value = 0;
   std::uint64_t lower_bound = 0;  // proved: no assignment is cheaper (equals `value` when complete)
   calc::Assignment witness;

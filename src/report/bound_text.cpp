@@ -25,7 +25,9 @@ std::string price_text(double value) {
   return s;
 }
 
-double as_price(std::uint64_t numerator) { return static_cast<double>(numerator) / static_cast<double>(calc::price_scale); }
+double as_price(std::uint64_t numerator) {
+  return static_cast<double>(numerator) / static_cast<double>(calc::price_scale);
+}
 
 }  // namespace
 
@@ -35,7 +37,8 @@ double as_price(std::uint64_t numerator) { return static_cast<double>(numerator)
 void print_price_argument(std::ostream& out, const calc::ResourceTable& r, const calc::CoveringProblem& problem,
                           const calc::Measure& measure, const calc::ResourceCounts& prices, int indent) {
   std::string listed;
-  for (const auto& [id, n] : prices) listed += fmt::format("{}{} {}", listed.empty() ? "" : ", ", r[id].name, price_text(as_price(n)));
+  for (const auto& [id, n] : prices)
+    listed += fmt::format("{}{} {}", listed.empty() ? "" : ", ", r[id].name, price_text(as_price(n)));
   out << pad(indent) << "priced bound, each resource at a price of at most its "
       << (measure.unit_weights ? "weight (1)" : "cost") << ": " << listed << "\n";
   double paid = 0;

@@ -39,7 +39,9 @@ json position(const diag::SourceManager& sources, diag::Span span) {
 }
 
 json diagnostic_json(const diag::SourceManager& sources, const diag::Diagnostic& d) {
-  json j = {{"severity", severity(d.severity)}, {"code", d.code}, {"message", d.message},
+  json j = {{"severity", severity(d.severity)},
+            {"code", d.code},
+            {"message", d.message},
             {"location", position(sources, d.span)}};
   if (d.help) j["help"] = *d.help;
   return j;
@@ -54,7 +56,9 @@ json direction_json(const calc::ResourceTable& r, const prover::DirectionResult&
             {"served", d.feasibility.status == prover::Feasibility::Status::feasible},
             {"least_additions", std::move(least)},
             {"least_additions_capped", d.least.alternatives_capped},
-            {"least_status", !d.least.searched ? "not searched" : d.least.complete ? "least" : "best found"},
+            {"least_status", !d.least.searched  ? "not searched"
+                             : d.least.complete ? "least"
+                                                : "best found"},
             {"least_cost", d.least.value},
             {"least_cost_lower_bound", d.least.lower_bound},
             {"least_added_bits", d.channels.unmatched_bits},
@@ -74,20 +78,24 @@ json check_report_json(const std::vector<driver::CheckedProgram>& programs) {
     for (const driver::CheckedClaim& c : p.claims) {
       json dirs = json::array();
       for (const prover::DirectionResult& d : c.result.directions) dirs.push_back(direction_json(p.model.resources, d));
-      claims.push_back({{"claim", c.source->text},
-                        {"location", position(*p.sources, c.source->span)},
-                        {"verdict", c.result.verdict == prover::Verdict::holds     ? "holds"
-                                    : c.result.verdict == prover::Verdict::refuted ? "refuted"
-                                                                                   : "unknown"},
-                        {"outcome", claim_outcome(c.result)},
-                        {"kernel", c.result.kernel.accepted() ? "accepted" : kernel::rejection_name(c.result.kernel.rejection)},
-                        {"search_nodes", c.result.nodes},
-                        {"directions", std::move(dirs)}});
+      claims.push_back(
+          {{"claim", c.source->text},
+           {"location", position(*p.sources, c.source->span)},
+           {"verdict", c.result.verdict == prover::Verdict::holds     ? "holds"
+                       : c.result.verdict == prover::Verdict::refuted ? "refuted"
+                                                                      : "unknown"},
+           {"outcome", claim_outcome(c.result)},
+           {"kernel", c.result.kernel.accepted() ? "accepted" : kernel::rejection_name(c.result.kernel.rejection)},
+           {"search_nodes", c.result.nodes},
+           {"directions", std::move(dirs)}});
     }
     files.push_back({{"file", p.root.string()}, {"diagnostics", std::move(diags)}, {"claims", std::move(claims)}});
   }
-  return {{"format", "iinv-report"}, {"version", report_version}, {"tool", std::string("iinv ") + IINV_VERSION},
-          {"exit_code", driver::exit_code(programs)}, {"files", std::move(files)}};
+  return {{"format", "iinv-report"},
+          {"version", report_version},
+          {"tool", std::string("iinv ") + IINV_VERSION},
+          {"exit_code", driver::exit_code(programs)},
+          {"files", std::move(files)}};
 }
 
 std::string render_machine_report(const std::string& format, const std::vector<driver::CheckedProgram>& programs) {

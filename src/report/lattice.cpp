@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <graphviz/gvc.h>
 
-
 namespace iinv::report {
 
 namespace {
@@ -34,7 +33,8 @@ std::string wrap_label(const std::string& s, std::size_t width = 34) {
 
 // The first least addition, and how many others tie with it.
 std::string short_least(const calc::ResourceTable& r, const prover::Optimum& least) {
-  std::string first = least.least_additions.empty() ? "{}" : "{" + calc::format_counts(r, least.least_additions.front()) + "}";
+  std::string first =
+      least.least_additions.empty() ? "{}" : "{" + calc::format_counts(r, least.least_additions.front()) + "}";
   const std::size_t others = least.least_additions.size() > 0 ? least.least_additions.size() - 1 : 0;
   if (others > 0) first += fmt::format(" or {} other{}", others, others > 1 ? "s" : "");
   return fmt::format("+{} (cost {})", first, least.value);
@@ -114,8 +114,9 @@ Lattice build_lattice(const calc::ResourceTable& r, const calc::SkillTable& skil
 }
 
 std::string lattice_dot(const Lattice& l) {
-  std::string out = "digraph reductions {\n  rankdir=BT;\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n"
-                    "  edge [fontname=\"Helvetica\", fontsize=10];\n";
+  std::string out =
+      "digraph reductions {\n  rankdir=BT;\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n"
+      "  edge [fontname=\"Helvetica\", fontsize=10];\n";
   for (std::size_t i = 0; i < l.classes.size(); ++i) {
     std::string label;
     for (const std::string& name : l.classes[i]) label += (label.empty() ? "" : " =\\n") + name;

@@ -13,7 +13,9 @@ namespace {
 
 std::string pad(int n) { return std::string(static_cast<std::size_t>(n), ' '); }
 
-std::string braces(const calc::ResourceTable& r, const calc::ResourceCounts& c) { return "{" + calc::format_counts(r, c) + "}"; }
+std::string braces(const calc::ResourceTable& r, const calc::ResourceCounts& c) {
+  return "{" + calc::format_counts(r, c) + "}";
+}
 
 std::uint64_t get(const calc::ResourceCounts& c, calc::ResourceId id) {
   auto it = c.find(id);
@@ -38,8 +40,9 @@ void print_unfolding(std::ostream& out, const calc::ResourceTable& r, const calc
     std::vector<calc::DemandStep> trace;
     const calc::Demand d = calc::peak_demand(r, skills, a.program, a.inventory, &trace);
     const std::string who = a.is_array ? fmt::format("{}[{}]", a.name, a.count) : a.name;
-    out << pad(indent + 2) << fmt::format("{} on {} runs {}: D = {}\n", who, a.robot,
-                                          calc::format_program(skills, a.program), calc::format_demand(r, d));
+    out << pad(indent + 2)
+        << fmt::format("{} on {} runs {}: D = {}\n", who, a.robot, calc::format_program(skills, a.program),
+                       calc::format_demand(r, d));
     // The derivation top down: each step before the parts it comes from; the primitives are the deepest.
     const std::vector<calc::DemandStep> steps = calc::top_down(trace);
     std::size_t shown = 0;
@@ -73,19 +76,21 @@ void print_installation(std::ostream& out, const calc::ResourceTable& r, const p
     }
   }
   const auto used = calc::usage(d.problem, x);
-  out << pad(indent + 2) << fmt::format("{:<20} {:>8} {:>12} {:>10}\n", "resource", "needed", "from " + d.to->name, "added");
+  out << pad(indent + 2)
+      << fmt::format("{:<20} {:>8} {:>12} {:>10}\n", "resource", "needed", "from " + d.to->name, "added");
   for (int pool : {calc::on_body, calc::off_board}) {
     for (const auto& [id, n] : used[pool]) {
       if (n == 0) continue;
       const std::uint64_t have = get(d.problem.available[pool], id);
       const std::uint64_t from_b = std::min(n, have);
       out << pad(indent + 2)
-          << fmt::format("{:<20} {:>8} {:>12} {:>10}\n", r[id].name + (pool == calc::off_board ? " (off-board)" : ""), n,
-                         from_b, n - from_b);
+          << fmt::format("{:<20} {:>8} {:>12} {:>10}\n", r[id].name + (pool == calc::off_board ? " (off-board)" : ""),
+                         n, from_b, n - from_b);
     }
   }
   std::set<calc::ResourceId> mechanics;
-  for (const calc::DemandGroup& g : d.problem.groups) mechanics.insert(g.demand.mechanics.begin(), g.demand.mechanics.end());
+  for (const calc::DemandGroup& g : d.problem.groups)
+    mechanics.insert(g.demand.mechanics.begin(), g.demand.mechanics.end());
   if (!mechanics.empty()) {
     std::string names;
     for (calc::ResourceId m : mechanics) names += (names.empty() ? "" : ", ") + r[m].name;
@@ -93,17 +98,23 @@ void print_installation(std::ostream& out, const calc::ResourceTable& r, const p
   }
 }
 
-void print_channels(std::ostream& out, const prover::DirectionResult& d, std::optional<std::uint64_t> bits, int indent) {
+void print_channels(std::ostream& out, const prover::DirectionResult& d, std::optional<std::uint64_t> bits,
+                    int indent) {
   const auto& a = d.from->channels;
   const auto& b = d.to->channels;
   std::uint64_t total = 0;
   for (const calc::Channel& c : a) total += c.multiplicity;
-  out << pad(indent) << fmt::format("channels: {} of {}'s {} channel(s) carried by {}'s\n", total - [&] {
-    std::uint64_t left = 0;
-    for (const calc::Channel& c : a) left += c.multiplicity;
-    for (const auto& m : d.channels.assignments) left -= m.count;
-    return left;
-  }(), d.from->name, total, d.to->name);
+  out << pad(indent)
+      << fmt::format(
+             "channels: {} of {}'s {} channel(s) carried by {}'s\n",
+             total -
+                 [&] {
+                   std::uint64_t left = 0;
+                   for (const calc::Channel& c : a) left += c.multiplicity;
+                   for (const auto& m : d.channels.assignments) left -= m.count;
+                   return left;
+                 }(),
+             d.from->name, total, d.to->name);
   for (const calc::ChannelAssignment& m : d.channels.assignments) {
     const calc::Channel& ca = a[m.a];
     const calc::Channel& cb = b[m.b];
@@ -131,8 +142,9 @@ void print_tree(std::ostream& out, const calc::ResourceTable& r, const calc::Cov
   }
   const LeafCounts leaves = count_leaves(tree);
   out << pad(indent)
-      << fmt::format("case split over which covers the agents take: {} node(s); {} case(s) closed by counting, {} by prices\n",
-                     calc::tree_size(tree), leaves.by_counting, leaves.by_prices);
+      << fmt::format(
+             "case split over which covers the agents take: {} node(s); {} case(s) closed by counting, {} by prices\n",
+             calc::tree_size(tree), leaves.by_counting, leaves.by_prices);
 }
 
 // Why nothing less works: the counting bound at the root when the tree is one leaf, else the search size.
@@ -147,7 +159,10 @@ void print_refutation(std::ostream& out, const calc::ResourceTable& r, const pro
         for (auto it = common.begin(); it != common.end();) {
           const std::uint64_t m = std::min(it->second, get(c, it->first));
           if (m == 0) it = common.erase(it);
-          else { it->second = m; ++it; }
+          else {
+            it->second = m;
+            ++it;
+          }
         }
       }
       for (const auto& [id, n] : common) common_use[g.pool][id] += n * g.count;
@@ -158,7 +173,8 @@ void print_refutation(std::ostream& out, const calc::ResourceTable& r, const pro
         const std::uint64_t have = get(d.problem.available[pool], id) + get(d.extra, id);
         if (n > have) {
           out << fmt::format("\n{}{} needs {} x {} at once{}, {} and the additions have {}", pad(indent + 2),
-                             d.from->name, n, r[id].name, pool == calc::off_board ? " off-board" : "", d.to->name, have);
+                             d.from->name, n, r[id].name, pool == calc::off_board ? " off-board" : "", d.to->name,
+                             have);
           any = true;
         }
       }
@@ -196,7 +212,7 @@ void print_direction(std::ostream& out, const calc::ResourceTable& r, const calc
                                        d.extra.empty() ? "" : " + " + calc::format_counts(r, d.extra));
   // A reduction that holds with additions that are not minimal is not a failed reduction: say which part failed.
   const bool reduces = served && d.channels_ok;
-  std::string verdict = d.unknown                                       ? style.warn("unknown (budget: " + d.unknown_reason + ")")
+  std::string verdict = d.unknown ? style.warn("unknown (budget: " + d.unknown_reason + ")")
                         : reduces && (!minimal || d.minimal_ok.value_or(false)) ? style.good("holds")
                         : reduces ? style.bad("holds, but the additions are not minimal")
                                   : style.bad("fails");
@@ -210,8 +226,10 @@ void print_direction(std::ostream& out, const calc::ResourceTable& r, const calc
       << fmt::format("least additions R* = {}, least added communication k* = {} bits\n", least,
                      d.channels.unmatched_bits);
   print_unfolding(out, r, skills, *d.from, indent + 2);
-  out << pad(indent + 2) << fmt::format("{}'s signature: {}", d.to->name, braces(r, d.problem.available[calc::on_body]));
-  if (!d.problem.available[calc::off_board].empty()) out << ", off-board " << braces(r, d.problem.available[calc::off_board]);
+  out << pad(indent + 2)
+      << fmt::format("{}'s signature: {}", d.to->name, braces(r, d.problem.available[calc::on_body]));
+  if (!d.problem.available[calc::off_board].empty())
+    out << ", off-board " << braces(r, d.problem.available[calc::off_board]);
   out << "\n";
   if (served) {
     print_installation(out, r, d, d.feasibility.witness, indent + 2);
@@ -240,8 +258,8 @@ void print_claim(std::ostream& out, const driver::CheckedProgram& program, const
   const std::string where = diag::location(*program.sources, claim.source->span);
   std::string outcome;
   if (!r.kernel.accepted()) {
-    outcome = style.bad(fmt::format("kernel rejected the certificate ({}: {})", kernel::rejection_name(r.kernel.rejection),
-                                    r.kernel.detail));
+    outcome = style.bad(fmt::format("kernel rejected the certificate ({}: {})",
+                                    kernel::rejection_name(r.kernel.rejection), r.kernel.detail));
   } else if (r.verdict == prover::Verdict::unknown) {
     outcome = style.warn("unknown (budget)");
   } else {

@@ -16,14 +16,17 @@ using nlohmann::json;
 json sarif_report(const std::vector<driver::CheckedProgram>& programs) {
   json results = json::array();
   auto region = [](const json& pos) {
-    return json{{"startLine", pos["line"]}, {"startColumn", pos["column"]}, {"endLine", pos["end_line"]},
+    return json{{"startLine", pos["line"]},
+                {"startColumn", pos["column"]},
+                {"endLine", pos["end_line"]},
                 {"endColumn", pos["end_column"]}};
   };
   // Code-scanning services resolve URIs against the repository root: drop a leading "./".
   auto uri = [](std::string file) { return file.rfind("./", 0) == 0 ? file.substr(2) : file; };
   auto location = [&](const json& pos) {
-    return json::array({{{"physicalLocation",
-                          {{"artifactLocation", {{"uri", uri(pos["file"].get<std::string>())}}}, {"region", region(pos)}}}}});
+    return json::array(
+        {{{"physicalLocation",
+           {{"artifactLocation", {{"uri", uri(pos["file"].get<std::string>())}}}, {"region", region(pos)}}}}});
   };
   for (const driver::CheckedProgram& p : programs) {
     for (const diag::Diagnostic& d : p.diags.items()) {
@@ -37,7 +40,7 @@ json sarif_report(const std::vector<driver::CheckedProgram>& programs) {
       const std::string o = claim_outcome(c.result);
       if (o == "as-written") continue;
       std::string text = "claim " + c.source->text + ": ";
-      text += o == "unknown" ? "unknown (search budget ran out)"
+      text += o == "unknown"           ? "unknown (search budget ran out)"
               : o == "kernel-rejected" ? "the kernel rejected the certificate"
                                        : std::string("does not come out as written: the relation ") +
                                              (c.result.verdict == prover::Verdict::holds ? "holds" : "is refuted");
@@ -51,12 +54,14 @@ json sarif_report(const std::vector<driver::CheckedProgram>& programs) {
                          {"locations", location(position(*p.sources, c.source->span))}});
     }
   }
-  json rules = json::array({{{"id", "claim-fails"}, {"shortDescription", {{"text", "A claim does not come out as written"}}}},
-                            {{"id", "claim-unknown"}, {"shortDescription", {{"text", "A claim's search ran out of budget"}}}}});
-  return {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
-          {"version", "2.1.0"},
-          {"runs", json::array({{{"tool", {{"driver", {{"name", "iinv"}, {"version", IINV_VERSION}, {"rules", rules}}}}},
-                                 {"results", std::move(results)}}})}};
+  json rules =
+      json::array({{{"id", "claim-fails"}, {"shortDescription", {{"text", "A claim does not come out as written"}}}},
+                   {{"id", "claim-unknown"}, {"shortDescription", {{"text", "A claim's search ran out of budget"}}}}});
+  return {
+      {"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
+      {"version", "2.1.0"},
+      {"runs", json::array({{{"tool", {{"driver", {{"name", "iinv"}, {"version", IINV_VERSION}, {"rules", rules}}}}},
+                             {"results", std::move(results)}}})}};
 }
 
 }  // namespace iinv::report

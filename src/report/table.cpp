@@ -58,7 +58,8 @@ ProtocolSummary summarize(const calc::ResourceTable& r, const calc::SkillTable&,
   s.state = of_kind(r, pool, calc::Kind::state);
   s.state_bits = sig.state_bits(r);
   std::set<calc::ResourceId> mechanics;
-  for (const calc::AgentSignature& a : sig.agents) mechanics.insert(a.demand.mechanics.begin(), a.demand.mechanics.end());
+  for (const calc::AgentSignature& a : sig.agents)
+    mechanics.insert(a.demand.mechanics.begin(), a.demand.mechanics.end());
   calc::ResourceCounts m;
   for (calc::ResourceId id : mechanics) m[id] = 1;
   s.mechanics = m.empty() ? "-" : calc::format_counts(r, m);
@@ -70,14 +71,24 @@ ProtocolSummary summarize(const calc::ResourceTable& r, const calc::SkillTable&,
 
 std::string table_text(const std::vector<ProtocolSummary>& columns) {
   std::vector<std::pair<std::string, std::vector<std::string>>> rows = {
-      {"", {}}, {"agents", {}}, {"programs", {}}, {"effectors", {}}, {"sensors", {}}, {"state", {}},
-      {"state bits", {}}, {"computation", {}}, {"clocks", {}}, {"communication", {}}, {"channels", {}},
-      {"bits per round", {}}, {"couplings", {}}, {"mechanics (free)", {}}};
+      {"", {}},         {"agents", {}},         {"programs", {}},    {"effectors", {}},       {"sensors", {}},
+      {"state", {}},    {"state bits", {}},     {"computation", {}}, {"clocks", {}},          {"communication", {}},
+      {"channels", {}}, {"bits per round", {}}, {"couplings", {}},   {"mechanics (free)", {}}};
   for (const ProtocolSummary& c : columns) {
-    const std::vector<std::string> cells = {c.name, std::to_string(c.agents), c.programs, c.effectors,
-                                            c.sensors, c.state, std::to_string(c.state_bits), c.computation, c.clocks,
-                                            c.communication, std::to_string(c.channels), std::to_string(c.bits_per_round),
-                                            std::to_string(c.couplings), c.mechanics};
+    const std::vector<std::string> cells = {c.name,
+                                            std::to_string(c.agents),
+                                            c.programs,
+                                            c.effectors,
+                                            c.sensors,
+                                            c.state,
+                                            std::to_string(c.state_bits),
+                                            c.computation,
+                                            c.clocks,
+                                            c.communication,
+                                            std::to_string(c.channels),
+                                            std::to_string(c.bits_per_round),
+                                            std::to_string(c.couplings),
+                                            c.mechanics};
     for (std::size_t i = 0; i < rows.size(); ++i) rows[i].second.push_back(cells[i]);
   }
   std::size_t label_width = 0;
@@ -104,10 +115,19 @@ std::string table_text(const std::vector<ProtocolSummary>& columns) {
 nlohmann::json table_json(const std::vector<ProtocolSummary>& columns) {
   nlohmann::json cols = nlohmann::json::array();
   for (const ProtocolSummary& c : columns) {
-    cols.push_back({{"protocol", c.name}, {"agents", c.agents}, {"programs", c.programs},
-                    {"effectors", c.effectors}, {"sensors", c.sensors}, {"state", c.state}, {"state_bits", c.state_bits},
-                    {"computation", c.computation}, {"clocks", c.clocks}, {"communication", c.communication},
-                    {"channels", c.channels}, {"bits_per_round", c.bits_per_round}, {"couplings", c.couplings},
+    cols.push_back({{"protocol", c.name},
+                    {"agents", c.agents},
+                    {"programs", c.programs},
+                    {"effectors", c.effectors},
+                    {"sensors", c.sensors},
+                    {"state", c.state},
+                    {"state_bits", c.state_bits},
+                    {"computation", c.computation},
+                    {"clocks", c.clocks},
+                    {"communication", c.communication},
+                    {"channels", c.channels},
+                    {"bits_per_round", c.bits_per_round},
+                    {"couplings", c.couplings},
                     {"mechanics", c.mechanics}});
   }
   return {{"format", "iinv-table"}, {"version", 1}, {"protocols", std::move(cols)}};
@@ -128,29 +148,41 @@ std::string signature_text(const calc::ResourceTable& r, const calc::SkillTable&
     }
     for (calc::ResourceId m : a.demand.mechanics) unused.erase(m);
     if (!unused.empty()) out += fmt::format("    unused  {{{}}}\n", calc::format_counts(r, unused));
-    for (const calc::Cover& t : a.tied) out += fmt::format("    ties with {{{}}} (same cost and count)\n", calc::format_counts(r, t));
+    for (const calc::Cover& t : a.tied)
+      out += fmt::format("    ties with {{{}}} (same cost and count)\n", calc::format_counts(r, t));
   }
   if (!p.offboard.empty()) out += fmt::format("  off-board {{{}}}\n", calc::format_counts(r, p.offboard));
   for (const calc::Channel& c : p.channels) {
-    out += fmt::format("  {} {} -> {} : {} bits{}\n", c.kind == calc::Channel::Kind::link ? "link" : "broadcast", c.from,
-                       fmt::join(c.to, ", "), c.bits, c.multiplicity > 1 ? fmt::format(" x {} channels", c.multiplicity) : "");
+    out += fmt::format("  {} {} -> {} : {} bits{}\n", c.kind == calc::Channel::Kind::link ? "link" : "broadcast",
+                       c.from, fmt::join(c.to, ", "), c.bits,
+                       c.multiplicity > 1 ? fmt::format(" x {} channels", c.multiplicity) : "");
   }
-  for (const calc::Coupling& c : p.couplings) out += fmt::format("  couple {} through {}\n", fmt::join(c.agents, ", "), c.object);
-  out += fmt::format("  total: {{{}}}, {} channel(s), {} bits per round, {} state bits\n", calc::format_counts(r, sig.pool()),
-                     sig.channel_count(), sig.bits_per_round(), sig.state_bits(r));
+  for (const calc::Coupling& c : p.couplings)
+    out += fmt::format("  couple {} through {}\n", fmt::join(c.agents, ", "), c.object);
+  out += fmt::format("  total: {{{}}}, {} channel(s), {} bits per round, {} state bits\n",
+                     calc::format_counts(r, sig.pool()), sig.channel_count(), sig.bits_per_round(), sig.state_bits(r));
   return out;
 }
 
-nlohmann::json signature_json(const calc::ResourceTable& r, const calc::SkillTable& skills, const calc::Signature& sig) {
+nlohmann::json signature_json(const calc::ResourceTable& r, const calc::SkillTable& skills,
+                              const calc::Signature& sig) {
   nlohmann::json agents = nlohmann::json::array();
   for (const calc::AgentSignature& a : sig.agents) {
-    agents.push_back({{"agent", a.agent->name}, {"count", a.agent->count}, {"robot", a.agent->robot},
+    agents.push_back({{"agent", a.agent->name},
+                      {"count", a.agent->count},
+                      {"robot", a.agent->robot},
                       {"program", calc::format_program(skills, a.agent->program)},
-                      {"demand", codec::counts_to_json(r, a.demand.units)}, {"uses", codec::counts_to_json(r, a.cover)}});
+                      {"demand", codec::counts_to_json(r, a.demand.units)},
+                      {"uses", codec::counts_to_json(r, a.cover)}});
   }
-  return {{"format", "iinv-signature"}, {"version", 1}, {"protocol", sig.protocol->name}, {"agents", std::move(agents)},
-          {"offboard", codec::counts_to_json(r, sig.protocol->offboard)}, {"channels", sig.channel_count()},
-          {"bits_per_round", sig.bits_per_round()}, {"state_bits", sig.state_bits(r)},
+  return {{"format", "iinv-signature"},
+          {"version", 1},
+          {"protocol", sig.protocol->name},
+          {"agents", std::move(agents)},
+          {"offboard", codec::counts_to_json(r, sig.protocol->offboard)},
+          {"channels", sig.channel_count()},
+          {"bits_per_round", sig.bits_per_round()},
+          {"state_bits", sig.state_bits(r)},
           {"total", codec::counts_to_json(r, sig.pool())}};
 }
 

@@ -45,7 +45,7 @@ struct KeyRule {
   Dimension dimension;
   double low;
   double high;
-  bool allow_range;  // a `LOW .. HIGH` value is accepted
+  bool allow_range;            // a `LOW .. HIGH` value is accepted
   bool unit_optional = false;  // a bare number is taken in SI units (angles: radians)
 };
 
@@ -91,21 +91,44 @@ class Reader {
                            "scenario key '" + entry.key.text + "' takes " + dimension_units(rule.dimension) + "; '" +
                                word + "' is not one of them");
     const std::string meant = unit && unit_fits(rule.dimension, *unit) ? *unit : example_unit(rule);
-    d.help = "units are written short: '" + entry.key.text + " " + number(entry.values[0].low.written) + " " + meant + ";'";
+    d.help =
+        "units are written short: '" + entry.key.text + " " + number(entry.values[0].low.written) + " " + meant + ";'";
     return true;
   }
 
   // The short unit a spelt-out one means (`degrees` is `deg`), if it is one.
   static std::optional<std::string> unit_spelt_out(const std::string& word) {
-    static const std::map<std::string, std::string> spelt = {
-        {"degree", "deg"},   {"degrees", "deg"},  {"radian", "rad"},       {"radians", "rad"},
-        {"meter", "m"},      {"meters", "m"},     {"metre", "m"},          {"metres", "m"},
-        {"centimeter", "cm"}, {"centimeters", "cm"}, {"centimetre", "cm"}, {"centimetres", "cm"},
-        {"millimeter", "mm"}, {"millimeters", "mm"}, {"millimetre", "mm"}, {"millimetres", "mm"},
-        {"gram", "g"},       {"grams", "g"},      {"kilogram", "kg"},      {"kilograms", "kg"},
-        {"kgs", "kg"},       {"second", "s"},     {"seconds", "s"},        {"sec", "s"},
-        {"secs", "s"},       {"millisecond", "ms"}, {"milliseconds", "ms"}, {"msec", "ms"},
-        {"newton", "N"},     {"newtons", "N"},    {"n", "N"}};
+    static const std::map<std::string, std::string> spelt = {{"degree", "deg"},
+                                                             {"degrees", "deg"},
+                                                             {"radian", "rad"},
+                                                             {"radians", "rad"},
+                                                             {"meter", "m"},
+                                                             {"meters", "m"},
+                                                             {"metre", "m"},
+                                                             {"metres", "m"},
+                                                             {"centimeter", "cm"},
+                                                             {"centimeters", "cm"},
+                                                             {"centimetre", "cm"},
+                                                             {"centimetres", "cm"},
+                                                             {"millimeter", "mm"},
+                                                             {"millimeters", "mm"},
+                                                             {"millimetre", "mm"},
+                                                             {"millimetres", "mm"},
+                                                             {"gram", "g"},
+                                                             {"grams", "g"},
+                                                             {"kilogram", "kg"},
+                                                             {"kilograms", "kg"},
+                                                             {"kgs", "kg"},
+                                                             {"second", "s"},
+                                                             {"seconds", "s"},
+                                                             {"sec", "s"},
+                                                             {"secs", "s"},
+                                                             {"millisecond", "ms"},
+                                                             {"milliseconds", "ms"},
+                                                             {"msec", "ms"},
+                                                             {"newton", "N"},
+                                                             {"newtons", "N"},
+                                                             {"n", "N"}};
     auto it = spelt.find(word);
     if (it == spelt.end()) return std::nullopt;
     return it->second;
@@ -160,8 +183,9 @@ class Reader {
     if (!one_value(entry, &rule)) return false;
     const ast::ScenarioValue& v = entry.values[0];
     if (v.kind != ast::ScenarioValue::Kind::number) {
-      diags_.error(v.span, "E0902", "scenario key '" + entry.key.text + "' takes " + dimension_units(rule.dimension) +
-                                        (v.kind == ast::ScenarioValue::Kind::range ? ", not a range" : ""));
+      diags_.error(v.span, "E0902",
+                   "scenario key '" + entry.key.text + "' takes " + dimension_units(rule.dimension) +
+                       (v.kind == ast::ScenarioValue::Kind::range ? ", not a range" : ""));
       return false;
     }
     if (!check_quantity(entry, v.low, rule)) return false;
@@ -254,7 +278,8 @@ class Reader {
   bool finish() {
     if (!epsilon_) return true;
     const bool theta = s_.compare == CompareCoordinates::theta;
-    const KeyRule rule = theta ? KeyRule{Dimension::angle, 1e-6, 3.15, false} : KeyRule{Dimension::length, 1e-6, 10.0, false};
+    const KeyRule rule =
+        theta ? KeyRule{Dimension::angle, 1e-6, 3.15, false} : KeyRule{Dimension::length, 1e-6, 10.0, false};
     if (!check_quantity(epsilon_entry_, *epsilon_, rule)) return false;
     s_.epsilon = epsilon_->value;
     return true;
@@ -303,12 +328,16 @@ class Reader {
       h["bootstrap-resamples"] = [](Reader& r, const ast::ScenarioEntry& e) {
         return r.read_count(e, 100, 100000, r.s_.bootstrap_resamples);
       };
-      h["permutations"] = [](Reader& r, const ast::ScenarioEntry& e) { return r.read_count(e, 99, 100000, r.s_.permutations); };
+      h["permutations"] = [](Reader& r, const ast::ScenarioEntry& e) {
+        return r.read_count(e, 99, 100000, r.s_.permutations);
+      };
       h["confidence"] = number(&ScenarioSettings::confidence, {Dimension::plain, 0.5, 0.999, false});
       h["success-margin"] = number(&ScenarioSettings::success_margin, {Dimension::plain, 0.01, 1.0, false});
       h["power"] = number(&ScenarioSettings::power, {Dimension::plain, 0.5, 0.99, false});
       h["design-success"] = number(&ScenarioSettings::design_success, {Dimension::plain, 0.05, 1.0, false});
-      h["max-trials"] = [](Reader& r, const ast::ScenarioEntry& e) { return r.read_count(e, 1, 100000, r.s_.max_trials); };
+      h["max-trials"] = [](Reader& r, const ast::ScenarioEntry& e) {
+        return r.read_count(e, 1, 100000, r.s_.max_trials);
+      };
       return h;
     }();
     return table;

@@ -278,9 +278,9 @@ TEST(Channels, KindsDoNotMixAndMultiplicityCounts) {
 TEST(Channels, InvalidMatchingsAreRejected) {
   const std::vector<Channel> a{link(4)};
   const std::vector<Channel> b{link(2), link(8)};
-  EXPECT_FALSE(check_matching(a, b, {{0, 0, 1}}));            // too few bits
-  EXPECT_FALSE(check_matching(a, b, {{0, 1, 2}}));            // over capacity
-  EXPECT_FALSE(check_matching(a, b, {{0, 5, 1}}));            // no such channel
+  EXPECT_FALSE(check_matching(a, b, {{0, 0, 1}}));  // too few bits
+  EXPECT_FALSE(check_matching(a, b, {{0, 1, 2}}));  // over capacity
+  EXPECT_FALSE(check_matching(a, b, {{0, 5, 1}}));  // no such channel
   EXPECT_EQ(check_matching(a, b, {}), std::optional<std::uint64_t>(4));
   EXPECT_EQ(check_matching(a, b, {{0, 1, 1}}), std::optional<std::uint64_t>(0));
 }

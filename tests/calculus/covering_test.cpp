@@ -53,7 +53,8 @@ struct Example {
 // Calls `f` with every complete assignment of the problem.
 void for_each_assignment(const CoveringProblem& p, const std::function<void(const Assignment&)>& f) {
   Assignment x(p.groups.size());
-  std::function<void(std::size_t, std::size_t, std::uint64_t)> go = [&](std::size_t g, std::size_t c, std::uint64_t left) {
+  std::function<void(std::size_t, std::size_t, std::uint64_t)> go = [&](std::size_t g, std::size_t c,
+                                                                        std::uint64_t left) {
     if (g == p.groups.size()) return f(x);
     const std::size_t n = p.groups[g].covers.size();
     if (c == 0) x[g].assign(n, 0);

@@ -64,7 +64,8 @@ TEST(CertificateOrigin, EveryEditOfTheProblemIsRejectedByTheDigestAndByTheSpec) 
     const json original = iinv::codec::to_json_with_digests(*c.result.certificate);
     ASSERT_TRUE(accepted(original, Verifier::against_spec, p)) << c.source->text;
     std::vector<std::string> paths;
-    for (const char* part : {"claim", "resources", "skills", "protocols"}) leaves(original[part], std::string("/") + part, paths);
+    for (const char* part : {"claim", "resources", "skills", "protocols"})
+      leaves(original[part], std::string("/") + part, paths);
     for (const std::string& path : paths) {
       json m = original;
       mutate(m[json::json_pointer(path)]);
@@ -77,9 +78,9 @@ TEST(CertificateOrigin, EveryEditOfTheProblemIsRejectedByTheDigestAndByTheSpec) 
       spec_rejects_undigested += !accepted(m, Verifier::against_spec, p);
     }
   }
-  std::cout << mutants << " mutants of the problem part: kernel alone rejects " << kernel_rejects << ", with the digest "
-            << digest_rejects << ", against the spec " << spec_rejects << " (" << spec_rejects_undigested
-            << " with the digests removed)\n";
+  std::cout << mutants << " mutants of the problem part: kernel alone rejects " << kernel_rejects
+            << ", with the digest " << digest_rejects << ", against the spec " << spec_rejects << " ("
+            << spec_rejects_undigested << " with the digests removed)\n";
   EXPECT_GT(mutants, 30u);
   EXPECT_LT(kernel_rejects, mutants);  // the reason for digests: some edits leave a true statement
   EXPECT_EQ(digest_rejects, mutants);

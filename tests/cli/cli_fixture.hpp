@@ -62,8 +62,8 @@ class Cli : public ::testing::Test {
   // `launcher` goes before the binary (mpiexec -n 2, say).
   RunResult iinv(const std::string& args, const std::string& launcher = "") {
     const std::filesystem::path err_file = dir_ / ".stderr";
-    const std::string command = "cd '" + dir_.string() + "' && " + launcher + " '" IINV_BINARY "' " + args + " 2>'" +
-                                err_file.string() + "'";
+    const std::string command =
+        "cd '" + dir_.string() + "' && " + launcher + " '" IINV_BINARY "' " + args + " 2>'" + err_file.string() + "'";
     RunResult r;
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) return r;

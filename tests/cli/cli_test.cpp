@@ -55,7 +55,8 @@ TEST_F(Cli, CheckValidatesScenariosAndWarnsWithWerror) {
         "claim push ~ push by simulation s;\n");
   const RunResult r = iinv("check scenario.iinv");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("scenario.iinv:3:14: error: unknown scenario key 'objekt-length' [E0901]"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("scenario.iinv:3:14: error: unknown scenario key 'objekt-length' [E0901]"), std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("scenario.iinv:3:38:"), std::string::npos) << r.err;
   // An unused resource (W0611) passes, unless warnings are errors.
   write("unused.iinv", std::string(good) + "resource spare : sensor;\n");
@@ -79,8 +80,9 @@ TEST_F(Cli, PedanticFlagsAdditionsThatAreNotLeast) {
   EXPECT_EQ(plain.err.find("W0614"), std::string::npos) << plain.err;
   const RunResult pedantic = iinv("check --pedantic overstated.iinv");
   EXPECT_EQ(pedantic.exit_code, 0);
-  EXPECT_NE(pedantic.err.find("overstated.iinv:10:1: warning: the additions cost 5, but {eye} (cost 1) serves too [W0614]"),
-            std::string::npos)
+  EXPECT_NE(
+      pedantic.err.find("overstated.iinv:10:1: warning: the additions cost 5, but {eye} (cost 1) serves too [W0614]"),
+      std::string::npos)
       << pedantic.err;
   EXPECT_EQ(iinv("check --pedantic --werror overstated.iinv").exit_code, 2);
   // Silenced on the line above; and the least addition itself draws no warning.
@@ -138,7 +140,8 @@ TEST_F(Cli, ManualAndCompletionsComeFromTheCommandsThemselves) {
   // plan's --slack).
   const RunResult man = iinv("man");
   EXPECT_EQ(man.exit_code, 0);
-  for (const char* section : {".SS \"iinv check\"", ".SS \"iinv fmt\"", ".SS \"iinv mems plan\"", ".SS \"iinv explain\""}) {
+  for (const char* section :
+       {".SS \"iinv check\"", ".SS \"iinv fmt\"", ".SS \"iinv mems plan\"", ".SS \"iinv explain\""}) {
     EXPECT_NE(man.out.find(section), std::string::npos) << section;
   }
   EXPECT_NE(man.out.find("\\-\\-werror"), std::string::npos);
@@ -146,8 +149,8 @@ TEST_F(Cli, ManualAndCompletionsComeFromTheCommandsThemselves) {
   ASSERT_EQ(iinv("completion bash -o iinv.bash").exit_code, 0);
   const std::string script = (dir_ / "iinv.bash").string();
   auto complete = [&](const std::string& words, int cword) {
-    const std::string cmd = "cd '" + dir_.string() + "' && bash -c 'source " + script + "; COMP_WORDS=(" + words + "); COMP_CWORD=" +
-                            std::to_string(cword) + "; _iinv; echo \"${COMPREPLY[*]}\"' 2>&1";
+    const std::string cmd = "cd '" + dir_.string() + "' && bash -c 'source " + script + "; COMP_WORDS=(" + words +
+                            "); COMP_CWORD=" + std::to_string(cword) + "; _iinv; echo \"${COMPREPLY[*]}\"' 2>&1";
     std::string out;
     if (FILE* p = popen(cmd.c_str(), "r")) {
       char buf[512];
@@ -179,8 +182,8 @@ TEST_F(Cli, CompletionsWorkInZshAndFish) {
   // zsh runs the bash function through bashcompinit's compgen, as its completion system does; zsh then
   // filters the words by what is typed itself, so what matters is that they are the nested command's.
   auto zsh = [&](const std::string& words, int cword, const std::string& cur) {
-    return "\n" + run("zsh -c 'autoload -U +X compinit && compinit -u -d ./zcompdump; source ./_iinv; COMP_WORDS=(" + words +
-                      "); COMP_CWORD=" + std::to_string(cword) + "; compgen -F _iinv -- " + cur + "'");
+    return "\n" + run("zsh -c 'autoload -U +X compinit && compinit -u -d ./zcompdump; source ./_iinv; COMP_WORDS=(" +
+                      words + "); COMP_CWORD=" + std::to_string(cword) + "; compgen -F _iinv -- " + cur + "'");
   };
   const std::string mems = zsh("iinv mems pl", 2, "pl");
   EXPECT_NE(mems.find("\nplan\n"), std::string::npos) << mems;

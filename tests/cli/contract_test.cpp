@@ -123,7 +123,7 @@ TEST_F(Contract, OutputExtensionNamesTheFormatOrIsRefused) {
   }
   // An extension naming a format the command does not write is refused and nothing is written.
   for (const std::string args : {"table -f spec.iinv solo -o t.sarif", "lattice -f spec.iinv solo -o l.json",
-                                  "check spec.iinv --format json -o r.sarif", "explain E0410 -o e.json"}) {
+                                 "check spec.iinv --format json -o r.sarif", "explain E0410 -o e.json"}) {
     const RunResult r = iinv(args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_NE(r.err.find("-o "), std::string::npos) << args << "\n" << r.err;
@@ -220,8 +220,9 @@ TEST_F(Contract, AFileThatCannotBeReadIsE0100) {
 // The simulator refuses what it cannot run before simulating anything: an unknown protocol (E0910), an
 // array agent (E0911).
 TEST_F(Contract, SimulatorInputErrorsHaveTheirCodes) {
-  write("sim.iinv", std::string(spec) + "protocol many { agent cell[3] : one-motor runs push; }\n"
-                                        "scenario one-trial { trials 1; }\n");
+  write("sim.iinv", std::string(spec) +
+                        "protocol many { agent cell[3] : one-motor runs push; }\n"
+                        "scenario one-trial { trials 1; }\n");
   const RunResult unknown = iinv("sim run -f sim.iinv nope --scenario one-trial");
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_NE(unknown.err.find("[E0910]"), std::string::npos) << unknown.err;

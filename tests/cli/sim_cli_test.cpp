@@ -80,12 +80,14 @@ TEST_F(Cli, UnknownSimNamesAreLocatedWithASuggestion) {
 // A skill without behaviour is reported at its declaration (line 2 here), not at 1:1, with a suggestion
 // from the simulated skills, for a spec protocol and for the Pusher/Steerer pair alike.
 TEST_F(Cli, SkillWithoutBehaviourPointsAtItsDeclaration) {
-  write("wiggle.iinv", "import \"" IINV_SOURCE_DIR "/specs/cornell.iinv\";\n"
+  write("wiggle.iinv", "import \"" IINV_SOURCE_DIR
+                       "/specs/cornell.iinv\";\n"
                        "skill spinn uses translate-motor, rotate-motor;\n"
                        "protocol wobbly { agent r : Lily runs repeat spinn; agent s : Tommy runs repeat steer; "
                        "couple r, s through object; }\n"
                        "scenario quick { trials 1; }\n");
-  for (const std::string command : {"sim run -f wiggle.iinv wobbly --scenario quick", "sim arc -f wiggle.iinv wobbly"}) {
+  for (const std::string command :
+       {"sim run -f wiggle.iinv wobbly --scenario quick", "sim arc -f wiggle.iinv wobbly"}) {
     const auto run = iinv(command);
     EXPECT_EQ(run.exit_code, 2) << command;
     EXPECT_NE(run.err.find("wiggle.iinv:2:"), std::string::npos) << run.err;
@@ -99,8 +101,8 @@ TEST_F(Cli, SkillWithoutBehaviourPointsAtItsDeclaration) {
 // Open MPI refuses root unless told twice (containers run CI as root).
 TEST_F(Cli, TwoMpiRanksGiveTheSingleRunByteForByte) {
   const auto single = iinv(equiv + " -o single.json");
-  const std::string mpiexec = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '" IINV_MPIEXEC
-                              "' -n 2 --oversubscribe";
+  const std::string mpiexec =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '" IINV_MPIEXEC "' -n 2 --oversubscribe";
   const auto ranks = iinv(equiv + " -o mpi.json", mpiexec);
   EXPECT_EQ(ranks.exit_code, single.exit_code) << ranks.err;
   EXPECT_EQ(slurp(dir_ / "mpi.json"), slurp(dir_ / "single.json"));

@@ -24,9 +24,10 @@ bool has_code(const driver::CheckedProgram& p, const std::string& code) {
 }
 
 TEST(DesignElab, CatalogueAndDesignAreKept) {
-  const auto p = load("catalogue lab { robot Bot cost 5 limit 2; resource eye cost 1; }\n"
-                      "design watch from lab max-bodies 3 : front (5, 0, 1);\n"
-                      "design watch from lab max-bits 0 : cost 5;\ndesign watch from lab : none;\n");
+  const auto p = load(
+      "catalogue lab { robot Bot cost 5 limit 2; resource eye cost 1; }\n"
+      "design watch from lab max-bodies 3 : front (5, 0, 1);\n"
+      "design watch from lab max-bits 0 : cost 5;\ndesign watch from lab : none;\n");
   ASSERT_FALSE(p.input_errors());
   const elab::Catalogue& c = p.model.catalogues.at("lab");
   ASSERT_EQ(c.robots.size(), 1u);
@@ -52,8 +53,8 @@ TEST(DesignElab, ErrorsAreReportedWithTheirCodes) {
   EXPECT_TRUE(has_code(load("catalogue lab { robot Bot cost 1; resource ghost cost 1; }\n"), "W0809"));
   EXPECT_TRUE(has_code(load("design watch from lba : none;\n"), "E0807"));
   EXPECT_TRUE(has_code(load("catalogue lab { robot Bot cost 1; }\ndesign wach from lab : none;\n"), "E0808"));
-  EXPECT_TRUE(has_code(load("catalogue lab { robot Bot cost 1; }\ndesign watch from lab : front (1, 0, 1), (2, 0, 1);\n"),
-                       "E0810"));
+  EXPECT_TRUE(has_code(
+      load("catalogue lab { robot Bot cost 1; }\ndesign watch from lab : front (1, 0, 1), (2, 0, 1);\n"), "E0810"));
   EXPECT_TRUE(has_code(load("catalogue lab { robot Bot cost 1; }\ncatalogue lab { robot Bot cost 2; }\n"), "E0201"));
 }
 

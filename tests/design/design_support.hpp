@@ -45,8 +45,8 @@ inline std::string random_design_spec(std::mt19937& rng) {
   }
   s += "}\ncatalogue lab {\n";
   for (int r = 0; r < 3; ++r) s += fmt::format("  robot R{} cost {} limit {};\n", r, pick(1, 9), pick(1, 3));
-  s += fmt::format("  resource {} cost {};\n  resource {} cost {};\n", names[pick(0, 1)], pick(1, 6),
-                   names[pick(2, 4)], pick(1, 6));
+  s += fmt::format("  resource {} cost {};\n  resource {} cost {};\n", names[pick(0, 1)], pick(1, 6), names[pick(2, 4)],
+                   pick(1, 6));
   s += "}\n";
   return s;
 }

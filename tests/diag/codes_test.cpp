@@ -114,7 +114,8 @@ TEST(Codes, EveryCodeIsTriggeredBySomeTest) {
   for (const CodeInfo& c : all_codes()) {
     if (!c.example.empty() && c.trigger.empty()) continue;  // EveryExampleTriggersItsCode triggers it
     if (not_yet_triggered.count(std::string(c.code))) {
-      EXPECT_EQ(tests.find(std::string(c.code)), std::string::npos) << c.code << " is tested now: drop it from the gaps";
+      EXPECT_EQ(tests.find(std::string(c.code)), std::string::npos)
+          << c.code << " is tested now: drop it from the gaps";
       continue;
     }
     EXPECT_NE(tests.find(std::string(c.code)), std::string::npos) << c.code << " is triggered by no test";

@@ -118,9 +118,9 @@ TEST(EditDistance, CountsInsertionsDeletionsSubstitutionsAndAdjacentSwaps) {
 TEST(ClosestName, AllowsAThirdOfTheNameAndTakesTheAlphabeticallyFirstOnTies) {
   const std::vector<std::string> names = {"translate-motor", "rotate-motor", "bumper"};
   EXPECT_EQ(closest_name("rotate-motr", names), "rotate-motor");
-  EXPECT_EQ(closest_name("bumpr", names), "bumper");  // 5 letters: 1 edit allowed
-  EXPECT_EQ(closest_name("bmpr", names), std::nullopt);  // 4 letters, 1 edit allowed, 2 needed
-  EXPECT_EQ(closest_name("ab", {"ac"}), std::nullopt);   // two letters: no guess at all
+  EXPECT_EQ(closest_name("bumpr", names), "bumper");      // 5 letters: 1 edit allowed
+  EXPECT_EQ(closest_name("bmpr", names), std::nullopt);   // 4 letters, 1 edit allowed, 2 needed
+  EXPECT_EQ(closest_name("ab", {"ac"}), std::nullopt);    // two letters: no guess at all
   EXPECT_EQ(closest_name("cat", {"cut", "bat"}), "bat");  // both one edit away: the smaller name wins
 }
 

@@ -39,11 +39,14 @@ using prover::Verdict;
 TEST(ExitCode, FollowsTheTableOfTheManual) {
   // §8: 0 all as written; 1 some claim not as written (or a rejected certificate); 2 input errors;
   // 3 some verdict unknown and none is 1. Each case below is one row, or the order between two rows.
-  EXPECT_EQ(exit_code(programs_of(with_outcomes({{Verdict::holds, true}}), with_outcomes({{Verdict::refuted, true}}))), 0);
-  EXPECT_EQ(exit_code(programs_of(with_outcomes({{Verdict::holds, true}}), with_outcomes({{Verdict::holds, false}}))), 1);
+  EXPECT_EQ(exit_code(programs_of(with_outcomes({{Verdict::holds, true}}), with_outcomes({{Verdict::refuted, true}}))),
+            0);
+  EXPECT_EQ(exit_code(programs_of(with_outcomes({{Verdict::holds, true}}), with_outcomes({{Verdict::holds, false}}))),
+            1);
   EXPECT_EQ(exit_code(programs_of(with_outcomes({{Verdict::unknown, false}}), with_outcomes({}))), 3);
-  EXPECT_EQ(exit_code(programs_of(with_outcomes({{Verdict::unknown, false}}), with_outcomes({{Verdict::refuted, false}}))),
-            1);  // a failure outranks an unknown
+  EXPECT_EQ(
+      exit_code(programs_of(with_outcomes({{Verdict::unknown, false}}), with_outcomes({{Verdict::refuted, false}}))),
+      1);  // a failure outranks an unknown
   // The kernel's rejection is a failure whatever the verdict said.
   EXPECT_EQ(exit_code(programs_of(with_outcomes({{Verdict::holds, true}}, true), with_outcomes({}))), 1);
   CheckedProgram broken = with_outcomes({});
@@ -63,7 +66,7 @@ TEST(ExpandInputs, DirectoriesGiveTheirSpecFilesSortedAndFilesStayAsGiven) {
   EXPECT_EQ(found[0], dir / "a.iinv");
   EXPECT_EQ(found[1], dir / "b.iinv");
   EXPECT_EQ(found[2], dir / "sub" / "c.iinv");  // searched recursively; notes.txt is not a spec
-  EXPECT_EQ(found[3], fs::path("given.iinv"));   // not looked at: loading reports a missing file
+  EXPECT_EQ(found[3], fs::path("given.iinv"));  // not looked at: loading reports a missing file
 }
 
 TEST(DecideAll, ChecksEveryClaimWithTheKernelAndBindsItsSources) {

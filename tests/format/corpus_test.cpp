@@ -11,10 +11,10 @@
 
 #include <unistd.h>
 
+#include "codec/certificate_json.hpp"
 #include "conformance_suite.hpp"
 #include "driver/check.hpp"
 #include "format_fixture.hpp"
-#include "codec/certificate_json.hpp"
 
 namespace iinv::format::testing {
 namespace {
@@ -77,8 +77,8 @@ std::size_t check_tree(const fs::path& tree) {
   for (const fs::path& f : files) {
     const std::vector<std::string> original = outcome(tree / fs::relative(f, copy));
     EXPECT_EQ(outcome(f), original) << f;
-    claims += static_cast<std::size_t>(std::count_if(original.begin(), original.end(),
-                                                     [](const std::string& s) { return s.starts_with("{"); }));
+    claims += static_cast<std::size_t>(
+        std::count_if(original.begin(), original.end(), [](const std::string& s) { return s.starts_with("{"); }));
   }
   fs::remove_all(copy);
   return claims;

@@ -1,6 +1,7 @@
 // libFuzzer target for the grammar and the formatter: any bytes must parse to diagnostics, never a crash,
 // hang or unbounded recursion; whatever parses must format (the formatter checks that the tokens are kept)
-// to a layout that formatting again leaves as it is. Build: clang++ -std=c++20 -fsanitize=fuzzer,address,undefined -Igrammar/.. -Isrc
+// to a layout that formatting again leaves as it is. Build: clang++ -std=c++20 -fsanitize=fuzzer,address,undefined
+// -Igrammar/.. -Isrc
 //   tests/fuzz/parse_fuzz.cpp grammar/*.cpp src/diag/*.cpp -lfmt
 #include <cstddef>
 #include <cstdint>

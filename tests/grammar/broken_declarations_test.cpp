@@ -42,8 +42,8 @@ TEST(BrokenDeclarations, TheParserRecordsNameAndKind) {
       "part plate { (0, 0) }\n");
   ASSERT_EQ(p->file.broken.size(), 6u) << p->messages();
   using Kind = ast::BrokenDecl::Kind;
-  const std::vector<std::pair<Kind, std::string>> expected = {{Kind::resource, "a"}, {Kind::robot, "R"},
-                                                              {Kind::skill, "s"},    {Kind::protocol, "P"},
+  const std::vector<std::pair<Kind, std::string>> expected = {{Kind::resource, "a"},   {Kind::robot, "R"},
+                                                              {Kind::skill, "s"},      {Kind::protocol, "P"},
                                                               {Kind::scenario, "lab"}, {Kind::part, "plate"}};
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(p->file.broken[i].kind, expected[i].first) << i;
@@ -109,7 +109,7 @@ TEST(BrokenDeclarations, UsesOfABrokenNameRaiseNoFollowOnErrors) {
 
 // The test that can fail the other way: suppressing too much would hide these.
 TEST(BrokenDeclarations, IndependentErrorsAfterABrokenDeclarationAreStillReported) {
-  EXPECT_EQ(check("resource sonar : ;\n"               // 1:18
+  EXPECT_EQ(check("resource sonar : ;\n"  // 1:18
                   "resource eye : sensor;\n"
                   "skill s uses eye, sonar, camera;\n"  // `camera` at 3:26 is unknown, `sonar` is not
                   "skill t uses sonr;\n"                // 4:14: a suggestion may name the broken `sonar`
@@ -134,16 +134,16 @@ TEST(BrokenDeclarations, AgentsOnBrokenRobotsOrRunningBrokenSkillsAreNotChecked)
   EXPECT_EQ(check("resource motor : effector;\n"
                   "resource eye : sensor;\n"
                   "robot Blind has motor;\n"
-                  "robot Broken has motor eye;\n"        // 4:24
+                  "robot Broken has motor eye;\n"  // 4:24
                   "skill look uses eye;\n"
-                  "skill scan = look | ;\n"             // 6:21
-                  "skill wait = later;\n"               // on a broken skill through one declared after it
+                  "skill scan = look | ;\n"  // 6:21
+                  "skill wait = later;\n"    // on a broken skill through one declared after it
                   "skill later = scan | look;\n"
-                  "skill glance = watch | look;\n"      // 9:16: unknown skill, reported
+                  "skill glance = watch | look;\n"  // 9:16: unknown skill, reported
                   "protocol P {\n"
-                  "  agent a : Broken runs look;\n"     // broken robot: no demand check
-                  "  agent b : Blind runs wait;\n"      // broken skill underneath: no demand check
-                  "  agent c : Blind runs look;\n"      // 13:9: a real unmet demand
+                  "  agent a : Broken runs look;\n"  // broken robot: no demand check
+                  "  agent b : Blind runs wait;\n"   // broken skill underneath: no demand check
+                  "  agent c : Blind runs look;\n"   // 13:9: a real unmet demand
                   "}\n"),
             "4:24: expected ';' after the robot declaration, found `eye` [E0001]\n"
             "6:21: expected a program in the skill declaration, found `;` [E0001]\n"
@@ -157,19 +157,19 @@ TEST(BrokenDeclarations, ProtocolsAgentsAndClaimsOnBrokenOnesRaiseNoFollowOnErro
                   "skill go uses motor;\n"
                   "protocol P {\n"
                   "  agent a : R runs go;\n"
-                  "  agent b : R runs ;\n"                // 6:20
+                  "  agent b : R runs ;\n"  // 6:20
                   "  link a -> b : ping bits 1;\n"
                   "  couple a, b through box;\n"
-                  "  link a -> d : ping bits 1;\n"        // 9:13: `d` is unknown
+                  "  link a -> d : ping bits 1;\n"  // 9:13: `d` is unknown
                   "}\n"
-                  "protocol Q = ;\n"                      // 11:14
-                  "protocol S = P with b : R;\n"          // `b` is broken in P: no "has no agent"
-                  "protocol T = Q with a : R;\n"          // the base is broken
-                  "protocol U = T with a : R;\n"          // the base failed only because of Q
+                  "protocol Q = ;\n"              // 11:14
+                  "protocol S = P with b : R;\n"  // `b` is broken in P: no "has no agent"
+                  "protocol T = Q with a : R;\n"  // the base is broken
+                  "protocol U = T with a : R;\n"  // the base failed only because of Q
                   "claim P <= Q;\n"
                   "claim U <= S;\n"
                   "claim not Q =0 P;\n"
-                  "claim P <= Z;\n"),                     // 18:12
+                  "claim P <= Z;\n"),  // 18:12
             "6:20: expected a program in the agent item, found `;` [E0001]\n"
             "9:13: unknown agent 'd' in protocol 'P' [E0521]\n"
             "11:14: expected a protocol name in the protocol declaration, found `;` [E0001]\n"
@@ -182,13 +182,13 @@ TEST(BrokenDeclarations, ReBindingsKeepWhatTheBaseCouldNotCheck) {
                   "robot Blind has motor;\n"
                   "robot Both has motor, eye;\n"
                   "skill look uses eye;\n"
-                  "skill scan = look | ;\n"              // 6:21
+                  "skill scan = look | ;\n"  // 6:21
                   "protocol P {\n"
                   "  agent a : Both runs scan;\n"
                   "  agent b : Both runs look;\n"
                   "}\n"
-                  "protocol Q = P with a : Blind;\n"     // `a`'s demand is only partly known: not checked
-                  "protocol R = P with b : Blind;\n"),   // 12:25: `b` needs the eye Blind lacks
+                  "protocol Q = P with a : Blind;\n"    // `a`'s demand is only partly known: not checked
+                  "protocol R = P with b : Blind;\n"),  // 12:25: `b` needs the eye Blind lacks
             "6:21: expected a program in the skill declaration, found `;` [E0001]\n"
             "12:25: agent 'b' on robot 'Blind' needs 'eye', which the robot cannot serve [E0514]\n");
 }
@@ -230,8 +230,9 @@ TEST(FollowOnErrors, ARelationWrittenBackwardsIsNamed) {
 }
 
 TEST(FollowOnErrors, NoUnknownNamesAfterAnImportThatCannotBeRead) {
-  EXPECT_EQ(check("import \"no-such-file.iinv\";\nskill go uses motor;\nrobot r has motor;\n", fs::temp_directory_path()),
-            "1:8: cannot read imported file 'no-such-file.iinv' [E0101]\n");
+  EXPECT_EQ(
+      check("import \"no-such-file.iinv\";\nskill go uses motor;\nrobot r has motor;\n", fs::temp_directory_path()),
+      "1:8: cannot read imported file 'no-such-file.iinv' [E0101]\n");
 }
 
 // Forty agents on one robot short of one sensor: one E0514 naming them, not forty.
@@ -239,7 +240,8 @@ TEST(FollowOnErrors, AgentsShortOfTheSameResourceAreOneError) {
   std::string agents;
   for (int i = 0; i < 40; ++i) agents += (i ? ", " : "") + std::string("a") + std::to_string(i);
   EXPECT_EQ(check("resource eye : sensor;\nresource motor : effector;\nrobot blind has motor;\nskill look uses eye;\n"
-                  "protocol watch { agent " + agents + " : blind runs look; }\n"),
+                  "protocol watch { agent " +
+                  agents + " : blind runs look; }\n"),
             "5:24: agents 'a0', 'a1', 'a2', 'a3' and 36 more need 'eye' but robot 'blind' has nothing that serves it "
             "[E0514]\n");
 }

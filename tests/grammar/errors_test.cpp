@@ -11,13 +11,13 @@ namespace {
 
 TEST(Errors, SeveralErrorsInOneFileAreAllReported) {
   auto p = parse_text(
-      "resource a : ;\n"                      // 1: no kind, col 14
-      "resource b : sensor;\n"                // 2: fine
-      "skill repeat uses b;\n"                // 3: reserved word, col 7
-      "robot R has b\n"                       // 4: lost its `;` (after col 13), kept
-      "claim x <= y;\n"                       // 5: fine
-      "protocol p { agent r : R runs ; }\n"   // 6: no program, col 31; `p` is kept, without the item
-      "skill ok uses b;\n");                  // 7: fine
+      "resource a : ;\n"                     // 1: no kind, col 14
+      "resource b : sensor;\n"               // 2: fine
+      "skill repeat uses b;\n"               // 3: reserved word, col 7
+      "robot R has b\n"                      // 4: lost its `;` (after col 13), kept
+      "claim x <= y;\n"                      // 5: fine
+      "protocol p { agent r : R runs ; }\n"  // 6: no program, col 31; `p` is kept, without the item
+      "skill ok uses b;\n");                 // 7: fine
   EXPECT_EQ(p->messages(),
             "1:14: expected a resource kind in the resource declaration, found `;` [E0001]\n"
             "3:7: `repeat` is a reserved word and cannot be used as a skill name in the skill declaration "
@@ -48,8 +48,8 @@ TEST(Errors, MissingSemicolonBeforeADeclarationKeepsTheDeclaration) {
   auto p = parse_text(
       "resource motor : effector   # the drive\n"  // `effector` ends at column 25
       "robot r has motor;\n"
-      "skill go uses motor\n"                     // `motor` ends at column 19
-      "claim go <= go");                          // end of file: `go` ends at column 15
+      "skill go uses motor\n"  // `motor` ends at column 19
+      "claim go <= go");       // end of file: `go` ends at column 15
   EXPECT_EQ(p->messages(),
             "1:26: expected ';' after the resource declaration, found the reserved word `robot` [E0001]\n"
             "3:20: expected ';' after the skill declaration, found the reserved word `claim` [E0001]\n"
@@ -69,7 +69,7 @@ TEST(Errors, MissingSemicolonBeforeADeclarationKeepsTheDeclaration) {
 TEST(Errors, MissingSemicolonInAProtocolKeepsTheItem) {
   auto p = parse_text(
       "protocol p {\n"
-      "  agent a : R runs x\n"    // before `link`: column 21
+      "  agent a : R runs x\n"      // before `link`: column 21
       "  link a -> b : l bits 2\n"  // before `}`: column 25
       "}\n"
       "protocol q = p with a : S\n"  // before `claim`: column 26
@@ -95,7 +95,7 @@ TEST(Errors, RecoveryInsideABlockSkipsOneItem) {
   auto p = parse_text(
       "protocol p {\n"
       "  agent r : R runs a;\n"
-      "  link r => s : x;\n"  // 3:10
+      "  link r => s : x;\n"      // 3:10
       "  agent s : R runs (b;\n"  // 4:22
       "  couple r, s through box;\n"
       "}\n"
@@ -213,9 +213,9 @@ TEST(Errors, BinaryGarbageGivesErrorsButNoCrash) {
   EXPECT_EQ(p->diags.items()[0].message, "expected a declaration, found the byte 0x00");
   // Seeded, so a failure repeats; the alphabet mixes the language's own tokens with raw bytes.
   std::mt19937 random(20240601);
-  const std::vector<std::string> pieces = {"skill", "a", "=", ";", "(", ")", "{", "}", "repeat", "if", "then",
-                                           "else", "until", "|", "->", "<->", ",", ":", "\"", "#", "\n", "1",
-                                           "..", "protocol", "claim", "<=", "+", "cm", "\xff", "\0", " "};
+  const std::vector<std::string> pieces = {
+      "skill", "a", "=",  ";", "(",  ")", "{",  "}",        "repeat", "if", "then", "else", "until", "|",  "->", "<->",
+      ",",     ":", "\"", "#", "\n", "1", "..", "protocol", "claim",  "<=", "+",    "cm",   "\xff",  "\0", " "};
   for (int round = 0; round < 300; ++round) {
     std::string text;
     const int length = static_cast<int>(random() % 60);

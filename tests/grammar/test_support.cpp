@@ -49,18 +49,12 @@ std::string show_children(const ast::Expr& e) {
 
 std::string show(const ast::Expr& e) {
   switch (e.kind) {
-    case ast::ExprKind::skill:
-      return e.name.text + (e.label ? "(" + e.label->text + ")" : "");
-    case ast::ExprKind::skip:
-      return "skip";
-    case ast::ExprKind::sequence:
-      return "seq(" + show_children(e) + ")";
-    case ast::ExprKind::parallel:
-      return "par(" + show_children(e) + ")";
-    case ast::ExprKind::until:
-      return "until(" + show_children(e) + "; " + show_condition(e.condition) + ")";
-    case ast::ExprKind::repeat:
-      return "repeat(" + show_children(e) + ")";
+    case ast::ExprKind::skill: return e.name.text + (e.label ? "(" + e.label->text + ")" : "");
+    case ast::ExprKind::skip: return "skip";
+    case ast::ExprKind::sequence: return "seq(" + show_children(e) + ")";
+    case ast::ExprKind::parallel: return "par(" + show_children(e) + ")";
+    case ast::ExprKind::until: return "until(" + show_children(e) + "; " + show_condition(e.condition) + ")";
+    case ast::ExprKind::repeat: return "repeat(" + show_children(e) + ")";
     case ast::ExprKind::if_then_else: {
       std::string out = "if(" + show_condition(e.condition);
       for (const auto& c : e.children) out += "; " + show(c);

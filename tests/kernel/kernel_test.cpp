@@ -2,8 +2,8 @@
 // hand; every expected count below is derived in the comment next to it.
 #include <gtest/gtest.h>
 
-#include "driver/check.hpp"
 #include "codec/certificate_json.hpp"
+#include "driver/check.hpp"
 #include "kernel/kernel.hpp"
 
 namespace iinv::kernel {

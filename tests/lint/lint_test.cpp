@@ -22,8 +22,7 @@ const std::string base = "resource motor : effector;\nskill push uses motor;\nsk
 
 TEST(Lint, ANameNothingUsesInASpecWithClaims) {
   // sonar (line 4) is declared and named nowhere else; motor, push and pull are used.
-  EXPECT_EQ(found(base + "resource sonar : sensor;\nclaim push <=0 pull;\n"),
-            std::vector<std::string>{"W0611 4:10"});
+  EXPECT_EQ(found(base + "resource sonar : sensor;\nclaim push <=0 pull;\n"), std::vector<std::string>{"W0611 4:10"});
 }
 
 TEST(Lint, ALibraryWithoutClaimsIsNotLinted) { EXPECT_TRUE(found(base + "resource sonar : sensor;\n").empty()); }

@@ -10,7 +10,9 @@
 namespace iinv::lsp {
 namespace {
 
-std::string frame(const std::string& body) { return "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body; }
+std::string frame(const std::string& body) {
+  return "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+}
 
 std::vector<json> replies(const std::string& bytes) {
   std::istringstream in(bytes);
@@ -38,7 +40,8 @@ std::pair<int, std::vector<json>> serve(const std::string& session) {
 const std::string init = frame(R"({"jsonrpc":"2.0","id":1,"method":"initialize","params":{"capabilities":{}}})");
 
 TEST(FrameReader, ReadsConsecutiveMessagesWithOtherHeadersAndBareLineFeeds) {
-  std::istringstream in(frame(R"({"a":1})") + "Content-Type: application/vscode-jsonrpc; charset=utf-8\nContent-Length: 7\n\n{\"b\":2}");
+  std::istringstream in(frame(R"({"a":1})") +
+                        "Content-Type: application/vscode-jsonrpc; charset=utf-8\nContent-Length: 7\n\n{\"b\":2}");
   FrameReader r(in);
   EXPECT_EQ(r.next().body, json({{"a", 1}}));
   EXPECT_EQ(r.next().body, json({{"b", 2}}));
@@ -79,12 +82,13 @@ TEST(Session, RequestsBeforeInitializeAreRefusedWithServerNotInitialized) {
 }
 
 TEST(Session, EveryMalformedMessageGetsItsOwnErrorAndTheSessionGoesOn) {
-  const std::string session = init + frame("{oops") + frame("[]") + frame(R"({"jsonrpc":"2.0","id":{"x":1},"method":"a"})") +
-                              frame(R"({"jsonrpc":"2.0","id":2})") + frame(R"({"jsonrpc":"2.0","id":3,"method":4})") +
-                              frame(R"({"jsonrpc":"2.0","id":4,"method":"no/such"})") +
-                              frame(R"({"jsonrpc":"2.0","method":"no/such/notification"})") +
-                              frame(R"({"jsonrpc":"2.0","id":5,"method":"textDocument/hover","params":{"textDocument":{"uri":1}}})") +
-                              frame(R"({"jsonrpc":"2.0","id":6,"method":"shutdown"})") + frame(R"({"jsonrpc":"2.0","method":"exit"})");
+  const std::string session =
+      init + frame("{oops") + frame("[]") + frame(R"({"jsonrpc":"2.0","id":{"x":1},"method":"a"})") +
+      frame(R"({"jsonrpc":"2.0","id":2})") + frame(R"({"jsonrpc":"2.0","id":3,"method":4})") +
+      frame(R"({"jsonrpc":"2.0","id":4,"method":"no/such"})") +
+      frame(R"({"jsonrpc":"2.0","method":"no/such/notification"})") +
+      frame(R"({"jsonrpc":"2.0","id":5,"method":"textDocument/hover","params":{"textDocument":{"uri":1}}})") +
+      frame(R"({"jsonrpc":"2.0","id":6,"method":"shutdown"})") + frame(R"({"jsonrpc":"2.0","method":"exit"})");
   auto [code, out] = serve(session);
   ASSERT_EQ(out.size(), 8u);  // initialize, 5 errors (the bare reply {id:2} is ignored), hover error, shutdown
   EXPECT_TRUE(out[0]["result"].contains("capabilities"));
@@ -112,7 +116,10 @@ TEST(Session, RequestsAfterShutdownAreInvalidAndExitWithoutShutdownIsOne) {
 }
 
 TEST(Session, RequestsOnADocumentNotOpenAreInvalidParams) {
-  auto [code, out] = serve(init + frame(R"({"jsonrpc":"2.0","id":2,"method":"textDocument/hover","params":{"textDocument":{"uri":"file:///nowhere.iinv"},"position":{"line":0,"character":0}}})"));
+  auto [code, out] = serve(
+      init +
+      frame(
+          R"({"jsonrpc":"2.0","id":2,"method":"textDocument/hover","params":{"textDocument":{"uri":"file:///nowhere.iinv"},"position":{"line":0,"character":0}}})"));
   ASSERT_EQ(out.size(), 2u);
   EXPECT_EQ(out[1]["error"]["code"], error_code::invalid_params);
   EXPECT_NE(out[1]["error"]["message"].get<std::string>().find("not open"), std::string::npos);

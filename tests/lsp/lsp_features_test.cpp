@@ -76,8 +76,9 @@ TEST_F(LspFeatures, AnUnknownNameIsReportedWithItsCodeSpanHelpAndSuggestion) {
   EXPECT_EQ(d[0]["relatedInformation"][0]["location"]["range"], range(lib_text, "sonar"));
 
   // The quick fix replaces the name with the suggestion.
-  const json actions = c.request("textDocument/codeAction",
-                                 {{"textDocument", {{"uri", LspClient::uri(file)}}}, {"range", d[0]["range"]}, {"context", {{"diagnostics", d}}}});
+  const json actions = c.request(
+      "textDocument/codeAction",
+      {{"textDocument", {{"uri", LspClient::uri(file)}}}, {"range", d[0]["range"]}, {"context", {{"diagnostics", d}}}});
   ASSERT_EQ(actions["result"].size(), 1u);
   const json edit = actions["result"][0]["edit"]["changes"][LspClient::uri(file)][0];
   EXPECT_EQ(edit["newText"], "sonar");
@@ -154,14 +155,18 @@ TEST_F(LspFeatures, HoverOnASkillShowsItsPeakDemandAndTheLaws) {
   const std::string h = hover(c, main_, position(main_text, "Pusher    ="));
   // prim-push | align: the effectors are exclusive and add, orientation (a sensor) is shared.
   EXPECT_NE(h.find("peak demand D(Pusher) = {orientation, rotate-motor, translate-motor}"), std::string::npos) << h;
-  EXPECT_NE(h.find("by the law of '|': exclusive resources add up, shared ones take the most either part needs"), std::string::npos) << h;
-  EXPECT_NE(h.find("D(align) = {orientation, rotate-motor}   by its uses list (a primitive skill)"), std::string::npos) << h;
+  EXPECT_NE(h.find("by the law of '|': exclusive resources add up, shared ones take the most either part needs"),
+            std::string::npos)
+      << h;
+  EXPECT_NE(h.find("D(align) = {orientation, rotate-motor}   by its uses list (a primitive skill)"), std::string::npos)
+      << h;
 }
 
 TEST_F(LspFeatures, HoverOnARobotAProtocolAndAnAgent) {
   LspClient& c = open_main();
   const std::string robot = hover(c, main_, position(main_text, "Lily"));
-  EXPECT_NE(robot.find("**robot Lily** has bumper-8, path-info, rotate-motor, translate-motor"), std::string::npos) << robot;
+  EXPECT_NE(robot.find("**robot Lily** has bumper-8, path-info, rotate-motor, translate-motor"), std::string::npos)
+      << robot;
   EXPECT_NE(robot.find("cost 4 (4 instances)"), std::string::npos) << robot;
   const std::string protocol = hover(c, main_, position(main_text, "pusher-steerer <=0"));
   EXPECT_NE(protocol.find("signature of pusher-steerer"), std::string::npos) << protocol;
@@ -173,7 +178,8 @@ TEST_F(LspFeatures, HoverOnARobotAProtocolAndAnAgent) {
 TEST_F(LspFeatures, PositionsOutOfRangeGiveNothingAndBadOnesAnError) {
   LspClient& c = open_main();
   EXPECT_TRUE(c.request("textDocument/hover", at(main_, {{"line", 9999}, {"character", 0}}))["result"].is_null());
-  EXPECT_TRUE(c.request("textDocument/hover", at(main_, {{"line", 1}, {"character", 4000000000u}}))["result"].is_null());
+  EXPECT_TRUE(
+      c.request("textDocument/hover", at(main_, {{"line", 1}, {"character", 4000000000u}}))["result"].is_null());
   EXPECT_EQ(c.request("textDocument/hover", at(main_, {{"line", -1}, {"character", 0}}))["error"]["code"], -32602);
   EXPECT_TRUE(c.request("textDocument/definition", at(main_, {{"line", 99}, {"character", 99}}))["result"].is_null());
 }
@@ -223,7 +229,9 @@ TEST_F(LspFeatures, RenameEditsEveryFileAndRefusesKeywordsAndClashes) {
   EXPECT_EQ(changes[LspClient::uri(main_)][0]["newText"], "turn-motor");
 
   auto refused = [&](const json& pos, const std::string& name) {
-    const json e = c.request("textDocument/rename", {{"textDocument", {{"uri", LspClient::uri(main_)}}}, {"position", pos}, {"newName", name}});
+    const json e =
+        c.request("textDocument/rename",
+                  {{"textDocument", {{"uri", LspClient::uri(main_)}}}, {"position", pos}, {"newName", name}});
     EXPECT_TRUE(e.contains("error")) << name << ": " << e.dump();
     return e.value("error", json::object()).value("message", "");
   };
@@ -233,17 +241,24 @@ TEST_F(LspFeatures, RenameEditsEveryFileAndRefusesKeywordsAndClashes) {
   EXPECT_NE(refused(position(main_text, "skill"), "x").find("no name here"), std::string::npos);
   // Agents are local to their protocol: `r` of single-robot does not clash with anything elsewhere.
   const json agent = c.request("textDocument/rename", {{"textDocument", {{"uri", LspClient::uri(main_)}}},
-                                                       {"position", position(main_text, "pusher  :")}, {"newName", "shover"}});
+                                                       {"position", position(main_text, "pusher  :")},
+                                                       {"newName", "shover"}});
   EXPECT_EQ(agent["result"]["changes"][LspClient::uri(main_)].size(), 2u);  // the agent and the coupling
   EXPECT_TRUE(c.request("textDocument/prepareRename", at(main_, position(main_text, "protocol")))["result"].is_null());
 }
 
 TEST_F(LspFeatures, DocumentAndWorkspaceSymbols) {
   LspClient& c = open_main();
-  const json s = c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", LspClient::uri(main_)}}}})["result"];
+  const json s =
+      c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", LspClient::uri(main_)}}}})["result"];
   std::vector<std::string> names;
   for (const json& x : s) names.push_back(x["name"]);
-  const std::vector<std::string> expected = {"prim-push", "align", "steer", "Pusher", "single-robot", "pusher-steerer",
+  const std::vector<std::string> expected = {"prim-push",
+                                             "align",
+                                             "steer",
+                                             "Pusher",
+                                             "single-robot",
+                                             "pusher-steerer",
                                              "claim pusher-steerer <=0 single-robot",
                                              "claim pusher-steerer <=0 single-robot + rotate-motor minimal"};
   EXPECT_EQ(names, expected);
@@ -267,7 +282,8 @@ TEST_F(LspFeatures, CompletionOffersWhatThePlaceExpects) {
     return out;
   };
   const auto kinds = labels("resource x : \n", ": ", 2);
-  EXPECT_EQ(kinds, (std::set<std::string>{"sensor", "effector", "state", "computation", "communication", "clock", "mechanics"}));
+  EXPECT_EQ(kinds, (std::set<std::string>{"sensor", "effector", "state", "computation", "communication", "clock",
+                                          "mechanics"}));
   const auto resources = labels("import \"lib.iinv\";\nrobot R has so", "has so", 6);
   EXPECT_EQ(resources, (std::set<std::string>{"sonar"}));
   const auto units = labels("part p { (3c", "(3c", 3);
@@ -276,13 +292,15 @@ TEST_F(LspFeatures, CompletionOffersWhatThePlaceExpects) {
   const auto program = labels("import \"main.iinv\";\nprotocol q { agent a : Lily runs ", "runs ", 5);
   EXPECT_EQ(program, (std::set<std::string>{"prim-push", "align", "steer", "Pusher", "repeat", "if", "then", "else",
                                             "until", "skip", "not", "and", "or"}));
-  EXPECT_EQ(labels("import \"main.iinv\";\nprotocol q { agent a : Lily runs p", "runs p", 6), (std::set<std::string>{"prim-push"}));
+  EXPECT_EQ(labels("import \"main.iinv\";\nprotocol q { agent a : Lily runs p", "runs p", 6),
+            (std::set<std::string>{"prim-push"}));
 }
 
 TEST_F(LspFeatures, ClaimVerdictsArriveAsCodeLensesAndAChangeReplacesThem) {
   LspClient& c = open_main({{"workspace", {{"codeLens", {{"refreshSupport", true}}}}}});
   c.wait_for("workspace/codeLens/refresh");
-  const json lenses = c.request("textDocument/codeLens", {{"textDocument", {{"uri", LspClient::uri(main_)}}}})["result"];
+  const json lenses =
+      c.request("textDocument/codeLens", {{"textDocument", {{"uri", LspClient::uri(main_)}}}})["result"];
   ASSERT_EQ(lenses.size(), 2u);
   EXPECT_EQ(lenses[0]["range"]["start"], position(main_text, "claim"));
   // Two robots each need a rotate-motor where one robot had one (specs/cornell.iinv, the pusher-steerer).
@@ -337,16 +355,18 @@ TEST_F(LspFeatures, FormattingIsIinvFmtsLayoutAsOneEdit) {
   EXPECT_EQ(format(main_)["result"], json::array());
 
   // Spacing and indentation by the rules of docs/language.md ("Layout and `iinv fmt`"), written out by hand.
-  const std::string messy = "import \"lib.iinv\";\nskill go uses   translate-motor ;\nprotocol p {\n"
-                            "agent a:Lily runs repeat go;}\n";
+  const std::string messy =
+      "import \"lib.iinv\";\nskill go uses   translate-motor ;\nprotocol p {\n"
+      "agent a:Lily runs repeat go;}\n";
   const auto file = write("messy.iinv", messy);
   c.open(file, messy);
   const json edits = format(file)["result"];
   ASSERT_EQ(edits.size(), 1u) << edits.dump(2);
   EXPECT_EQ(edits[0]["range"]["start"], json({{"line", 0}, {"character", 0}}));
   EXPECT_EQ(edits[0]["range"]["end"], json({{"line", 4}, {"character", 0}}));
-  EXPECT_EQ(edits[0]["newText"],
-            "import \"lib.iinv\";\nskill go uses translate-motor;\nprotocol p {\n  agent a : Lily runs repeat go;\n}\n");
+  EXPECT_EQ(
+      edits[0]["newText"],
+      "import \"lib.iinv\";\nskill go uses translate-motor;\nprotocol p {\n  agent a : Lily runs repeat go;\n}\n");
 
   // A document that does not parse has no layout to keep: the request fails and says why.
   const std::string broken = "resource a : ;\n";

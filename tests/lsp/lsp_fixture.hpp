@@ -46,7 +46,8 @@ class LspTest : public ::testing::Test {
     if (at == std::string::npos) throw std::runtime_error("'" + needle + "' not in the text");
     at += static_cast<std::size_t>(shift);
     const std::size_t line_start = text.rfind('\n', at == 0 ? 0 : at - 1);
-    const std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    const std::size_t line =
+        static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
     const std::size_t column = line_start == std::string::npos ? at : at - line_start - 1;
     return {{"line", line}, {"character", column}};
   }

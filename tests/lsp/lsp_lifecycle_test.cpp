@@ -7,7 +7,8 @@ namespace {
 
 TEST_F(LspTest, InitializeShutdownExitEndsWithZero) {
   LspClient c(dir_);
-  const json r = c.request("initialize", {{"processId", nullptr}, {"rootUri", nullptr}, {"capabilities", json::object()}});
+  const json r =
+      c.request("initialize", {{"processId", nullptr}, {"rootUri", nullptr}, {"capabilities", json::object()}});
   const json& caps = r["result"]["capabilities"];
   EXPECT_EQ(caps["textDocumentSync"]["change"], 1);  // full text
   EXPECT_EQ(caps["positionEncoding"], "utf-16");     // the client offered nothing else
@@ -19,7 +20,8 @@ TEST_F(LspTest, InitializeShutdownExitEndsWithZero) {
 
 TEST_F(LspTest, Utf8IsChosenWhenTheClientOffersIt) {
   LspClient c(dir_);
-  const json r = c.request("initialize", {{"capabilities", {{"general", {{"positionEncodings", {"utf-16", "utf-8"}}}}}}});
+  const json r =
+      c.request("initialize", {{"capabilities", {{"general", {{"positionEncodings", {"utf-16", "utf-8"}}}}}}});
   EXPECT_EQ(r["result"]["capabilities"]["positionEncoding"], "utf-8");
 }
 
@@ -53,7 +55,8 @@ TEST_F(LspTest, AServerWhoseClientStopsReadingIsNotKilledByAClosedPipe) {
   LspClient& c = start();
   c.close_output();
   // Replies to a closed pipe: the writes fail (SIGPIPE is ignored) and the server serves on to the end.
-  for (int i = 0; i < 5; ++i) c.send({{"jsonrpc", "2.0"}, {"id", 100 + i}, {"method", "workspace/symbol"}, {"params", {{"query", ""}}}});
+  for (int i = 0; i < 5; ++i)
+    c.send({{"jsonrpc", "2.0"}, {"id", 100 + i}, {"method", "workspace/symbol"}, {"params", {{"query", ""}}}});
   c.close_input();
   EXPECT_EQ(c.wait_exit(10s), 1);  // not 128 + SIGPIPE
 }

@@ -7,10 +7,10 @@
 #include <numbers>
 #include <random>
 
-#include "ratchet_part.hpp"
 #include "mems/actuator_array.hpp"
 #include "mems/array_error.hpp"
 #include "mems/squeeze_field.hpp"
+#include "ratchet_part.hpp"
 
 using namespace iinv::mems;
 

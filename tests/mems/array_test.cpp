@@ -6,11 +6,11 @@
 #include <numbers>
 #include <random>
 
-#include "ratchet_part.hpp"
 #include "mems/actuator_array.hpp"
 #include "mems/array_slack.hpp"
 #include "mems/equilibria.hpp"
 #include "mems/planner.hpp"
+#include "ratchet_part.hpp"
 
 using namespace iinv::mems;
 constexpr double pi = std::numbers::pi;
@@ -33,7 +33,8 @@ TEST(Array, ScanlineMatchesEveryCellBaseline) {
   std::mt19937_64 generator(7);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int trial = 0; trial < 40; ++trial) {
-    const Pose pose{array.centre() + Point(unit(generator) - 0.5, unit(generator) - 0.5) * 2e-3, unit(generator) * 2 * pi};
+    const Pose pose{array.centre() + Point(unit(generator) - 0.5, unit(generator) - 0.5) * 2e-3,
+                    unit(generator) * 2 * pi};
     const SqueezeLine line{unit(generator) * pi, (unit(generator) - 0.5) * 2e-3};
     const auto outline = outline_at(part, pose);
     const Wrench fast = array_wrench(array, line, outline, pose.position);
@@ -58,7 +59,8 @@ TEST(Array, OneSidedFieldPushesWithEveryCell) {
 
 TEST(Array, BroadcastBudgetByHand) {
   // 100 x 110 cells of 180 x 240 um: diagonal hypot(19.8, 24) mm = 31.113 mm; pitch / diagonal = 5.785e-3 rad, so
-  // pi / 5.785e-3 = 543 angle levels -> 10 bits; offsets at half a pitch (90 um) over 31.113 mm: 346.7 levels -> 9 bits.
+  // pi / 5.785e-3 = 543 angle levels -> 10 bits; offsets at half a pitch (90 um) over 31.113 mm: 346.7 levels -> 9
+  // bits.
   ArrayGeometry array;
   array.rows = 100;
   array.columns = 110;

@@ -10,12 +10,12 @@ namespace {
 
 int run(std::vector<std::string> arguments) {
   CLI::App app("mems");
-  iinv::mems::register_mems_commands(app, [](const std::string& name, std::string& error)
-                                              -> std::optional<std::vector<Eigen::Vector2d>> {
-    if (name == "bar") return std::vector<Eigen::Vector2d>{{0, 0}, {4e-3, 0}, {4e-3, 2e-3}, {0, 2e-3}};
-    error = "no part named '" + name + "'";
-    return std::nullopt;
-  });
+  iinv::mems::register_mems_commands(
+      app, [](const std::string& name, std::string& error) -> std::optional<std::vector<Eigen::Vector2d>> {
+        if (name == "bar") return std::vector<Eigen::Vector2d>{{0, 0}, {4e-3, 0}, {4e-3, 2e-3}, {0, 2e-3}};
+        error = "no part named '" + name + "'";
+        return std::nullopt;
+      });
   std::vector<const char*> argv{"mems"};
   for (const auto& a : arguments) argv.push_back(a.c_str());
   try {
@@ -36,7 +36,8 @@ TEST(Commands, PlanAndEquilibriaSucceed) {
   EXPECT_TRUE(std::filesystem::exists(picture));
   EXPECT_EQ(run({"equilibria", "--part", "bar", "--device", "gripper", "--format", "json"}), 0);
   EXPECT_EQ(run({"simulate", "--polygon", parts + "ratchet.json", "--cells", "7000", "--trials", "3", "-o",
-                 (std::filesystem::temp_directory_path() / "iinv_mems_sim.png").string()}), 0);
+                 (std::filesystem::temp_directory_path() / "iinv_mems_sim.png").string()}),
+            0);
   EXPECT_EQ(run({"sort", "--polygon", parts + "sorting-set.json"}), 0);
   EXPECT_EQ(run({"sort", "--polygon", parts + "sorting-set.json", "--grid", "36", "--format", "json"}), 0);
 }

@@ -59,7 +59,8 @@ TEST(Degenerate, EquilibriumAtZeroIsFoundOnce) {
   // A 4 x 2 bar with its long side along x: theta = 0 is stable (a/b = 2 > sqrt(3/2), see equilibria_test) and lies on
   // the period's boundary; it is listed once, as is the unstable angle pi/2, rotated or not.
   for (double phi : {0.0, 1e-9, -1e-9}) {
-    const auto analysis = analyse(*validate_polygon(transformed(rectangle(4, 2), phi, {0, 0})).polygon, Device::squeeze_field);
+    const auto analysis =
+        analyse(*validate_polygon(transformed(rectangle(4, 2), phi, {0, 0})).polygon, Device::squeeze_field);
     ASSERT_EQ(analysis.equilibria.size(), 2u) << phi;
     for (const Equilibrium& e : analysis.equilibria) {
       const double expected = std::fmod(phi + (e.stable ? pi : 1.5 * pi), pi);
@@ -94,7 +95,8 @@ TEST(Degenerate, JsonErrorsHaveLineAndColumn) {
   EXPECT_EQ(error.substr(0, 4), "2:3:") << error;
   EXPECT_FALSE(parse_parts_json("{\"polygon\": [[0, 0],\n  [1e400, 1], [1, 0]]}", error));
   EXPECT_EQ(error.substr(0, 4), "2:4:") << error;
-  const auto parts = parse_parts_json("{\"parts\": [\n {\"polygon\": [[0, 0], [1, 0], [0, 1]]},\n  {\"polygon\": []}]}", error);
+  const auto parts =
+      parse_parts_json("{\"parts\": [\n {\"polygon\": [[0, 0], [1, 0], [0, 1]]},\n  {\"polygon\": []}]}", error);
   ASSERT_TRUE(parts);
   EXPECT_EQ((*parts)[1].line, 3);
   EXPECT_EQ((*parts)[1].column, 4);

@@ -35,8 +35,8 @@ double circular_distance(double a, double b, double period) {
 
 // The ratchet-shaped part: a 4 x 3 mm block with three 1 mm saw teeth on its top face (no symmetry), metres.
 std::vector<Point> ratchet() {
-  return {{0, 0},          {4e-3, 0},   {4e-3, 3e-3}, {3e-3, 4e-3}, {3e-3, 3e-3},
-          {2e-3, 4e-3},  {2e-3, 3e-3}, {1e-3, 4e-3}, {1e-3, 3e-3}, {0, 4e-3}};
+  return {{0, 0},       {4e-3, 0},    {4e-3, 3e-3}, {3e-3, 4e-3}, {3e-3, 3e-3},
+          {2e-3, 4e-3}, {2e-3, 3e-3}, {1e-3, 4e-3}, {1e-3, 3e-3}, {0, 4e-3}};
 }
 
 void expect_plan_verified(const Polygon& part, Device device, std::size_t expected_length) {
@@ -196,7 +196,8 @@ RC_GTEST_PROP(EquilibriaProperty, RotatingThePartShiftsTheEquilibria, ()) {
     vertices.emplace_back(radius * std::cos(angle), radius * std::sin(angle));
   }
   const auto base = analyse(*validate_polygon(vertices).polygon, Device::squeeze_field);
-  const auto turned = analyse(*validate_polygon(transformed(vertices, phi, {0.3, -0.2})).polygon, Device::squeeze_field);
+  const auto turned =
+      analyse(*validate_polygon(transformed(vertices, phi, {0.3, -0.2})).polygon, Device::squeeze_field);
   RC_ASSERT(base.equilibria.size() == turned.equilibria.size());
   for (const auto& e : base.equilibria) {
     bool found = false;

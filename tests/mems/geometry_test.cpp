@@ -36,10 +36,10 @@ TEST(Polygon, RepeatedAndCollinearVerticesAreRemoved) {
 
 TEST(Polygon, RejectsBadInput) {
   EXPECT_FALSE(validate_polygon({{0, 0}, {1, 0}}).polygon);
-  EXPECT_FALSE(validate_polygon({{0, 0}, {1, 1}, {2, 2}}).polygon);                      // zero area
-  EXPECT_FALSE(validate_polygon({{0, 0}, {1, 1}, {1, 0}, {0, 1}}).polygon);              // bow tie
-  EXPECT_FALSE(validate_polygon({{0, 0}, {NAN, 0}, {1, 1}}).polygon);                    // not finite
-  EXPECT_FALSE(validate_polygon({{0, 0}, {2, 0}, {2, 2}, {1, 0}, {0, 2}}).polygon);      // touches itself
+  EXPECT_FALSE(validate_polygon({{0, 0}, {1, 1}, {2, 2}}).polygon);                  // zero area
+  EXPECT_FALSE(validate_polygon({{0, 0}, {1, 1}, {1, 0}, {0, 1}}).polygon);          // bow tie
+  EXPECT_FALSE(validate_polygon({{0, 0}, {NAN, 0}, {1, 1}}).polygon);                // not finite
+  EXPECT_FALSE(validate_polygon({{0, 0}, {2, 0}, {2, 2}, {1, 0}, {0, 2}}).polygon);  // touches itself
   EXPECT_FALSE(validate_polygon({}).polygon);
 }
 
@@ -67,7 +67,8 @@ TEST(SqueezeField, BisectingOffsetAndPotentialOfARectangle) {
   auto part = *validate_polygon(transformed(rectangle(2 * a, 2 * b), 0.0, {5.0, -3.0})).polygon;
   for (double theta : {0.0, 0.1, 0.3, 0.4}) {
     auto state = squeeze_state(part, theta);
-    const double expected = 2 * a * b * b * std::cos(theta) + (2 * a * a * a / 3) * std::pow(std::sin(theta), 2) / std::cos(theta);
+    const double expected =
+        2 * a * b * b * std::cos(theta) + (2 * a * a * a / 3) * std::pow(std::sin(theta), 2) / std::cos(theta);
     EXPECT_NEAR(state.potential, expected, 1e-12) << theta;
     EXPECT_NEAR(state.area_below, 4.0, 1e-12);
     // The bisecting line passes through the centre (5, -3): c = n . (5, -3).

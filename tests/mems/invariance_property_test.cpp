@@ -10,9 +10,9 @@
 #include <sstream>
 
 #include "long_double_method.hpp"
-#include "random_parts.hpp"
 #include "mems/equilibria.hpp"
 #include "mems/planner.hpp"
+#include "random_parts.hpp"
 
 using namespace iinv::mems;
 using iinv::mems::testing::random_part;
@@ -117,7 +117,9 @@ void check_device(const std::vector<Point>& vertices, Device device) {
     if (device == Device::squeeze_field) {
       long double area = 0;
       for (std::size_t k = 0; k < centred.size(); ++k)
-        area += (centred[k].x * centred[(k + 1) % centred.size()].y - centred[k].y * centred[(k + 1) % centred.size()].x) / 2;
+        area +=
+            (centred[k].x * centred[(k + 1) % centred.size()].y - centred[k].y * centred[(k + 1) % centred.size()].x) /
+            2;
       RC_ASSERT(sign * long_double_method::squeeze_moment(centred, area, e.angle - delta) < 0);
       RC_ASSERT(sign * long_double_method::squeeze_moment(centred, area, e.angle + delta) > 0);
     } else {

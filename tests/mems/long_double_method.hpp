@@ -109,7 +109,8 @@ struct Root {
 inline std::vector<Root> squeeze_equilibria(const std::vector<iinv::mems::Point>& vertices, int steps) {
   const auto v = centred(vertices);
   Real area = 0;
-  for (std::size_t i = 0; i < v.size(); ++i) area += (v[i].x * v[(i + 1) % v.size()].y - v[i].y * v[(i + 1) % v.size()].x) / 2;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    area += (v[i].x * v[(i + 1) % v.size()].y - v[i].y * v[(i + 1) % v.size()].x) / 2;
   std::vector<Real> m(static_cast<std::size_t>(steps));
   for (int i = 0; i < steps; ++i) m[static_cast<std::size_t>(i)] = squeeze_moment(v, area, pi * i / steps);
   std::vector<Root> roots;
@@ -119,7 +120,8 @@ inline std::vector<Root> squeeze_equilibria(const std::vector<iinv::mems::Point>
     if ((ma < 0) == (mb < 0)) continue;
     for (int k = 0; k < 60; ++k) {
       const Real c = (a + b) / 2;
-      if ((squeeze_moment(v, area, c) < 0) == (ma < 0)) a = c; else b = c;
+      if ((squeeze_moment(v, area, c) < 0) == (ma < 0)) a = c;
+      else b = c;
     }
     roots.push_back({static_cast<double>(std::fmod((a + b) / 2, pi)), ma < 0});
   }
@@ -140,7 +142,8 @@ inline std::vector<Root> gripper_equilibria(const std::vector<iinv::mems::Point>
     Real a = pi * (i - 1) / steps, b = pi * (i + 1) / steps;
     for (int k = 0; k < 80; ++k) {
       const Real x1 = b - ratio * (b - a), x2 = a + ratio * (b - a);
-      if (sign * width(v, x1) < sign * width(v, x2)) b = x2; else a = x1;
+      if (sign * width(v, x1) < sign * width(v, x2)) b = x2;
+      else a = x1;
     }
     Real angle = std::fmod((a + b) / 2, pi);
     if (angle < 0) angle += pi;

@@ -1,13 +1,13 @@
 // Tests of the PLplot wrapper: files appear atomically, invalid figures are rejected before PLplot runs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
-#include <algorithm>
 
 #include "plot/plot.hpp"
 

@@ -5,8 +5,16 @@
 namespace iinv::mems::testing {
 
 inline Polygon ratchet_part() {
-  return *validate_polygon({{0, 0}, {4e-3, 0}, {4e-3, 3e-3}, {3e-3, 4e-3}, {3e-3, 3e-3}, {2e-3, 4e-3},
-                            {2e-3, 3e-3}, {1e-3, 4e-3}, {1e-3, 3e-3}, {0, 4e-3}})
+  return *validate_polygon({{0, 0},
+                            {4e-3, 0},
+                            {4e-3, 3e-3},
+                            {3e-3, 4e-3},
+                            {3e-3, 3e-3},
+                            {2e-3, 4e-3},
+                            {2e-3, 3e-3},
+                            {1e-3, 4e-3},
+                            {1e-3, 3e-3},
+                            {0, 4e-3}})
               .polygon;
 }
 

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "ratchet_part.hpp"
 #include "mems/actuator_array.hpp"
+#include "ratchet_part.hpp"
 
 using namespace iinv::mems;
 

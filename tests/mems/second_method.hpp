@@ -25,8 +25,10 @@ inline bool inside(const std::vector<iinv::mems::Point>& v, const iinv::mems::Po
 inline std::vector<iinv::mems::Point> grid_points(const std::vector<iinv::mems::Point>& v, int resolution) {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const auto& p : v) {
-    x0 = std::min(x0, p.x()); x1 = std::max(x1, p.x());
-    y0 = std::min(y0, p.y()); y1 = std::max(y1, p.y());
+    x0 = std::min(x0, p.x());
+    x1 = std::max(x1, p.x());
+    y0 = std::min(y0, p.y());
+    y1 = std::max(y1, p.y());
   }
   const double h = std::max(x1 - x0, y1 - y0) / resolution;
   std::vector<iinv::mems::Point> points;
@@ -51,7 +53,8 @@ inline double sampled_potential(const std::vector<iinv::mems::Point>& points, do
 inline std::vector<double> sampled_minima(const std::vector<iinv::mems::Point>& polygon, int resolution, int steps) {
   const auto points = grid_points(polygon, resolution);
   std::vector<double> u(static_cast<std::size_t>(steps));
-  for (int i = 0; i < steps; ++i) u[static_cast<std::size_t>(i)] = sampled_potential(points, std::numbers::pi * i / steps);
+  for (int i = 0; i < steps; ++i)
+    u[static_cast<std::size_t>(i)] = sampled_potential(points, std::numbers::pi * i / steps);
   std::vector<double> minima;
   for (int i = 0; i < steps; ++i) {
     const double a = u[static_cast<std::size_t>((i + steps - 1) % steps)], b = u[static_cast<std::size_t>(i)],

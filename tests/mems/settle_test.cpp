@@ -21,7 +21,8 @@ long double curvature(const Polygon& part, double theta) {
   const auto centred = long_double_method::centred(part.vertices());
   long double area = 0;
   for (std::size_t k = 0; k < centred.size(); ++k)
-    area += (centred[k].x * centred[(k + 1) % centred.size()].y - centred[k].y * centred[(k + 1) % centred.size()].x) / 2;
+    area +=
+        (centred[k].x * centred[(k + 1) % centred.size()].y - centred[k].y * centred[(k + 1) % centred.size()].x) / 2;
   const long double h = 1e-4L;
   return long_double_method::squeeze_moment(centred, area, theta + h) -
          long_double_method::squeeze_moment(centred, area, theta - h);

@@ -99,8 +99,8 @@ RC_GTEST_PROP(Budgets, VerdictsAreExactOrUnknown, ()) {
   }
   const bool bits_ok = calc::match_channels(from.channels, to.channels).unmatched_bits == 0;
   c.bits = 0;
-  const bool truth = brute_serves(r, problem, c.additions) && bits_ok &&
-                     (!c.minimal || brute.least_additions.count(c.additions) > 0);
+  const bool truth =
+      brute_serves(r, problem, c.additions) && bits_ok && (!c.minimal || brute.least_additions.count(c.additions) > 0);
   prover::ProverOptions options;
   options.budget = *budgets();
   options.lp_from_counts = *rc::gen::element<std::size_t>(0, prover::default_lp_from_counts);

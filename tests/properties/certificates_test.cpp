@@ -146,7 +146,8 @@ RC_GTEST_PROP(Certificates, EveryMutatedCertificateIsRejected, ()) {
     }
     {
       json m = original;
-      m["directions"][0]["channels"]["unmatched_bits"] = m["directions"][0]["channels"]["unmatched_bits"].get<std::uint64_t>() + 1;
+      m["directions"][0]["channels"]["unmatched_bits"] =
+          m["directions"][0]["channels"]["unmatched_bits"].get<std::uint64_t>() + 1;
       RC_ASSERT(check_json(m).rejection == Rejection::channel_invalid);
     }
     if (!original["directions"][0]["groups"].empty()) {
@@ -227,7 +228,8 @@ RC_GTEST_PROP(Covering, BoundNeverExceedsTheCheapestCompletion, ()) {
   const calc::CoveringProblem problem = calc::make_covering_problem(p.model.resources, p.model.skills, pair.from, sig);
   calc::Measure measure;
   measure.unit_weights = *rc::gen::arbitrary<bool>();
-  if (*rc::gen::arbitrary<bool>() && p.model.resources.size() > 0) measure.extra[0] = *rc::gen::inRange<std::uint64_t>(1, 3);
+  if (*rc::gen::arbitrary<bool>() && p.model.resources.size() > 0)
+    measure.extra[0] = *rc::gen::inRange<std::uint64_t>(1, 3);
   const calc::DenseCovering dense(p.model.resources, problem, measure);
   std::vector<calc::Assignment> every;
   for_each_assignment(problem, [&](const calc::Assignment& x) { every.push_back(x); });
@@ -257,7 +259,8 @@ RC_GTEST_PROP(Covering, BoundNeverExceedsTheCheapestCompletion, ()) {
   for (const calc::Assignment& x : every) {
     bool agrees = true;
     for (std::size_t g = 0; g < x.size() && agrees; ++g) {
-      for (std::size_t c = 0; c < partial[g].size(); ++c) agrees = agrees && x[g][c] >= partial[g][c].lo && x[g][c] <= partial[g][c].hi;
+      for (std::size_t c = 0; c < partial[g].size(); ++c)
+        agrees = agrees && x[g][c] >= partial[g][c].lo && x[g][c] <= partial[g][c].hi;
     }
     if (agrees) cheapest = std::min(cheapest, dense.value(x));
   }

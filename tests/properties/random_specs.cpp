@@ -31,7 +31,8 @@ class SpecWriter {
     for (int r = 0; r < resource_count_; ++r) {
       const bool effector = chance(0.35);
       exclusive_.push_back(effector);
-      std::string line = fmt::format("resource r{} : {}", r, effector ? "effector" : (chance(0.5) ? "sensor" : "state"));
+      std::string line =
+          fmt::format("resource r{} : {}", r, effector ? "effector" : (chance(0.5) ? "sensor" : "state"));
       line += fmt::format(" cost {}", pick(0, 3));
       if (!effector) {
         // Provides point at earlier shared resources (chains), and now and then at a later one (cycles).
@@ -118,13 +119,16 @@ class SpecWriter {
       const std::string name = fmt::format("a{}", a);
       const std::string robot = everyone_on_full_ ? "Full" : (chance(0.25) ? "Full" : fmt::format("R{}", pick(0, 2)));
       const int size = chance(0.25) ? pick(2, 3) : 0;
-      out_ += fmt::format("  agent {}{} : {} runs {};\n", name, size ? fmt::format("[{}]", size) : "", robot, expression(2));
+      out_ += fmt::format("  agent {}{} : {} runs {};\n", name, size ? fmt::format("[{}]", size) : "", robot,
+                          expression(2));
       if (!size) names.push_back(name);
       else arrays_.push_back(name);
     }
     if (chance(0.3)) out_ += fmt::format("  uses r{};\n", pick(0, resource_count_ - 1));
-    if (names.size() >= 2 && chance(0.6)) out_ += fmt::format("  link {} -> {} : m bits {};\n", names[0], names[1], pick(1, 8));
-    if (!names.empty() && chance(0.3)) out_ += fmt::format("  link {} -> {} : n bits {};\n", names.back(), names.front(), pick(1, 8));
+    if (names.size() >= 2 && chance(0.6))
+      out_ += fmt::format("  link {} -> {} : m bits {};\n", names[0], names[1], pick(1, 8));
+    if (!names.empty() && chance(0.3))
+      out_ += fmt::format("  link {} -> {} : n bits {};\n", names.back(), names.front(), pick(1, 8));
     if (!names.empty() && !arrays_.empty() && chance(0.5)) {
       out_ += fmt::format("  broadcast {} -> {} : b bits {};\n", names[0], arrays_.back(), pick(1, 8));
     }

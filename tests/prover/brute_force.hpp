@@ -92,7 +92,8 @@ inline BruteResult brute_least(const calc::ResourceTable& resources, const calc:
 /// Calls `f` with every complete assignment (counts per group and cover) of a problem.
 inline void for_each_assignment(const calc::CoveringProblem& p, const std::function<void(const calc::Assignment&)>& f) {
   calc::Assignment x(p.groups.size());
-  std::function<void(std::size_t, std::size_t, std::uint64_t)> go = [&](std::size_t g, std::size_t c, std::uint64_t left) {
+  std::function<void(std::size_t, std::size_t, std::uint64_t)> go = [&](std::size_t g, std::size_t c,
+                                                                        std::uint64_t left) {
     if (g == p.groups.size()) return f(x);
     const std::size_t n = p.groups[g].covers.size();
     if (c == 0) x[g].assign(n, 0);

@@ -30,7 +30,8 @@ inline double heading_rate_of_offset_push(double width, double length, double d,
   double low = 1e-4, high = 100.0;
   for (int i = 0; i < halvings; ++i) {
     const double mid = std::sqrt(low * high);
-    if (moment_arm_for_rotation_centre(width, length, mid, grid) > d) low = mid; else high = mid;
+    if (moment_arm_for_rotation_centre(width, length, mid, grid) > d) low = mid;
+    else high = mid;
   }
   return 1.0 / (d + std::sqrt(low * high));
 }

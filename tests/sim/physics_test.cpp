@@ -4,10 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "limit_surface.hpp"
 #include "sim/physics/planar_world.hpp"
 #include "sim/physics/point_push.hpp"
 #include "sim/physics/state_hash.hpp"
-#include "limit_surface.hpp"
 
 namespace iinv::sim {
 namespace {
@@ -160,7 +160,8 @@ TEST(SynchroDrive, BackDrivableAlongHeadingRigidAcross) {
     world.step();
   }
   EXPECT_NEAR(world.robot_wheel_speed(id), 0.75, 1e-6);
-  const Twist2 twist = world.robot_body(id).getLinearVelocity().length() > 0 ? planar_twist(world.robot_body(id)) : Twist2{};
+  const Twist2 twist =
+      world.robot_body(id).getLinearVelocity().length() > 0 ? planar_twist(world.robot_body(id)) : Twist2{};
   EXPECT_NEAR(-twist.vx * std::sin(0.5) + twist.vy * std::cos(0.5), 0.0, 1e-9);
   EXPECT_NEAR(world.robot_pose(id).theta, 0.5, 1e-9);
 }

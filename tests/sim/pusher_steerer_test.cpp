@@ -2,9 +2,9 @@
 // decides". Expected outcomes come from the friction-cone argument there, not from runs.
 #include <gtest/gtest.h>
 
+#include "cornell_pair.hpp"
 #include "sim/experiments/pusher_steerer.hpp"
 #include "sim/physics/random.hpp"
-#include "cornell_pair.hpp"
 
 namespace iinv::sim {
 namespace {

@@ -79,7 +79,8 @@ TEST(Reorientation, UndeclaredMessagesFailTheRun) {
   auto campaign = run_campaign(*spec, "chatty", *settings, {}, diags, {});
   ASSERT_TRUE(campaign);
   bool message_violation = false;
-  for (const auto& v : campaign->violations) message_violation = message_violation || v.find("on no declared channel") != std::string::npos;
+  for (const auto& v : campaign->violations)
+    message_violation = message_violation || v.find("on no declared channel") != std::string::npos;
   EXPECT_TRUE(message_violation);
 }
 

@@ -109,15 +109,22 @@ TEST_F(Report, EveryPanelHoldsItsData) {
     SCOPED_TRACE(campaign->protocol);
     // Final configurations: one circle marker per trial, and the legend's sample, which draws the series'
     // own marker (src/plot draws legend samples with the series' glyph).
-    EXPECT_EQ(count(outcomes, [&](const Drawn& d) { return d.is_text && d.colour == colour && in_column(d, 0) && d.text == "?"; }),
-              campaign->outcomes.size() + 1);
+    EXPECT_EQ(
+        count(outcomes,
+              [&](const Drawn& d) { return d.is_text && d.colour == colour && in_column(d, 0) && d.text == "?"; }),
+        campaign->outcomes.size() + 1);
     // Final rotation: one histogram outline (more than the legend's two-point sample line).
-    EXPECT_EQ(count(outcomes, [&](const Drawn& d) { return !d.is_text && d.colour == colour && in_column(d, 1) && d.points > 2; }),
-              1u);
+    EXPECT_EQ(
+        count(outcomes,
+              [&](const Drawn& d) { return !d.is_text && d.colour == colour && in_column(d, 1) && d.points > 2; }),
+        1u);
     // Rotation over time: trial 0's curve, one point per recorded sample.
     const std::size_t samples = campaign->outcomes[0].rotation_curve.size();
     ASSERT_GE(samples, 12u);  // 3 s every 0.25 s
-    EXPECT_EQ(count(outcomes, [&](const Drawn& d) { return !d.is_text && d.colour == colour && in_column(d, 2) && d.points == samples; }),
+    EXPECT_EQ(count(outcomes,
+                    [&](const Drawn& d) {
+                      return !d.is_text && d.colour == colour && in_column(d, 2) && d.points == samples;
+                    }),
               1u);
   }
 
@@ -129,7 +136,8 @@ TEST_F(Report, EveryPanelHoldsItsData) {
     EXPECT_EQ(count(drawn, [](const Drawn& d) { return d.is_text && d.text.rfind("t = ", 0) == 0; }), 5u);
     EXPECT_EQ(count(drawn, [](const Drawn& d) { return !d.is_text && d.colour == "#D62728" && d.points == 5; }), 1u);
     EXPECT_EQ(count(drawn, [&](const Drawn& d) { return !d.is_text && d.colour == blue && d.points == samples; }), 1u);
-    EXPECT_EQ(count(drawn, [&](const Drawn& d) { return !d.is_text && d.colour == orange && d.points == samples; }), 1u);
+    EXPECT_EQ(count(drawn, [&](const Drawn& d) { return !d.is_text && d.colour == orange && d.points == samples; }),
+              1u);
   }
   EXPECT_TRUE(std::filesystem::exists(dir_ / "index.html"));
   EXPECT_TRUE(std::filesystem::exists(dir_ / "outcomes.png"));

@@ -29,8 +29,9 @@ std::unique_ptr<Parsed> parse(const std::string& body) {
 
 // Unit conversion is docs/language.md §2's: cm -> m, g -> kg, deg -> rad, ms -> s.
 TEST(Scenario, ValuesAreConvertedToSi) {
-  auto p = parse("object-length 120 cm; object-mass 2500 g; goal 60 deg; time-step 4 ms; floor-friction 0.2 .. 0.3; "
-                 "trials 12; compare pose; epsilon 5 cm;");
+  auto p = parse(
+      "object-length 120 cm; object-mass 2500 g; goal 60 deg; time-step 4 ms; floor-friction 0.2 .. 0.3; "
+      "trials 12; compare pose; epsilon 5 cm;");
   ASSERT_TRUE(p->ok);
   EXPECT_DOUBLE_EQ(p->settings.object_length, 1.2);
   EXPECT_DOUBLE_EQ(p->settings.object_mass, 2.5);
@@ -73,8 +74,9 @@ TEST(Scenario, EpsilonTakesTheUnitOfTheComparedCoordinates) {
 // The wheel keys (docs/simulator.md, "Wheel traction"): 4000 g -> 4 kg, 5 cm -> 0.05 m; a misspelt
 // traction model names the nearest one; 200 kg is above robot-mass's 100 kg.
 TEST(Scenario, WheelKeys) {
-  auto p = parse("traction coulomb; wheel-friction 0.7; robot-mass 4000 g; drive-force 30 N; drive-free-speed 0.6; "
-                 "slip-limit 5 cm;");
+  auto p = parse(
+      "traction coulomb; wheel-friction 0.7; robot-mass 4000 g; drive-force 30 N; drive-free-speed 0.6; "
+      "slip-limit 5 cm;");
   ASSERT_TRUE(p->ok);
   EXPECT_EQ(p->settings.traction, WheelTraction::coulomb);
   EXPECT_DOUBLE_EQ(p->settings.wheel_friction, 0.7);

@@ -18,7 +18,7 @@ TEST(Bumper, ModeCentresMapToTheirModes) {
     EXPECT_EQ(std::popcount(static_cast<unsigned>(buttons)), mode % 2 == 1 ? 1 : 2) << mode;
   }
   EXPECT_EQ(bumper_mode_for_buttons(bumper_buttons_for_angle(0.0)), 8);  // straight ahead
-  EXPECT_EQ(bumper_buttons_for_angle(radians(120.0)), 0);               // behind the bumper
+  EXPECT_EQ(bumper_buttons_for_angle(radians(120.0)), 0);                // behind the bumper
 }
 
 // A pair zone is 7.5 deg wide: 3.7 deg from the boundary between buttons 4 and 5 (0 deg) is still even,

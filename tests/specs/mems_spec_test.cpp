@@ -38,8 +38,8 @@ TEST(MemsSpec, BroadcastBitsMatchThePlannersBudget) {
   ASSERT_TRUE(polygon.polygon.has_value());
   const iinv::mems::Plan plan = iinv::mems::plan_orientation(*polygon.polygon, iinv::mems::Device::squeeze_field);
   ASSERT_TRUE(plan.exists);
-  for (const auto& [cells, protocol] : {std::pair<std::int64_t, const char*>{7000, "spmd-squeeze-7000"},
-                                        {11000, "spmd-squeeze-11000"}}) {
+  for (const auto& [cells, protocol] :
+       {std::pair<std::int64_t, const char*>{7000, "spmd-squeeze-7000"}, {11000, "spmd-squeeze-11000"}}) {
     const auto array = iinv::mems::array_with_cells(cells);
     const auto budget = iinv::mems::broadcast_budget(array, static_cast<std::int64_t>(plan.length()), plan.slack);
     EXPECT_EQ(broadcast_bits(model, protocol), static_cast<std::uint64_t>(budget.bits_per_step)) << protocol;
@@ -47,7 +47,8 @@ TEST(MemsSpec, BroadcastBitsMatchThePlannersBudget) {
     const iinv::calc::Protocol* p = model.protocol(protocol);
     ASSERT_NE(p, nullptr);
     std::uint64_t elements = 0;
-    for (const auto& a : p->agents) if (a.is_array) elements += a.count;
+    for (const auto& a : p->agents)
+      if (a.is_array) elements += a.count;
     EXPECT_EQ(elements, static_cast<std::uint64_t>(cells));
   }
 }
