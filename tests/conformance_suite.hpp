@@ -9,7 +9,10 @@
 namespace iinv::conformance_suite {
 
 inline std::filesystem::path dir() { return std::filesystem::path(IINV_CONFORMANCE_DIR); }
-inline bool present() { return std::filesystem::is_directory(dir()); }
+/// The suite is there when both of its parts are (a folder by that name alone is not the suite).
+inline bool present() {
+  return std::filesystem::is_directory(dir() / "calculus") && std::filesystem::is_directory(dir() / "errors");
+}
 
 }  // namespace iinv::conformance_suite
 
