@@ -7,7 +7,7 @@ pkg_check_modules(CBC IMPORTED_TARGET cbc osi-clp)
 if(CBC_FOUND)
   target_link_libraries(core_bench PRIVATE PkgConfig::CBC)
   # The set cover and large reductions against CBC on the placement integer program.
-  target_sources(core_bench PRIVATE set_cover_spec.cpp placement_ilp.cpp set_cover_bench.cpp)
+  target_sources(core_bench PRIVATE set_cover_spec.cpp placement_ilp.cpp set_cover_bench.cpp reduction_spec.cpp reduction_bench.cpp)
   target_compile_definitions(core_bench PRIVATE IINV_HAVE_CBC=1)
 else()
   target_compile_definitions(core_bench PRIVATE IINV_HAVE_CBC=0)

@@ -16,9 +16,10 @@ namespace iinv::bench {
 // usage of t in pool p (exclusive units as constants, y's) minus m[t][p] at most B's instances; a cut per
 // excluded R: sum over t of an indicator "m_t >= R_t"... written as: not all of R's resources at R's
 // counts, through binaries w[R][t] <= m_t / R_t and sum_t w[R][t] <= |R| - 1 (R is then not contained).
-// Minimise sum cost(t) * m[t][p].
+// Minimise sum cost(t) * m[t][p]. With Encoding::cover_counts the y's are replaced by x[g][c], agents of
+// class g on minimal cover c, and the demand rows by one row per class: its counts add up to its agents.
 CbcAnswer cbc_least_additions(const calc::ResourceTable& resources, const calc::CoveringProblem& problem,
-                              int seconds, const std::vector<calc::ResourceCounts>& excluded) {
+                              int seconds, const std::vector<calc::ResourceCounts>& excluded, Encoding encoding) {
   CoinModel m;
   std::map<std::pair<calc::ResourceId, int>, std::map<int, double>> usage;  // (t, pool) -> column -> coefficient
   std::map<std::pair<calc::ResourceId, int>, double> constant;
@@ -31,6 +32,18 @@ CbcAnswer cbc_least_additions(const calc::ResourceTable& resources, const calc::
   };
   int rows = 0;
   for (const calc::DemandGroup& g : problem.groups) {
+    if (encoding == Encoding::cover_counts) {
+      // x[g][c] in 0..count, adding up to the class's agents; a cover's instances counted per agent on it.
+      for (const calc::Cover& cover : g.covers) {
+        const int x = column(0, static_cast<double>(g.count), 0, true);
+        m.setElement(rows, x, 1.0);
+        for (const auto& [t, n] : cover) {
+          if (resources[t].kind != calc::Kind::mechanics) usage[{t, g.pool}][x] += static_cast<double>(n);  // met free
+        }
+      }
+      m.setRowBounds(rows++, static_cast<double>(g.count), static_cast<double>(g.count));
+      continue;
+    }
     for (std::uint64_t agent = 0; agent < g.count; ++agent) {
       std::map<calc::ResourceId, int> y;
       for (const auto& [d, n] : g.demand.units) {
@@ -116,12 +129,12 @@ CbcAnswer cbc_least_additions(const calc::ResourceTable& resources, const calc::
 }
 
 CbcAll cbc_every_least_addition(const calc::ResourceTable& resources, const calc::CoveringProblem& problem,
-                                int seconds, std::size_t cap) {
+                                int seconds, std::size_t cap, Encoding encoding) {
   CbcAll out;
   std::vector<calc::ResourceCounts> found;
   out.finished = true;
   for (;;) {
-    const CbcAnswer a = cbc_least_additions(resources, problem, seconds, found);
+    const CbcAnswer a = cbc_least_additions(resources, problem, seconds, found, encoding);
     out.seconds += a.seconds;
     if (!a.finished) {
       // Nothing is left once every addition is cut off; anything else is CBC's time limit.

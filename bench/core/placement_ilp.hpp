@@ -10,6 +10,11 @@
 
 namespace iinv::bench {
 
+/// How the integer program is written. `placement`: a 0/1 variable per agent and server (groups expanded
+/// agent by agent). `cover_counts`: an integer variable per agent class and minimal cover, counting the
+/// agents of the class on it (the prover's own variables; arrays stay one class).
+enum class Encoding { placement, cover_counts };
+
 struct CbcAnswer {
   bool finished = false;   // proved optimal within the time limit
   bool infeasible = false; // proved to have no solution
@@ -21,7 +26,8 @@ struct CbcAnswer {
 /// The least cost of what `problem` lacks (groups of more than one agent get one set of variables per
 /// agent). `excluded` are additions to cut off ("not >= R" for each R), for listing every least R*.
 CbcAnswer cbc_least_additions(const calc::ResourceTable& resources, const calc::CoveringProblem& problem,
-                              int seconds, const std::vector<calc::ResourceCounts>& excluded = {});
+                              int seconds, const std::vector<calc::ResourceCounts>& excluded = {},
+                              Encoding encoding = Encoding::placement);
 
 /// Every least addition by re-solving with each one found cut off, until the cost rises (at most `cap`).
 struct CbcAll {
@@ -31,6 +37,6 @@ struct CbcAll {
   std::vector<calc::ResourceCounts> least;
 };
 CbcAll cbc_every_least_addition(const calc::ResourceTable& resources, const calc::CoveringProblem& problem,
-                                int seconds, std::size_t cap = 16);
+                                int seconds, std::size_t cap = 16, Encoding encoding = Encoding::placement);
 
 }  // namespace iinv::bench

@@ -77,6 +77,9 @@ class DenseCovering {
   /// `prices` (numerators over price_scale; see covering_price_bound.cpp). Any prices within
   /// price_limits() give a true bound, so the prover may find them however it likes.
   std::uint64_t lower_bound(const PartialAssignment& partial, const ResourceCounts& prices = {}) const;
+  /// The price bound alone (at most lower_bound): for a search whose prices nearly always beat counting,
+  /// where counting costs more than finding the prices.
+  std::uint64_t price_bound(const PartialAssignment& partial, const ResourceCounts& prices) const;
   /// Prices for the price bound found by `iterations` steps of a subgradient ascent from `start`: cheap,
   /// near the LP's duals but not always at them. The prover's choice; nothing is proved with the method.
   ResourceCounts ascent_prices(const PartialAssignment& partial, const ResourceCounts& start, int iterations) const;

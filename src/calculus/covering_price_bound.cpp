@@ -119,4 +119,8 @@ std::uint64_t DenseCovering::lower_bound(const PartialAssignment& partial, const
   return static_cast<std::uint64_t>(std::max<std::int64_t>({0, counting, priced_bound(partial, prices)}));
 }
 
+std::uint64_t DenseCovering::price_bound(const PartialAssignment& partial, const ResourceCounts& prices) const {
+  return static_cast<std::uint64_t>(std::max<std::int64_t>(0, priced_bound(partial, prices)));
+}
+
 }  // namespace iinv::calc

@@ -58,6 +58,13 @@ void unset_variable(PartialAssignment& partial, const Variable& v) {
   else partial[v.group].pop_back();
 }
 
+std::vector<CountInterval> exploration_order(const Cut& cut) {
+  std::vector<CountInterval> order = cut.children;
+  const auto p = static_cast<std::ptrdiff_t>(cut.preferred);
+  std::rotate(order.begin(), order.begin() + p, order.begin() + p + 1);
+  return order;
+}
+
 // A few values: each alone. A count decided for the first time: the count the counting bound likes best
 // among the range's ends and its breakpoints (where a type the cover uses runs out of room; the bound is
 // linear in the count between them), alone, and the counts below and above it, which the bound usually

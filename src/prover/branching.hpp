@@ -33,6 +33,10 @@ struct Cut {
   std::size_t preferred = 0;
 };
 
+/// The cut's children in the order to explore them: the preferred child first (an installation or a
+/// better incumbent is found sooner), then the rest in increasing order.
+std::vector<calc::CountInterval> exploration_order(const Cut& cut);
+
 /// Counting mode: next_variable's count, cut at the count the counting bound likes best (see branching.cpp).
 bool counting_cut(const calc::DenseCovering& dense, calc::PartialAssignment& partial, Cut& cut);
 /// LP mode: the count whose LP value is furthest from whole, cut at that value. Returns false when every

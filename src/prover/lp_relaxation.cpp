@@ -38,6 +38,7 @@ LpRelaxation::LpRelaxation(const calc::DenseCovering& dense) : dense_(dense), mo
       cost.push_back(0);
     }
   }
+  first_addition_column_ = columns;
   for (int t = 0; t < types; ++t) {
     rows.push_back(groups + t);
     values.push_back(-1.0);
@@ -62,6 +63,12 @@ LpRelaxation::LpRelaxation(const calc::DenseCovering& dense) : dense_(dense), mo
 
 LpRelaxation::~LpRelaxation() = default;
 
+void LpRelaxation::bound_additions(std::size_t type, double lo, double hi) {
+  model_->setColumnBounds(first_addition_column_ + static_cast<int>(type), lo, hi);
+}
+
+double LpRelaxation::objective() const { return model_->objectiveValue(); }
+
 LpSolution LpRelaxation::solve(const calc::PartialAssignment& partial) {
   const calc::CoveringProblem& p = dense_.problem();
   for (std::size_t g = 0; g < p.groups.size(); ++g) {
@@ -77,7 +84,10 @@ LpSolution LpRelaxation::solve(const calc::PartialAssignment& partial) {
   }
   model_->dual();
   LpSolution out;
-  if (!model_->isProvenOptimal()) return out;
+  if (!model_->isProvenOptimal()) {
+    out.infeasible = model_->isProvenPrimalInfeasible();
+    return out;
+  }
   out.solved = true;
   const double* dual = model_->dualRowSolution();
   const double* primal = model_->primalColumnSolution();

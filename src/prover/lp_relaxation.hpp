@@ -13,6 +13,7 @@ namespace iinv::prover {
 
 struct LpSolution {
   bool solved = false;
+  bool infeasible = false;               // proved to have no solution (not a numerical failure)
   calc::ResourceCounts prices;           // numerators over calc::price_scale, each within [0, weight]
   std::vector<std::vector<double>> x;    // group -> cover -> fractional count
 };
@@ -27,11 +28,17 @@ class LpRelaxation {
   LpRelaxation& operator=(const LpRelaxation&) = delete;
 
   LpSolution solve(const calc::PartialAssignment& partial);
+  /// Bounds on z[t], the instances of dense type t bought beyond the free supply (default [0, inf)): the
+  /// relaxation of "the additions hold between lo and hi of t" that listing every least R* searches under.
+  void bound_additions(std::size_t type, double lo, double hi);
+  /// The LP optimum's value at the last solve.
+  double objective() const;
 
  private:
   const calc::DenseCovering& dense_;
   std::unique_ptr<ClpSimplex> model_;
   std::vector<int> first_column_;  // group -> its first cover's column
+  int first_addition_column_ = 0;  // z[0]
 };
 
 /// A complete assignment near the LP's counts that agrees with `partial`: each count rounded, then each

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <set>
 
 #include "prover/branching.hpp"
+#include "prover/least_list.hpp"
 #include "prover/lp_relaxation.hpp"
 
 namespace iinv::prover {
@@ -40,7 +42,9 @@ namespace {
 struct NodeBound {
   std::uint64_t bound = 0;
   calc::ResourceCounts prices;
-  std::vector<std::vector<double>> x;  // empty without the LP
+  /// The LP's optimum at this node or an ancestor whose optimum lies in this node's box; null without the LP.
+  std::shared_ptr<const LpSolution> lp;
+  bool inherited = false;  // the parent's bound and LP optimum, taken over unchanged
 };
 
 class Bounder {
@@ -54,17 +58,33 @@ class Bounder {
   /// The node's bound; dearer bounds are tried only while the bound is below `enough`.
   NodeBound evaluate(const PartialAssignment& partial, std::uint64_t enough, const NodeBound* parent) {
     NodeBound out;
-    out.bound = dense_.lower_bound(partial);
+    if (use_lp_ && parent && parent_optimum_fits(partial, *parent) && has_choice(partial)) {
+      // The parent's LP optimum lies in this node's box, so it is this node's LP optimum too, and the
+      // parent's bound holds for this smaller set of assignments. A walk that fixes a group's zero covers
+      // one by one then costs neither an LP solve nor a counting bound. (Not at a complete assignment,
+      // whose bound must be its exact value; nor is such a node ever a leaf, the parent's bound being
+      // below what a leaf needs.)
+      out.bound = parent->bound;
+      out.lp = parent->lp;
+      out.inherited = true;
+      return out;
+    }
+    // With the LP the counting bound comes only at a complete assignment, where it is the exact value:
+    // elsewhere the LP's prices nearly always bound higher, and on large problems counting (which sorts
+    // each class's increments) costs more than a warm-started LP solve.
+    const bool counting = !use_lp_ || !has_choice(partial);
+    if (counting) out.bound = dense_.lower_bound(partial);
     if (out.bound >= enough || (dense_.unit_weights() && !use_lp_)) return out;
     auto consider = [&](calc::ResourceCounts prices) {
-      const std::uint64_t b = dense_.lower_bound(partial, prices);
+      const std::uint64_t b = counting ? dense_.lower_bound(partial, prices) : dense_.price_bound(partial, prices);
       if (b > out.bound) {
         out.bound = b;
         out.prices = std::move(prices);
       }
       return out.bound >= enough;
     };
-    if (parent && !parent->prices.empty() && consider(parent->prices)) return out;
+    const calc::ResourceCounts* inherited = parent ? (parent->lp ? &parent->lp->prices : &parent->prices) : nullptr;
+    if (inherited && !inherited->empty() && consider(*inherited)) return out;
     if (!use_lp_) {
       // The root's prices come from a long ascent; a node continues from its parent's, or the root's.
       if (!root_prices_) {
@@ -76,22 +96,47 @@ class Bounder {
       }
       return out;
     }
+    if (parent && parent_optimum_fits(partial, *parent)) {
+      out.lp = parent->lp;  // this node's LP optimum too, as above
+      return out;
+    }
     if (!lp_) lp_.emplace(dense_);
-    LpSolution s = lp_->solve(partial);
-    if (!s.solved) return out;
-    consider(std::move(s.prices));
-    out.x = std::move(s.x);
+    auto s = std::make_shared<LpSolution>(lp_->solve(partial));
+    if (!s->solved) {
+      if (!counting) out.bound = std::max(out.bound, dense_.lower_bound(partial));
+      return out;
+    }
+    consider(s->prices);
+    out.lp = std::move(s);
     return out;
   }
 
+  bool has_choice(const PartialAssignment& partial) const {
+    Variable v;
+    return next_variable(dense_.problem(), partial, v);
+  }
+
+  static bool parent_optimum_fits(const PartialAssignment& partial, const NodeBound& parent) {
+    if (!parent.lp) return false;
+    for (std::size_t g = 0; g < partial.size(); ++g) {
+      for (std::size_t c = 0; c < partial[g].size(); ++c) {
+        const double v = parent.lp->x[g][c];
+        if (v < static_cast<double>(partial[g][c].lo) - lp_tolerance || v > static_cast<double>(partial[g][c].hi) + lp_tolerance) {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
   bool cut(PartialAssignment& partial, const NodeBound& at, Cut& cut) const {
-    return at.x.empty() ? counting_cut(dense_, partial, cut) : lp_cut(dense_.problem(), partial, at.x, cut);
+    return !at.lp ? counting_cut(dense_, partial, cut) : lp_cut(dense_.problem(), partial, at.lp->x, cut);
   }
 
   /// The LP's counts rounded into a complete assignment that agrees with `partial`, if they round to one.
   std::optional<Assignment> rounding(const PartialAssignment& partial, const NodeBound& at) const {
-    if (at.x.empty()) return std::nullopt;
-    Assignment x = round_to_assignment(dense_.problem(), partial, at.x);
+    if (!at.lp || at.inherited) return std::nullopt;  // an inherited optimum was rounded at its node
+    Assignment x = round_to_assignment(dense_.problem(), partial, at.lp->x);
     if (!calc::assignment_shape_ok(dense_.problem(), x)) return std::nullopt;
     return x;
   }
@@ -100,6 +145,7 @@ class Bounder {
   bool uses_lp() const { return use_lp_; }
 
  private:
+  static constexpr double lp_tolerance = 1e-9;
   static constexpr int root_iterations = 500;
   static constexpr int node_iterations = 40;
   const DenseCovering& dense_;
@@ -107,15 +153,6 @@ class Bounder {
   std::optional<LpRelaxation> lp_;
   std::optional<calc::ResourceCounts> root_prices_;
 };
-
-// The cut's children in the order to explore them: the preferred child first (an installation or a
-// better incumbent is found sooner), then the rest in increasing order.
-std::vector<CountInterval> exploration_order(const Cut& cut) {
-  std::vector<CountInterval> order = cut.children;
-  const auto p = static_cast<std::ptrdiff_t>(cut.preferred);
-  std::rotate(order.begin(), order.begin() + p, order.begin() + p + 1);
-  return order;
-}
 
 class LowerBoundSearch {
  public:
@@ -215,7 +252,8 @@ class Minimizer {
  public:
   Minimizer(const calc::ResourceTable& resources, const DenseCovering& dense, Budget& budget, std::size_t cap,
             std::size_t lp_from_counts)
-      : resources_(resources), bounder_(dense, lp_from_counts), budget_(budget), cap_(cap) {}
+      : resources_(resources), bounder_(dense, lp_from_counts), budget_(budget), cap_(cap),
+        list_ties_(!bounder_.uses_lp()) {}
 
   Optimum run() {
     Optimum out;
@@ -227,8 +265,18 @@ class Minimizer {
     PartialAssignment partial(dense.problem().groups.size());
     if (!trivially_optimal()) explore(partial, nullptr);
     if (best_witness_.empty()) record(greedy(dense));  // the budget ran out before any rounding
+    bool list_complete = true;
+    if (!list_ties_ && !budget_.exhausted && !trivially_optimal()) {
+      // The least cost is proved; the other R* are found by cutting the additions space (least_list.hpp)
+      // rather than by walking every assignment that ties, which on large symmetric problems are legion.
+      const LeastList list =
+          list_least_additions(resources_, dense, best_, additions_of(best_witness_), budget_, cap_);
+      alternatives_ = {list.additions.begin(), list.additions.end()};
+      capped_ = list.capped;
+      list_complete = list.complete;
+    }
     out.searched = true;
-    out.complete = !budget_.exhausted;
+    out.complete = !budget_.exhausted && list_complete;
     out.value = best_;
     out.lower_bound = out.complete ? best_ : std::min(best_, open_bound_);
     out.witness = best_witness_;
@@ -274,10 +322,13 @@ class Minimizer {
     }
   }
 
-  // Ties are explored (to list every least addition) until the list is capped.
+  // Ties are explored (to list every least addition) until the list is capped, on the problems whose ties
+  // this search lists itself.
   bool prune(std::uint64_t bound) const { return bound >= enough(); }
   std::uint64_t enough() const {
-    if (capped_ || trivially_optimal() || best_ == std::numeric_limits<std::uint64_t>::max()) return best_;
+    if (capped_ || !list_ties_ || trivially_optimal() || best_ == std::numeric_limits<std::uint64_t>::max()) {
+      return best_;
+    }
     return best_ + 1;
   }
 
@@ -308,7 +359,7 @@ class Minimizer {
       record(complete_assignment(dense.problem(), partial), at.bound);
       return;
     }
-    if (!at.x.empty()) {
+    if (at.lp) {
       for (CountInterval child : exploration_order(cut)) {
         if (trivially_optimal()) return;
         if (budget_.exhausted) return left_open(at.bound);
@@ -349,6 +400,7 @@ class Minimizer {
   Assignment best_witness_;
   std::set<calc::ResourceCounts> alternatives_;
   bool capped_ = false;
+  bool list_ties_;  // ties explored by this search (small problems) or listed afterwards (least_list.hpp)
   std::uint64_t open_bound_ = std::numeric_limits<std::uint64_t>::max();
 };
 

@@ -86,6 +86,29 @@ TEST(Least, EverythingAddedFromABareRobot) {
                                                 "2 x contact, motor, 2 x orientation"}));
 }
 
+// The same answers when the LP serves the search (lp_from_counts = 0): the least cost is found without
+// walking ties, and the other R* are listed by cutting the additions space (prover/least_list.hpp). The
+// expected sets are the hand calculations of the two tests above; brute force agrees.
+TEST(Least, TiesListedByCuttingTheAdditionsSpace) {
+  const Loaded l = load(provides_chain);
+  ProverOptions lp;
+  lp.lp_from_counts = 0;
+  const DirectionResult two = l.reduce("pair", "one-ring", lp);
+  EXPECT_TRUE(two.least.complete);
+  EXPECT_EQ(two.least.value, 7u);
+  EXPECT_EQ(l.least(two), (std::set<std::string>{"motor, ring", "contact, motor, orientation"}));
+  const DirectionResult three = l.reduce("pair", "bare", lp);
+  EXPECT_TRUE(three.least.complete);
+  EXPECT_EQ(three.least.value, 9u);
+  EXPECT_EQ(l.least(three), (std::set<std::string>{"motor, 2 x ring", "contact, motor, orientation, ring",
+                                                    "2 x contact, motor, 2 x orientation"}));
+  const auto brute = testing::brute_least(l.program.model.resources, three.problem);
+  EXPECT_EQ(brute.least_additions.size(), 3u);
+  // A cap of 1 stops the list after two and says so.
+  lp.alternative_cap = 1;
+  EXPECT_TRUE(l.reduce("pair", "bare", lp).least.alternatives_capped);
+}
+
 TEST(Least, AnArrayCostsAboutWhatOneElementCosts) {
   // crowd <= host: 11,000 elements each need contact and a motor; host has one ring and one motor.
   // 10,999 motors (5 each) and 10,999 contacts (1 each, cheaper than a ring): 10,999 * 6 = 65,994.
