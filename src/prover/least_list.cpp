@@ -2,6 +2,7 @@
 
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 
 #include "prover/branching.hpp"
@@ -20,9 +21,8 @@ using Caps = std::map<calc::ResourceId, Range>;
 
 // Depth-first search for one assignment of value at most `least` whose additions lie within the caps. The
 // LP relaxation carries the caps as bounds on its bought instances z[t] (a true relaxation: z = A(x) is
-// feasible for it at the objective value(x)), so a branch the caps empty is cut at once; the counting
-// bound (which ignores the caps, so is weaker but still valid) comes first. Costs are whole numbers, so an
-// LP value above least + 1/2 leaves nothing at `least`.
+// feasible for it at the objective value(x)), so a branch the caps empty is cut at once. Costs are whole
+// numbers, so an LP value above least + 1/2 leaves nothing at `least`.
 class CappedSearch {
  public:
   CappedSearch(const calc::ResourceTable& resources, const calc::DenseCovering& dense, std::uint64_t least,
@@ -66,27 +66,36 @@ class CappedSearch {
     return true;
   }
 
-  // True once found_ is set.
-  bool explore(calc::PartialAssignment& partial) {
+  // True once found_ is set. A child whose box holds its parent's LP optimum has that optimum too: it is
+  // taken over, and the rounding (already tried at the parent) is skipped.
+  bool explore(calc::PartialAssignment& partial, const std::shared_ptr<const LpSolution>& parent = nullptr) {
     if (stopped_) return false;
     if (!budget_.spend()) {
       stopped_ = true;
       return false;
     }
-    if (dense_.lower_bound(partial) > least_) return false;
-    const LpSolution s = lp_.solve(partial);
-    if (!s.solved) {
-      if (!s.infeasible) stopped_ = true;  // a numerical failure proves nothing
-      return false;
-    }
-    if (lp_.objective() > static_cast<double>(least_) + 0.5) return false;
-    calc::Assignment rounded = round_to_assignment(dense_.problem(), partial, s.x);
-    if (accept(rounded)) {
-      found_ = std::move(rounded);
-      return true;
-    }
     Cut cut;
-    if (!lp_cut(dense_.problem(), partial, s.x, cut)) {
+    const bool complete = !next_variable(dense_.problem(), partial, cut.variable);
+    std::shared_ptr<const LpSolution> s;
+    if (!complete && parent && optimum_within(*parent, partial)) {
+      s = parent;
+    } else {
+      // Counting only where it is exact and cheap enough to matter: at a complete assignment.
+      if (complete && dense_.lower_bound(partial) > least_) return false;
+      auto solved = std::make_shared<LpSolution>(lp_.solve(partial));
+      if (!solved->solved) {
+        if (!solved->infeasible) stopped_ = true;  // a numerical failure proves nothing
+        return false;
+      }
+      if (lp_.objective() > static_cast<double>(least_) + 0.5) return false;
+      calc::Assignment rounded = round_to_assignment(dense_.problem(), partial, solved->x);
+      if (accept(rounded)) {
+        found_ = std::move(rounded);
+        return true;
+      }
+      s = std::move(solved);
+    }
+    if (!lp_cut(dense_.problem(), partial, s->x, cut)) {
       calc::Assignment x = complete_assignment(dense_.problem(), partial);
       if (!accept(x)) return false;
       found_ = std::move(x);
@@ -94,7 +103,7 @@ class CappedSearch {
     }
     for (calc::CountInterval child : exploration_order(cut)) {
       set_variable(partial, cut.variable, child);
-      const bool done = explore(partial);
+      const bool done = explore(partial, s);
       unset_variable(partial, cut.variable);
       if (done) return true;
       if (stopped_) return false;

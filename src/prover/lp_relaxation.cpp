@@ -110,6 +110,19 @@ LpSolution LpRelaxation::solve(const calc::PartialAssignment& partial) {
 
 namespace iinv::prover {
 
+bool optimum_within(const LpSolution& lp, const calc::PartialAssignment& partial) {
+  constexpr double tolerance = 1e-9;
+  for (std::size_t g = 0; g < partial.size(); ++g) {
+    for (std::size_t c = 0; c < partial[g].size(); ++c) {
+      const double v = lp.x[g][c];
+      if (v < static_cast<double>(partial[g][c].lo) - tolerance || v > static_cast<double>(partial[g][c].hi) + tolerance) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 calc::Assignment round_to_assignment(const calc::CoveringProblem& problem, const calc::PartialAssignment& partial,
                                      const std::vector<std::vector<double>>& x) {
   calc::Assignment out(problem.groups.size());

@@ -41,6 +41,10 @@ class LpRelaxation {
   int first_addition_column_ = 0;  // z[0]
 };
 
+/// True when every decided count's interval holds the LP's value for it: the LP optimum of a node is then
+/// the optimum of this smaller box too (same value, same duals), with no solve.
+bool optimum_within(const LpSolution& lp, const calc::PartialAssignment& partial);
+
 /// A complete assignment near the LP's counts that agrees with `partial`: each count rounded, then each
 /// group's total put right by moving agents where the rounding was furthest off. A quick incumbent.
 calc::Assignment round_to_assignment(const calc::CoveringProblem& problem, const calc::PartialAssignment& partial,

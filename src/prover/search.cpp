@@ -58,7 +58,7 @@ class Bounder {
   /// The node's bound; dearer bounds are tried only while the bound is below `enough`.
   NodeBound evaluate(const PartialAssignment& partial, std::uint64_t enough, const NodeBound* parent) {
     NodeBound out;
-    if (use_lp_ && parent && parent_optimum_fits(partial, *parent) && has_choice(partial)) {
+    if (use_lp_ && parent && parent->lp && optimum_within(*parent->lp, partial) && has_choice(partial)) {
       // The parent's LP optimum lies in this node's box, so it is this node's LP optimum too, and the
       // parent's bound holds for this smaller set of assignments. A walk that fixes a group's zero covers
       // one by one then costs neither an LP solve nor a counting bound. (Not at a complete assignment,
@@ -96,7 +96,7 @@ class Bounder {
       }
       return out;
     }
-    if (parent && parent_optimum_fits(partial, *parent)) {
+    if (parent && parent->lp && optimum_within(*parent->lp, partial)) {
       out.lp = parent->lp;  // this node's LP optimum too, as above
       return out;
     }
@@ -116,19 +116,6 @@ class Bounder {
     return next_variable(dense_.problem(), partial, v);
   }
 
-  static bool parent_optimum_fits(const PartialAssignment& partial, const NodeBound& parent) {
-    if (!parent.lp) return false;
-    for (std::size_t g = 0; g < partial.size(); ++g) {
-      for (std::size_t c = 0; c < partial[g].size(); ++c) {
-        const double v = parent.lp->x[g][c];
-        if (v < static_cast<double>(partial[g][c].lo) - lp_tolerance || v > static_cast<double>(partial[g][c].hi) + lp_tolerance) {
-          return false;
-        }
-      }
-    }
-    return true;
-  }
-
   bool cut(PartialAssignment& partial, const NodeBound& at, Cut& cut) const {
     return !at.lp ? counting_cut(dense_, partial, cut) : lp_cut(dense_.problem(), partial, at.lp->x, cut);
   }
@@ -145,7 +132,6 @@ class Bounder {
   bool uses_lp() const { return use_lp_; }
 
  private:
-  static constexpr double lp_tolerance = 1e-9;
   static constexpr int root_iterations = 500;
   static constexpr int node_iterations = 40;
   const DenseCovering& dense_;
@@ -187,8 +173,15 @@ class LowerBoundSearch {
     NodeBound at = bounder_.evaluate(partial, threshold_, parent);
     node.bound = at.bound;
     if (node.bound >= threshold_) {
-      // evaluate keeps prices only when they beat counting, so a leaf carries them only when needed.
+      // A leaf carries prices only when counting alone falls short. evaluate keeps them only when they beat
+      // counting, but with the LP it skips counting, so here counting gets its one chance.
       node.prices = std::move(at.prices);
+      if (!node.prices.empty() && bounder_.uses_lp()) {
+        if (const std::uint64_t counting = dense.lower_bound(partial); counting >= threshold_) {
+          node.bound = counting;
+          node.prices.clear();
+        }
+      }
       return node;
     }
     if (auto x = bounder_.rounding(partial, at); x && dense.value(*x) < threshold_) {

@@ -19,7 +19,10 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> calculus_cases() {
   std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(fs::path(IINV_SHARED_DIR) / "conformance" / "calculus")) {
+  const fs::path dir = fs::path(IINV_SHARED_DIR) / "conformance" / "calculus";
+  std::error_code absent;
+  if (!fs::is_directory(dir, absent)) return out;  // the optional suite is not beside this checkout
+  for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() == ".iinv") out.push_back(e.path().filename().string());
   }
   std::sort(out.begin(), out.end());
@@ -105,6 +108,7 @@ TEST_P(CalculusCase, LeastAdditionsMatchTheComments) {
   }
 }
 
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CalculusCase);  // when the suite is absent
 INSTANTIATE_TEST_SUITE_P(Shared, CalculusCase, ::testing::ValuesIn(calculus_cases()),
                          [](const auto& param_info) {
                            std::string n = fs::path(param_info.param).stem().string();

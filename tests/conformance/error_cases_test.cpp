@@ -81,6 +81,7 @@ TEST_P(ErrorCase, DiagnosticAtTheListedPlaceNamesTheWord) {
   EXPECT_TRUE(found) << "expected " << e.file << ":" << e.line << " with \"" << e.word << "\"; got\n" << seen;
 }
 
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ErrorCase);  // when the suite is absent
 INSTANTIATE_TEST_SUITE_P(Shared, ErrorCase, ::testing::ValuesIn(expected_errors()), [](const auto& param_info) {
   std::string n = fs::path(param_info.param.file).stem().string() + "_line" + std::to_string(param_info.param.line);
   std::replace_if(n.begin(), n.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
