@@ -18,8 +18,8 @@ namespace iinv::bench {
 // counts, through binaries w[R][t] <= m_t / R_t and sum_t w[R][t] <= |R| - 1 (R is then not contained).
 // Minimise sum cost(t) * m[t][p]. With Encoding::cover_counts the y's are replaced by x[g][c], agents of
 // class g on minimal cover c, and the demand rows by one row per class: its counts add up to its agents.
-CbcAnswer cbc_least_additions(const calc::ResourceTable& resources, const calc::CoveringProblem& problem,
-                              int seconds, const std::vector<calc::ResourceCounts>& excluded, Encoding encoding) {
+CbcAnswer cbc_least_additions(const calc::ResourceTable& resources, const calc::CoveringProblem& problem, int seconds,
+                              const std::vector<calc::ResourceCounts>& excluded, Encoding encoding) {
   CoinModel m;
   std::map<std::pair<calc::ResourceId, int>, std::map<int, double>> usage;  // (t, pool) -> column -> coefficient
   std::map<std::pair<calc::ResourceId, int>, double> constant;
@@ -128,8 +128,8 @@ CbcAnswer cbc_least_additions(const calc::ResourceTable& resources, const calc::
   return out;
 }
 
-CbcAll cbc_every_least_addition(const calc::ResourceTable& resources, const calc::CoveringProblem& problem,
-                                int seconds, std::size_t cap, Encoding encoding) {
+CbcAll cbc_every_least_addition(const calc::ResourceTable& resources, const calc::CoveringProblem& problem, int seconds,
+                                std::size_t cap, Encoding encoding) {
   CbcAll out;
   std::vector<calc::ResourceCounts> found;
   out.finished = true;

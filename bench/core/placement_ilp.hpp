@@ -16,17 +16,17 @@ namespace iinv::bench {
 enum class Encoding { placement, cover_counts };
 
 struct CbcAnswer {
-  bool finished = false;   // proved optimal within the time limit
-  bool infeasible = false; // proved to have no solution
+  bool finished = false;    // proved optimal within the time limit
+  bool infeasible = false;  // proved to have no solution
   double value = -1;
-  double seconds = 0;      // CbcMain0 + CbcMain1 alone
+  double seconds = 0;              // CbcMain0 + CbcMain1 alone
   calc::ResourceCounts additions;  // of the optimum found
 };
 
 /// The least cost of what `problem` lacks (groups of more than one agent get one set of variables per
 /// agent). `excluded` are additions to cut off ("not >= R" for each R), for listing every least R*.
-CbcAnswer cbc_least_additions(const calc::ResourceTable& resources, const calc::CoveringProblem& problem,
-                              int seconds, const std::vector<calc::ResourceCounts>& excluded = {},
+CbcAnswer cbc_least_additions(const calc::ResourceTable& resources, const calc::CoveringProblem& problem, int seconds,
+                              const std::vector<calc::ResourceCounts>& excluded = {},
                               Encoding encoding = Encoding::placement);
 
 /// Every least addition by re-solving with each one found cut off, until the cost rises (at most `cap`).
@@ -36,7 +36,7 @@ struct CbcAll {
   double seconds = 0;
   std::vector<calc::ResourceCounts> least;
 };
-CbcAll cbc_every_least_addition(const calc::ResourceTable& resources, const calc::CoveringProblem& problem,
-                                int seconds, std::size_t cap = 16, Encoding encoding = Encoding::placement);
+CbcAll cbc_every_least_addition(const calc::ResourceTable& resources, const calc::CoveringProblem& problem, int seconds,
+                                std::size_t cap = 16, Encoding encoding = Encoding::placement);
 
 }  // namespace iinv::bench

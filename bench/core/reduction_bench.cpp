@@ -28,12 +28,12 @@ namespace {
 // Fields as in ReductionShape: declarations, arrays, elements, kinds, skills, demanded lo-hi, provided lo-hi,
 // depot declarations, supply.
 const ReductionShape shapes[] = {
-    {20, 4, 1500, 17, 4, 3, 4, 2, 3, 8, 0.6}, {30, 6, 2000, 20, 8, 3, 5, 2, 3, 12, 0.6},
-    {40, 8, 5000, 24, 10, 3, 5, 2, 3, 12, 0.4}, {60, 10, 9000, 28, 12, 4, 6, 2, 3, 16, 0.8},
+    {20, 4, 1500, 17, 4, 3, 4, 2, 3, 8, 0.6},      {30, 6, 2000, 20, 8, 3, 5, 2, 3, 12, 0.6},
+    {40, 8, 5000, 24, 10, 3, 5, 2, 3, 12, 0.4},    {60, 10, 9000, 28, 12, 4, 6, 2, 3, 16, 0.8},
     {110, 25, 38000, 34, 14, 4, 6, 2, 3, 24, 0.6}, {50, 12, 12000, 30, 6, 5, 7, 2, 4, 10, 0.5},
-    {25, 5, 3000, 18, 5, 4, 6, 2, 2, 9, 1.0}, {80, 20, 20000, 32, 12, 3, 6, 2, 4, 20, 0.3},
-    {35, 4, 4500, 22, 9, 3, 4, 2, 3, 12, 0.7}, {70, 15, 15000, 26, 8, 4, 7, 2, 3, 18, 0.9},
-    {90, 18, 30000, 34, 10, 5, 6, 2, 3, 22, 0.5}, {45, 9, 6000, 20, 14, 3, 5, 2, 4, 14, 0.6},
+    {25, 5, 3000, 18, 5, 4, 6, 2, 2, 9, 1.0},      {80, 20, 20000, 32, 12, 3, 6, 2, 4, 20, 0.3},
+    {35, 4, 4500, 22, 9, 3, 4, 2, 3, 12, 0.7},     {70, 15, 15000, 26, 8, 4, 7, 2, 3, 18, 0.9},
+    {90, 18, 30000, 34, 10, 5, 6, 2, 3, 22, 0.5},  {45, 9, 6000, 20, 14, 3, 5, 2, 4, 14, 0.6},
 };
 
 void reductions(benchmark::State& state) {
@@ -56,7 +56,8 @@ void reductions(benchmark::State& state) {
         auto start = Clock::now();
         const prover::DirectionResult d = prover::least_reduction(r, p.model.skills, *from, *to, options);
         ours += since(start);
-        if (d.unknown || !d.least.complete) disagree(fmt::format("instance {}: R* not decided ({})", i, d.unknown_reason));
+        if (d.unknown || !d.least.complete)
+          disagree(fmt::format("instance {}: R* not decided ({})", i, d.unknown_reason));
         const CbcAnswer one = cbc_least_additions(r, d.problem, 300, {}, Encoding::cover_counts);
         const CbcAll all = cbc_every_least_addition(r, d.problem, 300, options.alternative_cap, Encoding::cover_counts);
         if (!one.finished || !all.finished) disagree(fmt::format("instance {}: CBC did not finish", i));
@@ -67,7 +68,8 @@ void reductions(benchmark::State& state) {
         }
         const std::set<calc::ResourceCounts> mine(d.least.least_additions.begin(), d.least.least_additions.end());
         const std::set<calc::ResourceCounts> theirs(all.least.begin(), all.least.end());
-        if (!d.least.alternatives_capped && mine != theirs) disagree(fmt::format("instance {}: the R* lists differ", i));
+        if (!d.least.alternatives_capped && mine != theirs)
+          disagree(fmt::format("instance {}: the R* lists differ", i));
         // A capped list is not CBC's (each stops at its own 17): each R* listed must cost the least and serve.
         for (const calc::ResourceCounts& add : mine) {
           prover::Budget budget;
@@ -97,10 +99,12 @@ void reductions(benchmark::State& state) {
       auto start = Clock::now();
       const prover::ClaimResult checked = prover::decide_claim(r, p.model.skills, claim, mission, depot, options);
       const double check_seconds = since(start);
-      if (checked.verdict != prover::Verdict::holds || !checked.kernel.accepted()) disagree(fmt::format("instance {}: R* minimal not proved", i));
+      if (checked.verdict != prover::Verdict::holds || !checked.kernel.accepted())
+        disagree(fmt::format("instance {}: R* minimal not proved", i));
       std::cerr << fmt::format(
           "reduction #{:2} {:3} decl ({:2} arrays, {:5} elements), {} kinds, {:2} classes ({}-{} covers): cost {}: "
-          "iinv {:.3f} s, CBC least {:.3f} s (x{:.1f}), CBC every R* {:.3f} s (x{:.1f}); minimal claim {:.3f} s, kernel ok\n",
+          "iinv {:.3f} s, CBC least {:.3f} s (x{:.1f}), CBC every R* {:.3f} s (x{:.1f}); minimal claim {:.3f} s, "
+          "kernel ok\n",
           i, s.declarations, s.arrays, s.elements, s.kinds, classes, covers_lo, covers_hi, answers, ours, cbc_least,
           cbc_least / ours, cbc_every, cbc_every / ours, check_seconds);
       worst_ratio = instances == 0 ? cbc_least / ours : std::min(worst_ratio, cbc_least / ours);

@@ -87,7 +87,8 @@ std::string reduction_spec(std::uint64_t seed, const ReductionShape& shape) {
   std::size_t next_array = 0, bodies = 0;
   for (std::size_t a = 0; a < shape.declarations; ++a) {
     const std::size_t s = pick(0, shape.skills - 1);
-    const std::string program = pick(0, 3) == 0 ? fmt::format("s{} ; s{}", s, pick(0, shape.skills - 1)) : fmt::format("s{}", s);
+    const std::string program =
+        pick(0, 3) == 0 ? fmt::format("s{} ; s{}", s, pick(0, shape.skills - 1)) : fmt::format("s{}", s);
     if (is_array[a]) {
       bodies += sizes[next_array];
       t += fmt::format("  agent m{}[{}] : kit runs {};\n", a, sizes[next_array++], program);
@@ -99,8 +100,10 @@ std::string reduction_spec(std::uint64_t seed, const ReductionShape& shape) {
   t += "}\n";
   // Depot: robots carrying a few providers or base kinds and motors, each running a skill that uses all of it.
   const std::size_t depot_arrays = std::max<std::size_t>(1, shape.depot_declarations / 3);
-  const std::vector<std::size_t> depot_sizes =
-      split(rng, std::max<std::size_t>(depot_arrays * 2, static_cast<std::size_t>(shape.supply * static_cast<double>(bodies))), depot_arrays);
+  const std::vector<std::size_t> depot_sizes = split(
+      rng,
+      std::max<std::size_t>(depot_arrays * 2, static_cast<std::size_t>(shape.supply * static_cast<double>(bodies))),
+      depot_arrays);
   std::vector<std::string> all_shared = base_names;
   all_shared.insert(all_shared.end(), provider_names.begin(), provider_names.end());
   std::string depot = "protocol depot {\n";

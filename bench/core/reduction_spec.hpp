@@ -15,10 +15,10 @@ struct ReductionShape {
   std::size_t skills = 8;         // distinct skills the agents run (so at most this many agent classes)
   std::size_t demanded_lo = 3;    // base kinds a skill demands, drawn in [lo, hi]
   std::size_t demanded_hi = 5;
-  std::size_t provided_lo = 2;    // base kinds a provider provides, drawn in [lo, hi]
+  std::size_t provided_lo = 2;  // base kinds a provider provides, drawn in [lo, hi]
   std::size_t provided_hi = 3;
   std::size_t depot_declarations = 12;  // agent declarations of `depot`, a third of them arrays
-  double supply = 0.6;            // depot's bodies, as a share of mission's
+  double supply = 0.6;                  // depot's bodies, as a share of mission's
 };
 
 /// A spec with protocols `mission` and `depot` (no claims). Same seed and shape, same text.

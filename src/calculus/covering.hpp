@@ -29,7 +29,7 @@ struct DemandGroup {
 struct CoveringProblem {
   std::vector<DemandGroup> groups;
   std::array<ResourceCounts, 2> available;  // B's signature instances, on bodies and off-board
-  bool covers_capped = false;  // some group's list is not every minimal cover (!all_listed)
+  bool covers_capped = false;               // some group's list is not every minimal cover (!all_listed)
 };
 
 /// What is being minimised: sum over resources of weight * max(0, additions - extra),

@@ -83,9 +83,8 @@ std::int64_t DenseCovering::priced_dense(const PartialAssignment& partial, const
       if (cheapest == group_covers.size() || p < cheapest_price) cheapest_price = p, cheapest = c;
     }
     if (left <= 0) continue;
-    std::sort(open.begin(), open.end(), [](const Open& a, const Open& b) {
-      return a.price != b.price ? a.price < b.price : a.cover < b.cover;
-    });
+    std::sort(open.begin(), open.end(),
+              [](const Open& a, const Open& b) { return a.price != b.price ? a.price < b.price : a.cover < b.cover; });
     for (const Open& o : open) {
       if (left == 0 || (cheapest < group_covers.size() && o.price >= cheapest_price)) break;
       const std::int64_t n = std::min(left, o.room);

@@ -18,8 +18,7 @@ struct Variable {
 };
 
 /// The count a group must decide next, if any: its open interval, else its next cover but the last.
-bool group_variable(const calc::CoveringProblem& p, const calc::PartialAssignment& partial, std::size_t g,
-                    Variable& v);
+bool group_variable(const calc::CoveringProblem& p, const calc::PartialAssignment& partial, std::size_t g, Variable& v);
 /// Counting order: the first group's open interval, else the next cover of the first group with a choice.
 bool next_variable(const calc::CoveringProblem& p, const calc::PartialAssignment& partial, Variable& v);
 calc::Assignment complete_assignment(const calc::CoveringProblem& p, const calc::PartialAssignment& partial);

@@ -115,7 +115,8 @@ bool optimum_within(const LpSolution& lp, const calc::PartialAssignment& partial
   for (std::size_t g = 0; g < partial.size(); ++g) {
     for (std::size_t c = 0; c < partial[g].size(); ++c) {
       const double v = lp.x[g][c];
-      if (v < static_cast<double>(partial[g][c].lo) - tolerance || v > static_cast<double>(partial[g][c].hi) + tolerance) {
+      if (v < static_cast<double>(partial[g][c].lo) - tolerance ||
+          v > static_cast<double>(partial[g][c].hi) + tolerance) {
         return false;
       }
     }

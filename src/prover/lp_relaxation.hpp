@@ -13,9 +13,9 @@ namespace iinv::prover {
 
 struct LpSolution {
   bool solved = false;
-  bool infeasible = false;               // proved to have no solution (not a numerical failure)
-  calc::ResourceCounts prices;           // numerators over calc::price_scale, each within [0, weight]
-  std::vector<std::vector<double>> x;    // group -> cover -> fractional count
+  bool infeasible = false;             // proved to have no solution (not a numerical failure)
+  calc::ResourceCounts prices;         // numerators over calc::price_scale, each within [0, weight]
+  std::vector<std::vector<double>> x;  // group -> cover -> fractional count
 };
 
 /// One model per search: each solve changes only the count bounds and warm-starts from the last basis.

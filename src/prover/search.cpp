@@ -234,7 +234,10 @@ Assignment greedy(const DenseCovering& dense) {
       Assignment x = complete_assignment(p, partial);
       const std::uint64_t val = dense.value(x);
       unset_variable(partial, v);
-      if (val < best_value) { best_value = val; best = {value, value}; }
+      if (val < best_value) {
+        best_value = val;
+        best = {value, value};
+      }
     }
     set_variable(partial, v, best);
   }
@@ -245,7 +248,10 @@ class Minimizer {
  public:
   Minimizer(const calc::ResourceTable& resources, const DenseCovering& dense, Budget& budget, std::size_t cap,
             std::size_t lp_from_counts)
-      : resources_(resources), bounder_(dense, lp_from_counts), budget_(budget), cap_(cap),
+      : resources_(resources),
+        bounder_(dense, lp_from_counts),
+        budget_(budget),
+        cap_(cap),
         list_ties_(!bounder_.uses_lp()) {}
 
   Optimum run() {
@@ -262,8 +268,7 @@ class Minimizer {
     if (!list_ties_ && !budget_.exhausted && !trivially_optimal()) {
       // The least cost is proved; the other R* are found by cutting the additions space (least_list.hpp)
       // rather than by walking every assignment that ties, which on large symmetric problems are legion.
-      const LeastList list =
-          list_least_additions(resources_, dense, best_, additions_of(best_witness_), budget_, cap_);
+      const LeastList list = list_least_additions(resources_, dense, best_, additions_of(best_witness_), budget_, cap_);
       alternatives_ = {list.additions.begin(), list.additions.end()};
       capped_ = list.capped;
       list_complete = list.complete;
@@ -282,9 +287,15 @@ class Minimizer {
         bool contained = true;
         for (const auto& [id, n] : b) {
           auto it = a.find(id);
-          if (it == a.end() || it->second < n) { contained = false; break; }
+          if (it == a.end() || it->second < n) {
+            contained = false;
+            break;
+          }
         }
-        if (contained) { minimal = false; break; }
+        if (contained) {
+          minimal = false;
+          break;
+        }
       }
       if (minimal) out.least_additions.push_back(a);
     }
@@ -292,9 +303,7 @@ class Minimizer {
   }
 
  private:
-  bool trivially_optimal() const {
-    return best_ == 0 && alternatives_.size() == 1 && alternatives_.begin()->empty();
-  }
+  bool trivially_optimal() const { return best_ == 0 && alternatives_.size() == 1 && alternatives_.begin()->empty(); }
 
   calc::ResourceCounts additions_of(const Assignment& x) const {
     return calc::without_mechanics(resources_, calc::additions_needed(bounder_.dense().problem(), x));

@@ -9,8 +9,8 @@
 #include <set>
 #include <sstream>
 
-#include "driver/check.hpp"
 #include "conformance_suite.hpp"
+#include "driver/check.hpp"
 #include "least_comments.hpp"
 
 namespace iinv::conformance {
@@ -111,12 +111,11 @@ TEST_P(CalculusCase, LeastAdditionsMatchTheComments) {
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CalculusCase);
 TEST(ConformanceSuite, IsPresent) { IINV_SKIP_WITHOUT_CONFORMANCE(); }
 
-INSTANTIATE_TEST_SUITE_P(Shared, CalculusCase, ::testing::ValuesIn(calculus_cases()),
-                         [](const auto& param_info) {
-                           std::string n = fs::path(param_info.param).stem().string();
-                           std::replace(n.begin(), n.end(), '-', '_');
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Shared, CalculusCase, ::testing::ValuesIn(calculus_cases()), [](const auto& param_info) {
+  std::string n = fs::path(param_info.param).stem().string();
+  std::replace(n.begin(), n.end(), '-', '_');
+  return n;
+});
 
 }  // namespace
 }  // namespace iinv::conformance

@@ -85,7 +85,8 @@ TEST_P(ErrorCase, DiagnosticAtTheListedPlaceNamesTheWord) {
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ErrorCase);
 INSTANTIATE_TEST_SUITE_P(Shared, ErrorCase, ::testing::ValuesIn(expected_errors()), [](const auto& param_info) {
   std::string n = fs::path(param_info.param.file).stem().string() + "_line" + std::to_string(param_info.param.line);
-  std::replace_if(n.begin(), n.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+  std::replace_if(
+      n.begin(), n.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
   return n + "_" + std::to_string(param_info.index);
 });
 

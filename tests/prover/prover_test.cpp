@@ -83,7 +83,7 @@ TEST(Least, EverythingAddedFromABareRobot) {
   const DirectionResult d = l.reduce("pair", "bare");
   EXPECT_EQ(d.least.value, 9u);
   EXPECT_EQ(l.least(d), (std::set<std::string>{"motor, 2 x ring", "contact, motor, orientation, ring",
-                                                "2 x contact, motor, 2 x orientation"}));
+                                               "2 x contact, motor, 2 x orientation"}));
 }
 
 // The same answers when the LP serves the search (lp_from_counts = 0): the least cost is found without
@@ -101,7 +101,7 @@ TEST(Least, TiesListedByCuttingTheAdditionsSpace) {
   EXPECT_TRUE(three.least.complete);
   EXPECT_EQ(three.least.value, 9u);
   EXPECT_EQ(l.least(three), (std::set<std::string>{"motor, 2 x ring", "contact, motor, orientation, ring",
-                                                    "2 x contact, motor, 2 x orientation"}));
+                                                   "2 x contact, motor, 2 x orientation"}));
   const auto brute = testing::brute_least(l.program.model.resources, three.problem);
   EXPECT_EQ(brute.least_additions.size(), 3u);
   // A cap of 1 stops the list after two and says so.
@@ -173,7 +173,8 @@ TEST(Search, ProveLowerBoundGivesACounterexampleAtTheOptimum) {
 TEST(Claims, BudgetExhaustionIsUnknownNeverAVerdict) {
   // The root bound of this claim is 0 (one ring and one motor are free), so deciding it takes a split;
   // one node is not enough. (A claim refuted by counting at the root would be decided in one node.)
-  driver::CheckedProgram p = driver::load_text("budget.iinv", std::string(provides_chain) + "claim pair <= one-ring + motor, ring;\n");
+  driver::CheckedProgram p =
+      driver::load_text("budget.iinv", std::string(provides_chain) + "claim pair <= one-ring + motor, ring;\n");
   ProverOptions tiny;
   tiny.budget = 1;
   driver::decide_all(p, tiny);
