@@ -1,4 +1,6 @@
 # The Bullet simulator (docs/simulator.md). Links Debian's double-precision Bullet only (bullet-float64).
+# A library with plain C++ entry points (campaign/: campaigns, merging, tables, reports); its commands,
+# `iinv sim ...`, are src/cli/sim's, so it needs no CLI11.
 file(GLOB_RECURSE iinv_sim_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sensors/*.cpp
@@ -7,16 +9,14 @@ file(GLOB_RECURSE iinv_sim_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/stats/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/runner/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/pictures/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/sim_commands.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/campaign/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/pictures/*.cpp)
 add_library(iinv_sim STATIC ${iinv_sim_sources})
 # Headers are included as "sim/physics/...", so the include root is the repository root.
 target_include_directories(iinv_sim PUBLIC ${PROJECT_SOURCE_DIR})
 # PkgConfig::BULLET carries -DBT_USE_DOUBLE_PRECISION; an imported target's headers count as system headers,
 # so Bullet's own warnings do not drown ours.
-target_link_libraries(iinv_sim PUBLIC PkgConfig::BULLET nlohmann_json::nlohmann_json CLI11::CLI11
-                      Threads::Threads PRIVATE iinv_warnings)
+target_link_libraries(iinv_sim PUBLIC PkgConfig::BULLET nlohmann_json::nlohmann_json Threads::Threads PRIVATE iinv_warnings)
 # Specs come in through the elaborator (which brings the grammar and the calculus); never the prover.
 target_link_libraries(iinv_sim PUBLIC iinv_elab iinv_calculus iinv_scenario)
 if(TARGET iinv_plot)

@@ -8,7 +8,7 @@
 
 #include <chrono>
 
-#include "sim/commands/campaign.hpp"
+#include "sim/campaign/campaign.hpp"
 
 namespace {
 

@@ -1,15 +1,12 @@
 # iinv_mems: polygons, squeeze fields, the parallel-jaw gripper, orienting plans, the actuator array, sorting.
-# Depends on Eigen, nlohmann-json, CLI11 (for the command registration) and the plotting wrapper; never on the prover.
+# Depends on Eigen and nlohmann-json; never on the prover. Its commands (`iinv mems ...`) and their pictures
+# (through the plotting wrapper) are src/cli/mems's.
 if(NOT TARGET iinv_plot)
   # Until the lead adds src/plot to src/CMakeLists.txt, build it from here.
   add_subdirectory(../plot ${CMAKE_BINARY_DIR}/src/plot)
 endif()
 add_library(iinv_mems STATIC
   polygon.cpp squeeze_field.cpp bisector_sweep.cpp gripper.cpp equilibria.cpp planner.cpp
-  actuator_array.cpp array_slack.cpp array_error.cpp sorting.cpp sorting_exact.cpp part_io.cpp)
+  actuator_array.cpp array_slack.cpp array_error.cpp plan_trials.cpp sorting.cpp sorting_exact.cpp part_io.cpp)
 target_include_directories(iinv_mems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(iinv_mems PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json iinv_warnings)
-
-# The `iinv mems ...` subcommands: kept out of iinv_mems so the library needs neither CLI11 nor PLplot.
-add_library(iinv_mems_commands STATIC mems_commands.cpp)
-target_link_libraries(iinv_mems_commands PUBLIC iinv_mems CLI11::CLI11 PRIVATE iinv_plot nlohmann_json::nlohmann_json iinv_warnings)

@@ -21,6 +21,9 @@ if(TARGET iinv AND TARGET iinv_sim)
     target_compile_definitions(sim_cli_test PRIVATE IINV_MPIEXEC="${IINV_MPIEXEC}")
   endif()
 endif()
+# The `mems` subcommands in process, their parts looked up without spec files.
+iinv_add_test(mems_commands_test SOURCES mems_commands_test.cpp LIBS iinv_cli iinv_mems)
+
 # Certificates bound to their spec: in process (every mutation of the problem) and through the binary.
 if(TARGET iinv)
   iinv_add_test(certificate_origin_test SOURCES certificate_origin_test.cpp LIBS iinv_cli)

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "calculus/signature.hpp"
-#include "sim/commands/campaign.hpp"
+#include "sim/campaign/campaign.hpp"
 #include "sim/experiments/back_and_fill.hpp"
 #include "sim/physics/random.hpp"
 

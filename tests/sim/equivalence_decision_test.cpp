@@ -1,7 +1,7 @@
 // The equivalence verdict on synthetic outcomes: sample size, success rates and configurations together.
 #include <gtest/gtest.h>
 
-#include "sim/commands/sequential_plan.hpp"
+#include "sim/campaign/sequential_plan.hpp"
 #include "sim/physics/random.hpp"
 #include "sim/stats/equivalence_decision.hpp"
 

@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "calculus/signature.hpp"
-#include "sim/commands/campaign.hpp"
+#include "sim/campaign/campaign.hpp"
 #include "sim/experiments/signature_check.hpp"
 
 namespace iinv::sim {

@@ -7,8 +7,8 @@
 #include <regex>
 #include <sstream>
 
-#include "sim/commands/campaign.hpp"
-#include "sim/commands/report.hpp"
+#include "sim/campaign/campaign.hpp"
+#include "sim/campaign/report.hpp"
 
 namespace iinv::sim {
 namespace {
