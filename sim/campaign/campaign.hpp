@@ -32,13 +32,14 @@ std::optional<ScenarioSettings> scenario_settings(const LoadedSpec& spec, const 
                                                   diag::Diagnostics& diags, const ScenarioSettings& base = {});
 
 /// A progress callback for a campaign of `trials` trials named `what` (an empty one: no progress shown).
-using ProgressFactory = std::function<std::function<void(std::uint64_t)>(std::uint64_t trials, const std::string& what)>;
+using ProgressFactory =
+    std::function<std::function<void(std::uint64_t)>(std::uint64_t trials, const std::string& what)>;
 
 struct CampaignOptions {
   unsigned threads = 1;
   Shard shard;
   std::function<void(std::uint64_t)> progress;
-  double record_interval = 0.0;   ///< record trajectories of the first `recorded_trials` trials
+  double record_interval = 0.0;  ///< record trajectories of the first `recorded_trials` trials
   std::uint64_t recorded_trials = 0;
   std::uint64_t seed_offset = 0;  ///< 1 for the right side of a comparison: independent trials
   std::uint64_t first_trial = 0;  ///< run trials first_trial .. settings.trials - 1 (a sequential batch)

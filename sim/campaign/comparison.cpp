@@ -15,7 +15,8 @@ std::optional<Campaign> one_side(const LoadedSpec& spec, const std::string& prot
   campaign_options.seed_offset = seed_offset;
   campaign_options.first_trial = first_trial;
   if (options.progress)
-    campaign_options.progress = options.progress((settings.trials - first_trial) / campaign_options.shard.count, protocol);
+    campaign_options.progress =
+        options.progress((settings.trials - first_trial) / campaign_options.shard.count, protocol);
   return run_campaign(spec, protocol, settings, campaign_options, diags, span);
 }
 

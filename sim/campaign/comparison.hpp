@@ -12,9 +12,9 @@
 namespace iinv::sim {
 
 struct ComparisonOptions {
-  CampaignOptions campaign;  ///< threads, shard and recording of both sides (progress comes from below)
-  bool sequential = false;   ///< the looks of sequential_plan(settings), each adding trials to both sides
-  ProgressFactory progress;  ///< for each side's campaign, named by its protocol
+  CampaignOptions campaign;     ///< threads, shard and recording of both sides (progress comes from below)
+  bool sequential = false;      ///< the looks of sequential_plan(settings), each adding trials to both sides
+  ProgressFactory progress;     ///< for each side's campaign, named by its protocol
   std::ostream* log = nullptr;  ///< where each sequential look's line goes (none: nowhere)
 };
 

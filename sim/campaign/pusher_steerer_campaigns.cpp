@@ -27,15 +27,24 @@ nlohmann::json arc_campaign(const ProtocolBinding& binding, const PusherSteererS
                              trial_seed(runs.seed, trial));
       },
       progress_of(runs, total, "arc"));
-  nlohmann::json json{{"format", "iinv-sim-arc"}, {"version", 1}, {"seed", runs.seed},
-                      {"runs", runs.runs}, {"protocol", runs.protocol},
-                      {"trial_count", total}, {"trials", nlohmann::json::array()}};
+  nlohmann::json json{{"format", "iinv-sim-arc"},
+                      {"version", 1},
+                      {"seed", runs.seed},
+                      {"runs", runs.runs},
+                      {"protocol", runs.protocol},
+                      {"trial_count", total},
+                      {"trials", nlohmann::json::array()}};
   for (const auto& [trial, result] : results) {
     const std::uint64_t case_index = trial / per_case;
     const ArcBox& box = boxes[case_index / radii.size()];
-    json["trials"].push_back({{"trial", trial}, {"box_w_m", box.w}, {"box_l_m", box.l}, {"box_mass_kg", box.mass},
-                              {"radius_m", radii[case_index % radii.size()]}, {"degrees", result.degrees},
-                              {"capped", result.capped}, {"ending", arc_ending_name(result.ending)},
+    json["trials"].push_back({{"trial", trial},
+                              {"box_w_m", box.w},
+                              {"box_l_m", box.l},
+                              {"box_mass_kg", box.mass},
+                              {"radius_m", radii[case_index % radii.size()]},
+                              {"degrees", result.degrees},
+                              {"capped", result.capped},
+                              {"ending", arc_ending_name(result.ending)},
                               {"steerer_radius_error_m", result.steerer_radius_error},
                               {"steerer_side_slip_m", result.steerer_side_slip},
                               {"pusher_spin_s", result.pusher_spin_time},
@@ -56,14 +65,23 @@ nlohmann::json scurve_campaign(const ProtocolBinding& binding, const PusherSteer
         return run_scurve_trial(binding, settings, box, radius, range[0], range[1], trial_seed(runs.seed, trial));
       },
       progress_of(runs, total, "scurve"));
-  nlohmann::json json{{"format", "iinv-sim-scurve"}, {"version", 1}, {"seed", runs.seed}, {"runs", runs.runs},
-                      {"protocol", runs.protocol}, {"radius_m", radius}, {"box_w_m", box.w},
-                      {"box_l_m", box.l}, {"box_mass_kg", box.mass},
-                      {"trial_count", total}, {"trials", nlohmann::json::array()}};
+  nlohmann::json json{{"format", "iinv-sim-scurve"},
+                      {"version", 1},
+                      {"seed", runs.seed},
+                      {"runs", runs.runs},
+                      {"protocol", runs.protocol},
+                      {"radius_m", radius},
+                      {"box_w_m", box.w},
+                      {"box_l_m", box.l},
+                      {"box_mass_kg", box.mass},
+                      {"trial_count", total},
+                      {"trials", nlohmann::json::array()}};
   for (const auto& [trial, result] : results) {
     const auto& range = ranges[trial / per_range];
-    json["trials"].push_back({{"trial", trial}, {"modes", std::to_string(range[0]) + "-" + std::to_string(range[1])},
-                              {"completed", result.completed}, {"distance_m", result.distance},
+    json["trials"].push_back({{"trial", trial},
+                              {"modes", std::to_string(range[0]) + "-" + std::to_string(range[1])},
+                              {"completed", result.completed},
+                              {"distance_m", result.distance},
                               {"achieved_radius_m", result.achieved_radius},
                               {"outside_band_fraction", result.outside_band},
                               {"widest_mode_offset", result.widest_mode_offset}});

@@ -12,11 +12,11 @@
 namespace iinv::sim {
 
 struct PusherSteererRuns {
-  std::string protocol;     ///< the two-agent protocol's name, for the results
-  std::uint64_t seed = 1;   ///< base seed: trial i runs on trial_seed(seed, i)
-  int runs = 5;             ///< runs per case
+  std::string protocol;    ///< the two-agent protocol's name, for the results
+  std::uint64_t seed = 1;  ///< base seed: trial i runs on trial_seed(seed, i)
+  int runs = 5;            ///< runs per case
   unsigned threads = 1;
-  Shard shard;              ///< the trials this process runs
+  Shard shard;  ///< the trials this process runs
   ProgressFactory progress;
 };
 

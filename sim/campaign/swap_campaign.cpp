@@ -12,7 +12,9 @@ namespace iinv::sim {
 namespace {
 
 nlohmann::json leg_json(const Leg& leg) {
-  return {{"start_x_m", leg.start_x}, {"end_x_m", leg.end_x}, {"moved_m", leg.end_x - leg.start_x},
+  return {{"start_x_m", leg.start_x},
+          {"end_x_m", leg.end_x},
+          {"moved_m", leg.end_x - leg.start_x},
           {"end_theta_rad", leg.end_theta}};
 }
 
@@ -29,17 +31,21 @@ nlohmann::json swap_campaign(const BoxCarriers& carriers, const SwapRuns& runs) 
         return run_back_and_fill_trial(carriers.binding, carriers.signature, settings, trial_seed(runs.seed, trial));
       },
       runs.progress ? runs.progress(total, "swap") : std::function<void(std::uint64_t)>{});
-  nlohmann::json json{{"format", "iinv-sim-swap"}, {"version", 1}, {"protocol", runs.protocol},
-                      {"seed", runs.seed}, {"runs", runs.runs}, {"legs", runs.legs},
+  nlohmann::json json{{"format", "iinv-sim-swap"},   {"version", 1},         {"protocol", runs.protocol},
+                      {"seed", runs.seed},           {"runs", runs.runs},    {"legs", runs.legs},
                       {"leg_time_s", runs.leg_time}, {"trial_count", total}, {"trials", nlohmann::json::array()}};
   for (const auto& [trial, result] : results) {
     nlohmann::json legs = nlohmann::json::array();
     for (const auto& leg : result.legs) legs.push_back(leg_json(leg));
     nlohmann::json used = nlohmann::json::array();
     for (const auto& agent_used : result.record.resources_used) used.push_back(agent_used);
-    json["trials"].push_back({{"trial", trial}, {"legs", legs}, {"lost_control", result.lost_control},
-                              {"simulated_s", result.simulated_time}, {"messages", result.record.messages.size()},
-                              {"resources_used", used}, {"signature_violations", result.signature_violations}});
+    json["trials"].push_back({{"trial", trial},
+                              {"legs", legs},
+                              {"lost_control", result.lost_control},
+                              {"simulated_s", result.simulated_time},
+                              {"messages", result.record.messages.size()},
+                              {"resources_used", used},
+                              {"signature_violations", result.signature_violations}});
   }
   return json;
 }

@@ -14,10 +14,10 @@ struct SwapRuns {
   std::string protocol;    ///< for the results
   std::uint64_t seed = 1;  ///< base seed: run i on trial_seed(seed, i)
   int runs = 5;
-  int legs = 4;            ///< legs per run
-  double leg_time = 6.0;   ///< seconds per leg (the programs' leg-over? schedule)
+  int legs = 4;           ///< legs per run
+  double leg_time = 6.0;  ///< seconds per leg (the programs' leg-over? schedule)
   unsigned threads = 1;
-  Shard shard;             ///< the runs this process does
+  Shard shard;  ///< the runs this process does
   ProgressFactory progress;
 };
 

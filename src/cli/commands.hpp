@@ -15,12 +15,12 @@ namespace iinv::cli {
 /// spec files, format and output of every command (`mems` and `sim` too), and the prover's limits of the
 /// reporting ones. A command family's own options extend it (cli/mems/part_options.hpp, cli/sim/sim_io.hpp).
 struct CommonOptions {
-  std::vector<std::string> spec_files;   // -f, repeatable
-  std::string format;                    // --format, settled by resolve_format (cli/output_format.hpp); mems: text|json
-  std::string output;                    // -o PATH (mems: a picture; sim: JSON results)
-  std::string cert_dir;                  // --cert-dir DIR
+  std::vector<std::string> spec_files;  // -f, repeatable
+  std::string format;                   // --format, settled by resolve_format (cli/output_format.hpp); mems: text|json
+  std::string output;                   // -o PATH (mems: a picture; sim: JSON results)
+  std::string cert_dir;                 // --cert-dir DIR
   std::uint64_t budget = prover::default_budget;  // --budget N (search nodes per claim)
-  std::optional<double> time_limit;      // --time-limit SECONDS per claim
+  std::optional<double> time_limit;               // --time-limit SECONDS per claim
   bool verbose = false;
 };
 

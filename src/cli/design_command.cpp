@@ -9,10 +9,10 @@
 
 #include "cli/common.hpp"
 #include "cli/output_format.hpp"
+#include "codec/certificate_json.hpp"
 #include "design/design_check.hpp"
 #include "design/design_output.hpp"
 #include "design/team_check.hpp"
-#include "kernel/certificate_json.hpp"
 #include "report/output.hpp"
 
 namespace iinv::cli {
@@ -38,7 +38,8 @@ nlohmann::json sarif(const driver::CheckedProgram& p, const std::vector<design::
           {"runs", nlohmann::json::array({{{"tool", {{"driver", {{"name", "iinv"}}}}}, {"results", found}}})}};
 }
 
-bool save_certificates(const CommonOptions& o, const elab::Model& model, const std::vector<design::DesignResult>& results) {
+bool save_certificates(const CommonOptions& o, const elab::Model& model,
+                       const std::vector<design::DesignResult>& results) {
   bool ok = true;
   for (std::size_t i = 0; i < results.size(); ++i) {
     const design::DesignResult& r = results[i];
@@ -51,12 +52,12 @@ bool save_certificates(const CommonOptions& o, const elab::Model& model, const s
       const design::FrontPoint& point = r.front[j];
       if (point.serving.certificate) {
         err = report::write_atomically(dir / fmt::format("design-{}-point-{}.cert.json", i + 1, j + 1),
-                                       kernel::to_json(*point.serving.certificate).dump(1));
+                                       codec::to_json(*point.serving.certificate).dump(1));
       }
       for (std::size_t k = 0; k < point.ties.size() && err.empty(); ++k) {
         if (!point.ties[k].serving.certificate) continue;
         err = report::write_atomically(dir / fmt::format("design-{}-point-{}-tie-{}.cert.json", i + 1, j + 1, k + 1),
-                                       kernel::to_json(*point.ties[k].serving.certificate).dump(1));
+                                       codec::to_json(*point.ties[k].serving.certificate).dump(1));
       }
     }
     if (!err.empty()) {
@@ -100,9 +101,9 @@ int verify_trees(const CommonOptions& o, const elab::Model& model, const std::st
       }
       auto tree = design::team_node_from_json(*made.problem, s["tree"]);
       if (auto* e = std::get_if<std::string>(&tree)) return fail(*e);
-      const std::string err = design::check_team_tree(*made.problem, s["max_bodies"].get<std::uint64_t>(),
-                                                      std::get<design::TeamNode>(tree),
-                                                      s["threshold"].get<std::uint64_t>());
+      const std::string err =
+          design::check_team_tree(*made.problem, s["max_bodies"].get<std::uint64_t>(), std::get<design::TeamNode>(tree),
+                                  s["threshold"].get<std::uint64_t>());
       if (!err.empty()) return fail(t.value("task", "") + ": " + err);
       ++trees;
     }

@@ -14,11 +14,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   iinv::cli::CommonOptions options;
   iinv::cli::Subcommands commands;
-  for (auto reg : {iinv::cli::register_check, iinv::cli::register_prove, iinv::cli::register_reduce,
-                   iinv::cli::register_signature, iinv::cli::register_table, iinv::cli::register_lattice,
-                   iinv::cli::register_verify, iinv::cli::register_design, iinv::cli::register_explain,
-                   iinv::cli::register_fmt, iinv::cli::register_lsp, iinv::cli::register_mems, iinv::cli::register_sim,
-                   iinv::cli::register_man, iinv::cli::register_completion}) {
+  for (auto reg :
+       {iinv::cli::register_check, iinv::cli::register_prove, iinv::cli::register_reduce, iinv::cli::register_signature,
+        iinv::cli::register_table, iinv::cli::register_lattice, iinv::cli::register_verify, iinv::cli::register_design,
+        iinv::cli::register_explain, iinv::cli::register_fmt, iinv::cli::register_lsp, iinv::cli::register_mems,
+        iinv::cli::register_sim, iinv::cli::register_man, iinv::cli::register_completion}) {
     commands.add(app, reg(app, options));
   }
   if (const auto unknown = iinv::cli::unknown_subcommand(app, argc, argv)) {

@@ -8,13 +8,14 @@ namespace iinv::elab {
 
 void elaborate_parts_and_scenarios(Context& ctx) {
   for_each_decl<ast::PartDecl>(ctx, [&](const ast::PartDecl& p) {
-    if (ctx.names.at(p.name.text).node != &p) return;
+    if (!owns_its_name(ctx, p)) return;
     Part part{p.name.text, {}, p.name.span};
     bool ok = true;
     for (const ast::Point& pt : p.polygon) {
       for (const ast::Quantity* q : {&pt.x, &pt.y}) {
         if (!q->unit.empty() && q->unit != "mm" && q->unit != "cm" && q->unit != "m" && q->unit != "um") {
-          ctx.diags.error(q->span, "E0701", fmt::format("a polygon vertex is a length; '{}' is not a length unit", q->unit))
+          ctx.diags
+              .error(q->span, "E0701", fmt::format("a polygon vertex is a length; '{}' is not a length unit", q->unit))
               .help = "use um, mm, cm or m";
           ok = false;
         }
@@ -22,7 +23,8 @@ void elaborate_parts_and_scenarios(Context& ctx) {
       part.polygon.emplace_back(pt.x.value, pt.y.value);
     }
     if (part.polygon.size() < 3) {
-      ctx.diags.error(p.name.span, "E0702", fmt::format("part '{}' needs a polygon of at least 3 vertices", p.name.text));
+      ctx.diags.error(p.name.span, "E0702",
+                      fmt::format("part '{}' needs a polygon of at least 3 vertices", p.name.text));
       ok = false;
     }
     if (ok) {
@@ -39,7 +41,7 @@ void elaborate_parts_and_scenarios(Context& ctx) {
     if (ok) ctx.model.parts.push_back(std::move(part));
   });
   for_each_decl<ast::ScenarioDecl>(ctx, [&](const ast::ScenarioDecl& s) {
-    if (ctx.names.at(s.name.text).node != &s) return;
+    if (!owns_its_name(ctx, s)) return;
     ctx.model.scenarios.push_back({s.name.text, s.entries, s.name.span});
   });
 }

@@ -26,7 +26,7 @@ class ProtocolBuilder {
 
   calc::Protocol build() {
     protocol_.name = decl_.name.text;
-    const std::size_t passed_over = ctx_.passed_over;
+    const PassedOverWatch watch(ctx_);
     std::set<std::string>& broken = ctx_.broken_agents[decl_.name.text];
     for (const ast::Name& n : decl_.broken_agents) broken.insert(n.text);
     for (const ast::ProtocolItem& item : decl_.items) {
@@ -36,7 +36,7 @@ class ProtocolBuilder {
     for (const ast::ProtocolItem& item : decl_.items) {
       std::visit([&](const auto& i) { add_item(i); }, item);
     }
-    if (ctx_.passed_over != passed_over || !broken.empty()) ctx_.incomplete.insert(decl_.name.text);
+    if (watch.saw_passed_over() || !broken.empty()) ctx_.incomplete.insert(decl_.name.text);
     return std::move(protocol_);
   }
 
@@ -46,17 +46,17 @@ class ProtocolBuilder {
   void add_agents(const ast::AgentItem& item) {
     auto robot = ctx_.model.robots.find(item.robot.text);
     if (robot == ctx_.model.robots.end()) unknown_name(ctx_, item.robot, DeclKind::robot, "E0511");
-    const std::size_t passed_over = ctx_.passed_over;
+    const PassedOverWatch watch(ctx_);
     const calc::Program program = lower_program(ctx_, item.program);
     // A broken skill leaves the demand only partly known, a broken resource the robot's inventory:
     // checking one against the other would report follow-on errors, so these agents are not checked.
-    const bool program_whole = ctx_.passed_over == passed_over;
+    const bool program_whole = !watch.saw_passed_over();
     const bool whole = program_whole && !is_incomplete(ctx_, item.robot.text);
     for (const ast::AgentName& n : item.names) {
       if (auto prev = agents_.find(n.name.text); prev != agents_.end()) {
-        diag::Diagnostic& d = ctx_.diags.error(n.name.span, "E0512",
-                                               fmt::format("agent '{}' is declared twice in protocol '{}'", n.name.text,
-                                                           decl_.name.text));
+        diag::Diagnostic& d = ctx_.diags.error(
+            n.name.span, "E0512",
+            fmt::format("agent '{}' is declared twice in protocol '{}'", n.name.text, decl_.name.text));
         d.notes.push_back({prev->second.span, "first declared here"});
         continue;
       }
@@ -86,21 +86,24 @@ class ProtocolBuilder {
       const std::uint64_t need = d.units.at(missing);
       const auto have_it = agent.inventory.find(missing);
       const std::uint64_t have = have_it == agent.inventory.end() ? 0 : have_it->second;
-      std::string what = r[missing].exclusive && have > 0
-                             ? fmt::format("{} x {} at once but robot '{}' has {}", need, r[missing].name, agent.robot, have)
-                             : fmt::format("'{}' but robot '{}' has nothing that serves it", r[missing].name, agent.robot);
+      std::string what =
+          r[missing].exclusive && have > 0
+              ? fmt::format("{} x {} at once but robot '{}' has {}", need, r[missing].name, agent.robot, have)
+              : fmt::format("'{}' but robot '{}' has nothing that serves it", r[missing].name, agent.robot);
       Shortfall& s = shortfalls_[{agent.robot, what}];
       if (s.agents.empty()) {
         s.span = span;
-        s.help = fmt::format("add '{}' to robot '{}', or run a program that does not need it", r[missing].name, agent.robot);
+        s.help =
+            fmt::format("add '{}' to robot '{}', or run a program that does not need it", r[missing].name, agent.robot);
       }
       s.agents.push_back(agent.name);
     }
     if (cover.cover && !cover.proved) {
-      ctx_.diags.warning(span, "W0517",
-                         fmt::format("agent '{}': the least cover of its demand was not proved in {} search nodes; "
-                                     "the signature takes the best found, {{{}}}",
-                                     agent.name, calc::signature_search_cap, calc::format_counts(r, *cover.cover)))
+      ctx_.diags
+          .warning(span, "W0517",
+                   fmt::format("agent '{}': the least cover of its demand was not proved in {} search nodes; "
+                               "the signature takes the best found, {{{}}}",
+                               agent.name, calc::signature_search_cap, calc::format_counts(r, *cover.cover)))
           .help = "give the robot fewer interchangeable resources, or fewer `provides` among them";
     }
     if (cover.cover && !cover.tied.empty()) {
@@ -116,11 +119,11 @@ class ProtocolBuilder {
     auto it = agents_.find(n.text);
     if (it != agents_.end()) return &it->second;
     if (ctx_.broken_agents[decl_.name.text].count(n.text) > 0) {
-      ++ctx_.passed_over;  // its agent item had a syntax error, reported there
+      note_passed_over(ctx_);  // its agent item had a syntax error, reported there
       return nullptr;
     }
-    diag::Diagnostic& d = ctx_.diags.error(n.span, "E0521",
-                                           fmt::format("unknown agent '{}' in protocol '{}'", n.text, decl_.name.text));
+    diag::Diagnostic& d =
+        ctx_.diags.error(n.span, "E0521", fmt::format("unknown agent '{}' in protocol '{}'", n.text, decl_.name.text));
     std::vector<std::string> names;
     for (const auto& [name, info] : agents_) names.push_back(name);
     for (const std::string& name : ctx_.broken_agents[decl_.name.text]) names.push_back(name);
@@ -158,15 +161,17 @@ class ProtocolBuilder {
         const calc::Agent& a = protocol_.agents[from->index];
         const calc::Agent& b = protocol_.agents[to->index];
         if (a.is_array && b.is_array) {
-          ctx_.diags.error(to_name.span, "E0523",
-                           fmt::format("a link between two arrays ('{}' and '{}') is not supported in this version",
-                                       a.name, b.name))
+          ctx_.diags
+              .error(to_name.span, "E0523",
+                     fmt::format("a link between two arrays ('{}' and '{}') is not supported in this version", a.name,
+                                 b.name))
               .help = "link each array to an agent that relays, or use a broadcast";
           continue;
         }
         // One channel per pair: an agent and an n-element array are n channels, each way.
         const std::uint64_t n = a.is_array ? a.count : b.is_array ? b.count : 1;
-        calc::Channel ch{calc::Channel::Kind::link, bits, n * (seg.both_ways ? 2 : 1), item.label.text, a.name, {b.name}};
+        calc::Channel ch{calc::Channel::Kind::link, bits,   n * (seg.both_ways ? 2 : 1),
+                         item.label.text,           a.name, {b.name}};
         protocol_.channels.push_back(std::move(ch));
       }
     }
@@ -204,8 +209,8 @@ class ProtocolBuilder {
         for (std::size_t i = 0; i < s.agents.size() && i < shown; ++i) who += (i ? ", '" : "'") + s.agents[i] + "'";
         if (s.agents.size() > shown) who += fmt::format(" and {} more", s.agents.size() - shown);
       }
-      ctx_.diags.error(s.span, "E0514", fmt::format("{} need{} {}", who, s.agents.size() > 1 ? "" : "s", key.second)).help =
-          s.help;
+      ctx_.diags.error(s.span, "E0514", fmt::format("{} need{} {}", who, s.agents.size() > 1 ? "" : "s", key.second))
+          .help = s.help;
     }
   }
 
@@ -236,7 +241,7 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
   }
   calc::Protocol p = *base;
   p.name = alias.name.text;
-  const std::size_t passed_over = ctx.passed_over;
+  const PassedOverWatch watch(ctx);
   const std::set<std::string> broken = ctx.broken_agents[alias.base.text];
   ctx.broken_agents[alias.name.text] = broken;
   for (const calc::Agent& a : p.agents) {  // an agent's program stays as incomplete as in the base
@@ -248,10 +253,11 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
     // Named references, not structured bindings: clang 14 cannot capture those in the lambda below.
     const ast::Name& agent_name = rebinding.first;
     const ast::Name& robot_name = rebinding.second;
-    auto agent = std::find_if(p.agents.begin(), p.agents.end(), [&](const calc::Agent& a) { return a.name == agent_name.text; });
+    auto agent =
+        std::find_if(p.agents.begin(), p.agents.end(), [&](const calc::Agent& a) { return a.name == agent_name.text; });
     if (agent == p.agents.end()) {
       if (broken.count(agent_name.text) > 0) {
-        ++ctx.passed_over;  // the base's agent item had a syntax error, reported there
+        note_passed_over(ctx);  // the base's agent item had a syntax error, reported there
         continue;
       }
       ctx.diags.error(agent_name.span, "E0532",
@@ -278,7 +284,7 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
                                   robot_name.text, ctx.model.resources[missing].name));
     }
   }
-  if (ctx.passed_over != passed_over || is_incomplete(ctx, alias.base.text)) ctx.incomplete.insert(p.name);
+  if (watch.saw_passed_over() || is_incomplete(ctx, alias.base.text)) ctx.incomplete.insert(p.name);
   add_protocol(ctx, std::move(p), alias.name.span);
 }
 
@@ -286,13 +292,13 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
 
 void elaborate_protocols(Context& ctx) {
   for_each_decl<ast::ProtocolDecl>(ctx, [&](const ast::ProtocolDecl& d) {
-    if (ctx.names.at(d.name.text).node != &d) return;
+    if (!owns_its_name(ctx, d)) return;
     add_protocol(ctx, ProtocolBuilder(ctx, d).build(), d.name.span);
   });
   // Re-bindings may refer to each other in any order: resolve until no progress.
   std::vector<const ast::ProtocolAlias*> pending;
   for_each_decl<ast::ProtocolAlias>(ctx, [&](const ast::ProtocolAlias& a) {
-    if (ctx.names.at(a.name.text).node == &a) pending.push_back(&a);
+    if (owns_its_name(ctx, a)) pending.push_back(&a);
   });
   bool progress = true;
   while (!pending.empty() && progress) {

@@ -18,8 +18,8 @@ struct PlanTrial {
 
 struct PlanTrials {
   std::vector<PlanTrial> trials;
-  double spread = 0.0;       ///< the largest distance (modulo the period) of a final orientation from the first's
-  int unsettled = 0;         ///< runs with a squeeze not at rest by the time limit
+  double spread = 0.0;  ///< the largest distance (modulo the period) of a final orientation from the first's
+  int unsettled = 0;    ///< runs with a squeeze not at rest by the time limit
   double largest_moment_error = 0.0;  ///< [N m] |M_array - M_continuous| over every step of every run
   double largest_force_error = 0.0;   ///< [N]
 };

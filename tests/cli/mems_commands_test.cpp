@@ -37,7 +37,8 @@ TEST(Commands, PlanAndEquilibriaSucceed) {
   EXPECT_TRUE(std::filesystem::exists(picture));
   EXPECT_EQ(run({"equilibria", "--part", "bar", "--device", "gripper", "--format", "json"}), 0);
   EXPECT_EQ(run({"simulate", "--polygon", parts + "ratchet.json", "--cells", "7000", "--trials", "3", "-o",
-                 (std::filesystem::temp_directory_path() / "iinv_mems_sim.png").string()}), 0);
+                 (std::filesystem::temp_directory_path() / "iinv_mems_sim.png").string()}),
+            0);
   EXPECT_EQ(run({"sort", "--polygon", parts + "sorting-set.json"}), 0);
   EXPECT_EQ(run({"sort", "--polygon", parts + "sorting-set.json", "--grid", "36", "--format", "json"}), 0);
 }

@@ -26,7 +26,8 @@ int run_equilibria(const CommonOptions& o, const PartOptions& options, const Par
     if (text_format(o)) {
       std::cout << name << " (" << mems::device_name(device) << "): symmetry period " << analysis.period << " rad\n";
       for (const auto& e : analysis.equilibria)
-        std::cout << "  " << (e.stable ? "stable  " : "unstable") << " theta = " << e.angle << " rad  U = " << e.potential << "\n";
+        std::cout << "  " << (e.stable ? "stable  " : "unstable") << " theta = " << e.angle
+                  << " rad  U = " << e.potential << "\n";
     }
     potential_panel(figure, analysis, name + ": potential and equilibria");
   }
@@ -38,7 +39,8 @@ int run_equilibria(const CommonOptions& o, const PartOptions& options, const Par
 
 Action register_mems_equilibria(CLI::App& mems_app, CommonOptions& o, const PartLookup& lookup) {
   auto options = std::make_shared<PartOptions>();
-  CLI::App* cmd = mems_app.add_subcommand("equilibria", "stable and unstable orientations, symmetry period, potential plot");
+  CLI::App* cmd =
+      mems_app.add_subcommand("equilibria", "stable and unstable orientations, symmetry period, potential plot");
   add_part_options(*cmd, o, *options);
   return [&o, options, lookup] { return run_equilibria(o, *options, lookup); };
 }

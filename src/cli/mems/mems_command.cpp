@@ -10,7 +10,8 @@ namespace iinv::cli {
 namespace {
 
 // `part NAME { polygon ... }` from the spec files named with -f (or the *.iinv files here), in metres.
-std::optional<std::vector<Eigen::Vector2d>> find_part(const CommonOptions& o, const std::string& name, std::string& error) {
+std::optional<std::vector<Eigen::Vector2d>> find_part(const CommonOptions& o, const std::string& name,
+                                                      std::string& error) {
   const auto inputs = spec_inputs(o);
   if (inputs.empty()) {
     error = "no spec files to look up part '" + name + "' in: pass -f FILE.iinv (before the subcommand)";
@@ -44,12 +45,12 @@ Action register_mems_commands(CLI::App& mems_app, CommonOptions& o, const PartLo
 }
 
 Action register_mems(CLI::App& app, CommonOptions& o) {
-  CLI::App* mems = app.add_subcommand("mems", "MEMS actuator arrays: squeeze equilibria, orienting plans, array runs, sorting");
+  CLI::App* mems =
+      app.add_subcommand("mems", "MEMS actuator arrays: squeeze equilibria, orienting plans, array runs, sorting");
   mems->add_option("-f,--file", o.spec_files, "Spec files that declare parts (repeatable; give before the subcommand)")
       ->allow_extra_args(false);
-  return register_mems_commands(*mems, o, [&o](const std::string& name, std::string& error) {
-    return find_part(o, name, error);
-  });
+  return register_mems_commands(
+      *mems, o, [&o](const std::string& name, std::string& error) { return find_part(o, name, error); });
 }
 
 }  // namespace iinv::cli

@@ -14,8 +14,9 @@ constexpr double pi = std::numbers::pi;
 }  // namespace
 
 void potential_panel(plot::Figure& figure, const mems::DeviceAnalysis& analysis, const std::string& title) {
-  auto& panel = figure.add_panel(title, "line angle theta in the part frame [rad]",
-                                 analysis.model.device == mems::Device::gripper ? "jaw distance [m]" : "potential U [m^3]");
+  auto& panel =
+      figure.add_panel(title, "line angle theta in the part frame [rad]",
+                       analysis.model.device == mems::Device::gripper ? "jaw distance [m]" : "potential U [m^3]");
   std::vector<double> xs, ys;
   for (int i = 0; i <= 720; ++i) {
     xs.push_back(pi * i / 720.0);
@@ -28,7 +29,8 @@ void potential_panel(plot::Figure& figure, const mems::DeviceAnalysis& analysis,
     (e.stable ? stable_y : unstable_y).push_back(e.potential);
   }
   panel.series.push_back(plot::scatter_series(stable_x, stable_y, "stable", plot::Colour::green, plot::Marker::circle));
-  panel.series.push_back(plot::scatter_series(unstable_x, unstable_y, "unstable", plot::Colour::red, plot::Marker::cross));
+  panel.series.push_back(
+      plot::scatter_series(unstable_x, unstable_y, "unstable", plot::Colour::red, plot::Marker::cross));
 }
 
 void squeeze_function_panel(plot::Figure& figure, const mems::SqueezeFunction& function) {
@@ -84,8 +86,8 @@ plot::Figure sorting_figure(const mems::SortingResult& result) {
   for (std::size_t i = 0; i < result.intervals.size(); ++i) {
     const auto& interval = result.intervals[i];
     const double y = static_cast<double>(i);
-    panel.series.push_back(plot::line_series({1e3 * interval.narrowest, 1e3 * interval.widest}, {y, y},
-                                             interval.part, static_cast<plot::Colour>(1 + i % 9)));
+    panel.series.push_back(plot::line_series({1e3 * interval.narrowest, 1e3 * interval.widest}, {y, y}, interval.part,
+                                             static_cast<plot::Colour>(1 + i % 9)));
   }
   for (double gate : result.gate_widths) {
     auto slot = plot::line_series({1e3 * gate, 1e3 * gate}, {-0.5, static_cast<double>(result.intervals.size()) - 0.5},
@@ -93,7 +95,8 @@ plot::Figure sorting_figure(const mems::SortingResult& result) {
     slot.dashed = true;
     panel.series.push_back(slot);
   }
-  if (result.intervals.empty()) panel.series.push_back(plot::line_series({0.0, 1.0}, {0.0, 0.0}, "", plot::Colour::red));
+  if (result.intervals.empty())
+    panel.series.push_back(plot::line_series({0.0, 1.0}, {0.0, 0.0}, "", plot::Colour::red));
   return figure;
 }
 

@@ -8,7 +8,8 @@ namespace iinv::cli {
 
 void add_part_options(CLI::App& command, CommonOptions& o, PartOptions& parts) {
   command.add_option("--part", parts.part_names, "part declared in the spec files (repeatable for sort)");
-  command.add_option("--polygon", parts.polygon_file, "JSON part file: {\"units\": \"mm\", \"polygon\": [[x, y], ...]}");
+  command.add_option("--polygon", parts.polygon_file,
+                     "JSON part file: {\"units\": \"mm\", \"polygon\": [[x, y], ...]}");
   command.add_option("--device", parts.device, "squeeze or gripper")->check(CLI::IsMember({"squeeze", "gripper"}));
   command.add_option("--format", o.format, "text or json")->check(CLI::IsMember({"text", "json"}));
   command.add_option("-o,--output", o.output, "picture to write (.svg or .png)");
@@ -42,7 +43,8 @@ std::optional<NamedParts> load_parts(const PartOptions& options, const PartLooku
                                                          std::to_string(description.column)
                                                    : source;
     if (!result.polygon) return fail(where + ": part '" + description.name + "': " + result.error);
-    for (const auto& note : result.normalisations) std::cerr << where << ": part '" << description.name << "': note: " << note << "\n";
+    for (const auto& note : result.normalisations)
+      std::cerr << where << ": part '" << description.name << "': note: " << note << "\n";
     parts.emplace_back(description.name, *result.polygon);
   }
   return parts;

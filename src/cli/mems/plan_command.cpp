@@ -34,13 +34,20 @@ int run_plan(const CommonOptions& o, const PartOptions& options, const PartLooku
     potential_panel(figure, analysis, name + ": potential");
     const mems::BroadcastBudget budget =
         mems::broadcast_budget(mems::array_with_cells(cells), static_cast<std::int64_t>(plan.length()), plan.slack);
-    nlohmann::json entry{{"part", name}, {"device", mems::device_name(device)}, {"exists", plan.exists},
-                         {"length", plan.length()}, {"length_bound", plan.length_bound},
-                         {"linear_bound", plan.linear_bound}, {"linear_bound_proven", plan.stable_count <= 2},
+    nlohmann::json entry{{"part", name},
+                         {"device", mems::device_name(device)},
+                         {"exists", plan.exists},
+                         {"length", plan.length()},
+                         {"length_bound", plan.length_bound},
+                         {"linear_bound", plan.linear_bound},
+                         {"linear_bound_proven", plan.stable_count <= 2},
                          {"line_angles_rad", plan.line_angles},
-                         {"final_orientation_rad", plan.final_orientation}, {"period_rad", plan.period},
-                         {"slack_rad", plan.slack}, {"broadcast_bits_per_step", budget.bits_per_step},
-                         {"broadcast_total_bits", budget.total_bits}, {"array_cells", cells}};
+                         {"final_orientation_rad", plan.final_orientation},
+                         {"period_rad", plan.period},
+                         {"slack_rad", plan.slack},
+                         {"broadcast_bits_per_step", budget.bits_per_step},
+                         {"broadcast_total_bits", budget.total_bits},
+                         {"array_cells", cells}};
     if (!plan.exists) {
       entry["reason"] = plan.reason;
       code = 1;
@@ -57,9 +64,9 @@ int run_plan(const CommonOptions& o, const PartOptions& options, const PartLooku
                 << " at zero slack, " << (plan.stable_count <= 2 ? "proven" : "conjectured") << "; proven bound "
                 << plan.length_bound << "), angles [rad]:";
       for (double a : plan.line_angles) std::cout << " " << a;
-      std::cout << "\n  final orientation " << plan.final_orientation << " rad modulo " << plan.period
-                << "; broadcast " << budget.bits_per_step << " bits per step on " << cells << " cells, "
-                << budget.total_bits << " in all\n";
+      std::cout << "\n  final orientation " << plan.final_orientation << " rad modulo " << plan.period << "; broadcast "
+                << budget.bits_per_step << " bits per step on " << cells << " cells, " << budget.total_bits
+                << " in all\n";
     }
   }
   if (!text_format(o)) std::cout << out.dump(2) << "\n";
@@ -72,7 +79,8 @@ int run_plan(const CommonOptions& o, const PartOptions& options, const PartLooku
 Action register_mems_plan(CLI::App& mems_app, CommonOptions& o, const PartLookup& lookup) {
   auto options = std::make_shared<PartOptions>();
   auto cells = std::make_shared<int>(11000);
-  CLI::App* cmd = mems_app.add_subcommand("plan", "shortest sensorless orienting plan (Goldberg), squeeze-function plot");
+  CLI::App* cmd =
+      mems_app.add_subcommand("plan", "shortest sensorless orienting plan (Goldberg), squeeze-function plot");
   add_part_options(*cmd, o, *options);
   cmd->add_option("--cells", *cells, "array size for the broadcast budget");
   return [&o, options, cells, lookup] { return run_plan(o, *options, lookup, *cells); };

@@ -28,15 +28,20 @@ int run_sort(const CommonOptions& o, const PartOptions& options, const PartLooku
   }
   const auto length = static_cast<std::size_t>(std::max(sort.max_length, 0));
   const int grid = sort.grid;
-  const mems::SortingResult result = grid > 0 ? mems::find_sorting_program_grid(*parts, sort.gate_tolerance, length, grid)
-                                              : mems::find_sorting_program(*parts, sort.gate_tolerance, length);
-  nlohmann::json out{{"found", result.found}, {"line_angles_rad", result.line_angles}, {"gate_widths_m", result.gate_widths},
-                     {"length_bound", result.length_bound}, {"programs_tried", result.programs_tried},
+  const mems::SortingResult result = grid > 0
+                                         ? mems::find_sorting_program_grid(*parts, sort.gate_tolerance, length, grid)
+                                         : mems::find_sorting_program(*parts, sort.gate_tolerance, length);
+  nlohmann::json out{{"found", result.found},
+                     {"line_angles_rad", result.line_angles},
+                     {"gate_widths_m", result.gate_widths},
+                     {"length_bound", result.length_bound},
+                     {"programs_tried", result.programs_tried},
                      {"search", grid > 0 ? "grid of " + std::to_string(grid) + " angles" : std::string("exact")},
                      {"exhaustive", result.exhaustive}};
   if (result.found) out["separation_m"] = result.separation;
   for (const auto& interval : result.intervals)
-    out["intervals"].push_back({{"part", interval.part}, {"narrowest_m", interval.narrowest}, {"widest_m", interval.widest}});
+    out["intervals"].push_back(
+        {{"part", interval.part}, {"narrowest_m", interval.narrowest}, {"widest_m", interval.widest}});
   if (!result.found) out["reason"] = result.reason;
   if (!text_format(o)) {
     std::cout << out.dump(2) << "\n";
@@ -47,7 +52,8 @@ int run_sort(const CommonOptions& o, const PartOptions& options, const PartLooku
     for (double a : result.line_angles) std::cout << " " << a;
     std::cout << "\n  smallest gap between the parts' widths " << result.separation << " m\n";
     for (const auto& interval : result.intervals)
-      std::cout << "  " << interval.part << ": width across the line " << interval.narrowest << " .. " << interval.widest << " m\n";
+      std::cout << "  " << interval.part << ": width across the line " << interval.narrowest << " .. "
+                << interval.widest << " m\n";
     for (double gate : result.gate_widths) std::cout << "  gate (slot width) " << gate << " m\n";
   } else {
     std::cout << result.reason << "\n";
@@ -61,11 +67,13 @@ int run_sort(const CommonOptions& o, const PartOptions& options, const PartLooku
 Action register_mems_sort(CLI::App& mems_app, CommonOptions& o, const PartLookup& lookup) {
   auto options = std::make_shared<PartOptions>();
   auto sort = std::make_shared<SortOptions>();
-  CLI::App* cmd = mems_app.add_subcommand("sort", "find a squeeze program after which a fixed gate separates the parts");
+  CLI::App* cmd =
+      mems_app.add_subcommand("sort", "find a squeeze program after which a fixed gate separates the parts");
   add_part_options(*cmd, o, *options);
   cmd->add_option("--gate-tolerance", sort->gate_tolerance, "smallest gap between width intervals (m)");
   cmd->add_option("--max-length", sort->max_length, "longest program to search (0: the plan-length bound, at most 4)");
-  cmd->add_option("--grid", sort->grid, "search later squeezes on a grid of N angles instead (the old method; 0: exact)")
+  cmd->add_option("--grid", sort->grid,
+                  "search later squeezes on a grid of N angles instead (the old method; 0: exact)")
       ->check(CLI::Range(0, 3600));
   return [&o, options, sort, lookup] { return run_sort(o, *options, lookup, *sort); };
 }

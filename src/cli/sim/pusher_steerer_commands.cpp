@@ -22,7 +22,7 @@ struct PusherSteererOptions {
   std::string scenario;  // the spec's scenario with Pusher/Steerer's physical keys (empty: the defaults)
   double scurve_radius = 1.5;
   std::vector<double> scurve_box{0.51, 0.58, 3.0};  // w (along the travel) [m], face length l [m], mass [kg]
-  std::string plot;  // arc: the table as a picture (.svg or .png)
+  std::string plot;                                 // arc: the table as a picture (.svg or .png)
 };
 
 void add_pusher_steerer_options(CLI::App& command, CommonOptions& o, PusherSteererOptions& options) {
@@ -83,7 +83,8 @@ std::string scurve_text(const nlohmann::json& results) { return sim::format_tabl
 
 Action register_sim_arc(CLI::App& sim_app, CommonOptions& o) {
   auto options = std::make_shared<PusherSteererOptions>();
-  CLI::App* arc = sim_app.add_subcommand("arc", "Pusher/Steerer arc endurance: 3 boxes x 4 radii, degrees before control is lost");
+  CLI::App* arc =
+      sim_app.add_subcommand("arc", "Pusher/Steerer arc endurance: 3 boxes x 4 radii, degrees before control is lost");
   add_pusher_steerer_options(*arc, o, *options);
   arc->add_option("--plot", options->plot, "draw the table and degrees against radius to FILE (.svg, .png)");
   return [&o, options] {
@@ -99,18 +100,19 @@ Action register_sim_scurve(CLI::App& sim_app, CommonOptions& o) {
   CLI::App* scurve = sim_app.add_subcommand("scurve", "S-curve with contact-mode restriction (modes 3-13, 4-12, 5-11)");
   add_pusher_steerer_options(*scurve, o, *options);
   scurve->add_option("--radius", options->scurve_radius, "semicircle radius [m]");
-  scurve->add_option("--box", options->scurve_box,
-                     "the box: W L M = depth along the travel [m], face length [m], mass [kg] (the paper's: "
-                     "0.51 0.58 3, 0.35 0.23 2, 0.33 0.58 4)")
+  scurve
+      ->add_option("--box", options->scurve_box,
+                   "the box: W L M = depth along the travel [m], face length [m], mass [kg] (the paper's: "
+                   "0.51 0.58 3, 0.35 0.23 2, 0.33 0.58 4)")
       ->expected(3)
       ->check(CLI::Range(0.05, 10.0));
   return [&o, options] {
     const auto run = prepare("scurve", o, *options);
     if (!run) return 2;
     const sim::ArcBox box{options->scurve_box[0], options->scurve_box[1], options->scurve_box[2]};
-    return write_results(sim::scurve_campaign(run->carriers.binding, run->settings, run->runs, box,
-                                              options->scurve_radius),
-                         o, *options, scurve_text);
+    return write_results(
+        sim::scurve_campaign(run->carriers.binding, run->settings, run->runs, box, options->scurve_radius), o, *options,
+        scurve_text);
   };
 }
 

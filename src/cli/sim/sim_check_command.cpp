@@ -26,8 +26,9 @@ int check_claims(const CommonOptions& o, const SpecOptions& options) {
   auto spec = load_spec_file(o);
   if (!spec) return 2;
   if (requested_shard(options.shard).count != 1) {
-    return input_error("sim check decides every claim and needs all of its trials: split a campaign with "
-                       "`iinv sim equiv --shard k/N` and `iinv sim merge`, or run under mpirun");
+    return input_error(
+        "sim check decides every claim and needs all of its trials: split a campaign with "
+        "`iinv sim equiv --shard k/N` and `iinv sim merge`, or run under mpirun");
   }
   int code = 0;
   nlohmann::json claims = nlohmann::json::array();
@@ -49,8 +50,11 @@ int check_claims(const CommonOptions& o, const SpecOptions& options) {
     const sim::Campaign& a = comparison->a;
     const sim::Campaign& b = comparison->b;
     const auto merged =
-        sim::results_to_write({{"format", "iinv-sim-equiv"}, {"version", 2}, {"seed", settings->seed},
-                               {"settings", sim::settings_json(comparison->settings)}, {"shard", options.shard},
+        sim::results_to_write({{"format", "iinv-sim-equiv"},
+                               {"version", 2},
+                               {"seed", settings->seed},
+                               {"settings", sim::settings_json(comparison->settings)},
+                               {"shard", options.shard},
                                {"results", {sim::campaign_json(a, *settings), sim::campaign_json(b, *settings)}}},
                               requested_shard(options.shard));
     if (merged && !merged->error.empty()) return input_error(merged->error);
@@ -65,8 +69,11 @@ int check_claims(const CommonOptions& o, const SpecOptions& options) {
     std::cout << diag::location(spec->sources, claim.span) << ": claim " << claim.text << ": " << outcome << "\n  "
               << merged->summary << "\n";
     for (const auto& side : results) print_violations(side);
-    claims.push_back({{"claim", claim.text}, {"location", diag::location(spec->sources, claim.span)},
-                      {"outcome", outcome}, {"equivalence", equivalence}, {"results", results}});
+    claims.push_back({{"claim", claim.text},
+                      {"location", diag::location(spec->sources, claim.span)},
+                      {"outcome", outcome},
+                      {"equivalence", equivalence},
+                      {"results", results}});
     if (!options.report_dir.empty()) {
       const std::string dir = options.report_dir + "/claim-" + std::to_string(claims.size());
       sim::write_report(dir, comparison->settings, {a, b}, {sim::compare_campaigns(a, b, comparison->settings)});

@@ -7,7 +7,8 @@
 namespace iinv::cli {
 
 Action register_sim(CLI::App& app, CommonOptions& o) {
-  CLI::App* sim = app.add_subcommand("sim", "The Bullet simulator: protocols on simulated robots, equivalence by simulation");
+  CLI::App* sim =
+      app.add_subcommand("sim", "The Bullet simulator: protocols on simulated robots, equivalence by simulation");
   sim->require_subcommand(1);
   auto members = std::make_shared<Subcommands>();
   for (auto reg : {register_sim_arc, register_sim_scurve, register_sim_merge, register_sim_run, register_sim_equiv,

@@ -16,11 +16,12 @@
 namespace iinv::cli {
 
 void add_shard_option(CLI::App& command, std::string& shard, const std::string& help) {
-  command.add_option("--shard", shard, help)->check(CLI::Validator(
-      [](std::string& text) -> std::string {
-        return sim::parse_shard(text) ? std::string() : "expected k/N with 0 <= k < N, got '" + text + "'";
-      },
-      "", ""));
+  command.add_option("--shard", shard, help)
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            return sim::parse_shard(text) ? std::string() : "expected k/N with 0 <= k < N, got '" + text + "'";
+          },
+          "", ""));
 }
 
 sim::Shard requested_shard(const std::string& shard) { return sim::parse_shard(shard).value_or(sim::Shard{}); }

@@ -15,8 +15,9 @@ void add_spec_options(CLI::App& command, CommonOptions& o, SpecOptions& options)
   command.add_option("-j,--jobs", options.threads, "threads")->check(CLI::Range(1U, 256U));
   add_shard_option(command, options.shard, "run shard k/N of the trials");
   command.add_option("--seed", options.seed, "base seed (overrides the scenario's)");
-  command.add_option("--trials", options.trials,
-                     "trials per protocol (overrides the scenario's), or auto: add trials until the verdict is decided");
+  command.add_option(
+      "--trials", options.trials,
+      "trials per protocol (overrides the scenario's), or auto: add trials until the verdict is decided");
   command.add_option("--max-trials", options.max_trials, "--trials auto: trials per side at the last look")
       ->check(CLI::Range(1UL, 100000UL));
 }
@@ -88,8 +89,9 @@ std::optional<sim::CampaignOptions> campaign_options(const SpecOptions& options)
 
 std::optional<sim::ComparisonOptions> comparison_options(const SpecOptions& options) {
   if (options.sequential() && (requested_shard(options.shard).count != 1 || sim::Ranks::world().distributed())) {
-    input_error("--trials auto decides after each look from every trial so far: run it in one process (-j N), "
-                "without --shard or mpirun");
+    input_error(
+        "--trials auto decides after each look from every trial so far: run it in one process (-j N), "
+        "without --shard or mpirun");
     return std::nullopt;
   }
   const auto campaign = campaign_options(options);
@@ -104,8 +106,8 @@ void summary_line(const nlohmann::json& campaign) {
     reached += t.at("reached_goal").get<bool>() ? 1 : 0;
     converged += t.at("converged").get<bool>() ? 1 : 0;
   }
-  std::cerr << campaign.at("protocol").get<std::string>() << ": " << reached << "/" << trials
-            << " reached the goal, " << converged << " converged, " << trials - converged << " non-converged\n";
+  std::cerr << campaign.at("protocol").get<std::string>() << ": " << reached << "/" << trials << " reached the goal, "
+            << converged << " converged, " << trials - converged << " non-converged\n";
 }
 
 void print_violations(const nlohmann::json& campaign) {

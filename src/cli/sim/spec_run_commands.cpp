@@ -30,9 +30,9 @@ int run_protocol(const CommonOptions& o, const SpecOptions& options) {
     print_diagnostics(*spec, diags);
     return 2;
   }
-  const nlohmann::json part{{"format", "iinv-sim-run"}, {"version", 1}, {"seed", settings->seed},
-                            {"settings", sim::settings_json(*settings)}, {"shard", options.shard},
-                            {"result", sim::campaign_json(*campaign, *settings)}};
+  const nlohmann::json part{{"format", "iinv-sim-run"}, {"version", 1},
+                            {"seed", settings->seed},   {"settings", sim::settings_json(*settings)},
+                            {"shard", options.shard},   {"result", sim::campaign_json(*campaign, *settings)}};
   const auto merged = sim::results_to_write(part, requested_shard(options.shard));
   if (merged && !merged->error.empty()) return input_error(merged->error);
   if (!merged) return finish(0);
@@ -62,9 +62,10 @@ int compare_protocols(const CommonOptions& o, const SpecOptions& options) {
   }
   const sim::Campaign& a = comparison->a;
   const sim::Campaign& b = comparison->b;
-  const nlohmann::json part{{"format", "iinv-sim-equiv"}, {"version", 2}, {"seed", settings->seed},
-                            {"settings", sim::settings_json(comparison->settings)}, {"shard", options.shard},
-                            {"results", {sim::campaign_json(a, *settings), sim::campaign_json(b, *settings)}}};
+  const nlohmann::json part{
+      {"format", "iinv-sim-equiv"}, {"version", 2},
+      {"seed", settings->seed},     {"settings", sim::settings_json(comparison->settings)},
+      {"shard", options.shard},     {"results", {sim::campaign_json(a, *settings), sim::campaign_json(b, *settings)}}};
   // A shard alone names no verdict: it saw a part of the trials only (`iinv sim merge` gives it).
   const auto merged = sim::results_to_write(part, requested_shard(options.shard));
   if (merged && !merged->error.empty()) return input_error(merged->error);
@@ -85,7 +86,8 @@ int compare_protocols(const CommonOptions& o, const SpecOptions& options) {
 
 Action register_sim_run(CLI::App& sim_app, CommonOptions& o) {
   auto options = std::make_shared<SpecOptions>();
-  CLI::App* run = sim_app.add_subcommand("run", "run a spec protocol's scenario; fails if it uses undeclared resources");
+  CLI::App* run =
+      sim_app.add_subcommand("run", "run a spec protocol's scenario; fails if it uses undeclared resources");
   add_spec_options(*run, o, *options);
   run->add_option("protocol", options->names, "protocol")->required()->expected(1);
   run->add_option("--scenario", options->scenario, "scenario name")->required();

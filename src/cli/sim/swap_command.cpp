@@ -30,7 +30,8 @@ int run_swap(const CommonOptions& o, const SwapOptions& options) {
   bool violations = false;
   for (const auto& trial : json.at("trials")) {
     for (const auto& v : trial.at("signature_violations"))
-      std::cerr << "error: run " << trial.at("trial").get<std::uint64_t>() << ": " << v.get<std::string>() << " [E0920]\n";
+      std::cerr << "error: run " << trial.at("trial").get<std::uint64_t>() << ": " << v.get<std::string>()
+                << " [E0920]\n";
     violations = violations || !trial.at("signature_violations").empty();
   }
   const auto merged = sim::results_to_write(json, requested_shard(options.shard));
@@ -45,10 +46,12 @@ int run_swap(const CommonOptions& o, const SwapOptions& options) {
 
 Action register_sim_swap(CLI::App& sim_app, CommonOptions& o) {
   auto options = std::make_shared<SwapOptions>();
-  CLI::App* swap = sim_app.add_subcommand("swap", "role swapping (back-and-fill): a two-agent protocol carries a box "
-                                                  "forward and back on its clocks");
+  CLI::App* swap = sim_app.add_subcommand("swap",
+                                          "role swapping (back-and-fill): a two-agent protocol carries a box "
+                                          "forward and back on its clocks");
   swap->add_option("-f,--file", o.spec_files, "spec file")->required()->expected(1)->allow_extra_args(false);
-  swap->add_option("protocol", options->protocol, "the two-agent protocol (agent 0 in front, agent 1 behind)")->required();
+  swap->add_option("protocol", options->protocol, "the two-agent protocol (agent 0 in front, agent 1 behind)")
+      ->required();
   swap->add_option("-o,--output", o.output, "JSON results file");
   swap->add_option("-j,--jobs", options->threads, "threads")->check(CLI::Range(1U, 256U));
   add_shard_option(*swap, options->shard, "run shard k/N of the runs");
