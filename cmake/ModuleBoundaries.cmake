@@ -14,7 +14,7 @@ set(iinv_module_folders
   index=src/index format=src/format elab=src/elab scenario=src/scenario grammar=grammar ast=src/ast
   mems=src/mems plot=src/plot prover=src/prover codec=src/codec kernel=src/kernel calculus=src/calculus
   diag=src/diag)
-set(iinv_may_use_cli codec design diag driver elab format kernel lsp mems prover report scenario sim)
+set(iinv_may_use_cli codec design diag driver elab format kernel lsp mems plot prover report scenario sim)
 set(iinv_may_use_design calculus codec driver elab kernel plot prover report)
 set(iinv_may_use_lsp calculus driver elab format grammar index prover report)
 set(iinv_may_use_sim calculus diag elab plot scenario)
