@@ -9,8 +9,7 @@ file(GLOB_RECURSE iinv_sim_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/stats/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/runner/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/campaign/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/pictures/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/campaign/*.cpp)
 add_library(iinv_sim STATIC ${iinv_sim_sources})
 # Headers are included as "sim/physics/...", so the include root is the repository root.
 target_include_directories(iinv_sim PUBLIC ${PROJECT_SOURCE_DIR})

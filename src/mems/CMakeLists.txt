@@ -1,10 +1,6 @@
 # iinv_mems: polygons, squeeze fields, the parallel-jaw gripper, orienting plans, the actuator array, sorting.
 # Depends on Eigen and nlohmann-json; never on the prover. Its commands (`iinv mems ...`) and their pictures
 # (through the plotting wrapper) are src/cli/mems's.
-if(NOT TARGET iinv_plot)
-  # Until the lead adds src/plot to src/CMakeLists.txt, build it from here.
-  add_subdirectory(../plot ${CMAKE_BINARY_DIR}/src/plot)
-endif()
 add_library(iinv_mems STATIC
   polygon.cpp squeeze_field.cpp bisector_sweep.cpp gripper.cpp equilibria.cpp planner.cpp
   actuator_array.cpp array_slack.cpp array_error.cpp plan_trials.cpp sorting.cpp sorting_exact.cpp part_io.cpp)
