@@ -76,7 +76,7 @@ std::string large_spec(std::size_t target_bytes) {
         "\n"
         "# The object and the experiment, for the simulator (iinv check keeps them as written).\n"
         "part tray-{0} {{ polygon (0, 0), (40 mm, 0), (40 mm, 25 mm), (0, 25 mm); }}\n"
-        "scenario trial-{0} {{ object tray-{0}; friction 0.3; time 10 s; speed 5 .. 20 cm; }}\n"
+        "scenario trial-{0} {{ object-length 60 cm; floor-friction 0.2 .. 0.4; time-limit 10 s; trials 5; }}\n"
         "\n"
         "# Claims, each as `iinv check` proves it. Two pushing agents need a second motor and the\n"
         "# planner, and the heading link costs 8 bits: nothing cheaper than motor + planner works.\n"
@@ -91,7 +91,7 @@ std::string large_spec(std::size_t target_bytes) {
         "claim team-{0} <=0 team-camel-{0} + motor-{0}, orientation-{0} minimal;\n"
         "claim pusher-{0} >=0 push-{0};                         # push is part of pusher\n"
         "claim not tracker-{0} =0 steer-{0};                    # tracker senses, steer does not\n"
-        "claim alone-{0} ~ team-{0} by simulation trial-{0} {{ time 5 s; }};\n"
+        "claim alone-{0} ~ team-{0} by simulation trial-{0} {{ time-limit 5 s; }};\n"
         "\n",
         b);
   }

@@ -2,6 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include <ctime>
+#include <fstream>
 #include <string>
 
 #include "driver/check.hpp"
@@ -14,8 +15,14 @@ namespace {
 // certificate. Returns an error message, or empty when every claim came out as written.
 std::string check_once(const std::string& text, std::size_t& claims) {
   driver::CheckedProgram p = driver::load_text("large.iinv", text);
-  if (p.input_errors()) return "the generated spec has input errors";
-  driver::decide_all(p, prover::ProverOptions{});
+  if (p.input_errors()) {
+    for (const diag::Diagnostic& d : p.diags.items()) {
+      if (d.severity == diag::Severity::error) return "the generated spec has input errors: " + d.message;
+    }
+  }
+  // As `iinv check` does: each certificate, once the kernel has checked it, is released.
+  driver::decide_all(p, prover::ProverOptions{},
+                     [](const driver::CheckedProgram&, driver::CheckedClaim& c) { c.result.certificate.reset(); });
   claims = p.claims.size();
   // Every claim of the generator comes out as written (large_spec.cpp), and every certificate passes
   // the kernel: anything else means the check did other work than `iinv check` would.
@@ -27,9 +34,22 @@ std::string check_once(const std::string& text, std::size_t& claims) {
   return {};
 }
 
+// The process's peak resident memory since the last reset_peak_memory, in bytes (Linux: VmHWM, reset by
+// writing 5 to clear_refs); 0 where the kernel does not offer it.
+void reset_peak_memory() { std::ofstream("/proc/self/clear_refs") << "5"; }
+double peak_memory_bytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) * 1024.0;  // "VmHWM:   1234 kB"
+  }
+  return 0;
+}
+
 void parse_and_check(benchmark::State& state) {
   const std::string text = large_spec(static_cast<std::size_t>(state.range(0)));
   std::size_t claims = 0;
+  reset_peak_memory();
+  const double text_bytes = static_cast<double>(text.size());
   // One untimed pass first. The first pass of a process pays for the kernel mapping a fresh heap (on the
   // 2-core VM this was measured on, a page fault costs ~9 us and the first pass at 4 MB spent a third of
   // its time in them), and the later ones reuse the pages malloc kept. Without it the 1 MB case averaged
@@ -52,8 +72,10 @@ void parse_and_check(benchmark::State& state) {
   state.counters["claims"] = static_cast<double>(claims);
   state.counters["first_pass_MB_per_s"] = static_cast<double>(text.size()) / 1048576.0 / cold_seconds;
   state.counters["MB_per_s_target"] = 10;
+  // Peak memory over the spec's size (the text itself included): the target is under 10.
+  state.counters["peak_memory_per_spec_byte"] = peak_memory_bytes() / text_bytes;
 }
-BENCHMARK(parse_and_check)->Arg(1 << 20)->Arg(4 << 20)->Unit(benchmark::kMillisecond);
+BENCHMARK(parse_and_check)->Arg(1 << 20)->Arg(4 << 20)->Arg(10 << 20)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace iinv::bench

@@ -79,17 +79,13 @@ void drop_claims_checked_elsewhere(driver::CheckedProgram& p, const std::set<fs:
                claims.end());
 }
 
-void save_certificates(const CommonOptions& o, const std::vector<driver::CheckedProgram>& programs) {
-  for (const driver::CheckedProgram& p : programs) {
-    for (const driver::CheckedClaim& c : p.claims) {
-      if (!c.result.certificate) continue;
-      const diag::LineColumn lc = p.sources->file(c.source->span.file).line_column(c.source->span.begin);
-      const fs::path file = fs::path(o.cert_dir) / fmt::format("{}-{}.cert.json", p.root.stem().string(), lc.line);
-      const std::string err =
-          report::write_atomically(file, codec::to_json_with_digests(*c.result.certificate).dump(1) + "\n");
-      if (!err.empty()) std::cerr << "iinv: " << err << "\n";
-    }
-  }
+// Writes a claim's certificate under --cert-dir as `ROOT-LINE.cert.json`.
+void save_certificate(const CommonOptions& o, const driver::CheckedProgram& p, const driver::CheckedClaim& c) {
+  const diag::LineColumn lc = p.sources->file(c.source->span.file).line_column(c.source->span.begin);
+  const fs::path file = fs::path(o.cert_dir) / fmt::format("{}-{}.cert.json", p.root.stem().string(), lc.line);
+  const std::string err =
+      report::write_atomically(file, codec::to_json_with_digests(*c.result.certificate).dump(1) + "\n");
+  if (!err.empty()) std::cerr << "iinv: " << err << "\n";
 }
 
 std::size_t warning_count(const std::vector<driver::CheckedProgram>& programs) {
@@ -130,21 +126,26 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
     driver::CheckedProgram& p = programs.back();
     print_diagnostics(p);
     drop_claims_checked_elsewhere(p, checked_roots);
-    driver::decide_all(p, popts);
+    // Claim by claim: each is reported and its certificate saved (with --cert-dir) as soon as it is decided,
+    // then the certificate is released. Nothing later reads it, and a spec of many claims would otherwise
+    // hold every certificate at once.
+    driver::decide_all(p, popts, [&](const driver::CheckedProgram& program, driver::CheckedClaim& c) {
+      if (o.format == "text") {
+        const std::size_t before = as_written;
+        if (!c.result.kernel.accepted() || (c.result.verdict != prover::Verdict::unknown && !c.result.as_written))
+          ++not_as_written;
+        else if (c.result.verdict == prover::Verdict::unknown) ++unknown;
+        else ++as_written;
+        if (!co.quiet || as_written == before) report::print_claim(text, program, c, style, o.verbose);
+      }
+      if (!c.result.certificate) return;
+      if (!o.cert_dir.empty()) save_certificate(o, program, c);
+      c.result.certificate.reset();
+    });
     if (co.pedantic) lint_decided_claims(p);
-    if (o.format != "text") continue;
-    for (const driver::CheckedClaim& c : p.claims) {
-      const std::size_t before = as_written;
-      if (!c.result.kernel.accepted() || (c.result.verdict != prover::Verdict::unknown && !c.result.as_written))
-        ++not_as_written;
-      else if (c.result.verdict == prover::Verdict::unknown) ++unknown;
-      else ++as_written;
-      if (!co.quiet || as_written == before) report::print_claim(text, p, c, style, o.verbose);
-    }
   }
   // `design` declarations are decided like claims, once every program is loaded (results point into them).
   const design::CheckedDesigns designs = design::decide_designs(programs, checked_roots, popts);
-  if (!o.cert_dir.empty()) save_certificates(o, programs);
   int code = design::exit_code_with_designs(driver::exit_code(programs), designs);
   const std::size_t warnings = warning_count(programs);
   if (co.werror && warnings > 0 && code != 2) {

@@ -62,10 +62,13 @@ std::vector<kernel::SourceDigest> source_digests(const diag::SourceManager& sour
   return out;
 }
 
-void decide_all(CheckedProgram& program, const prover::ProverOptions& options) {
+void decide_all(CheckedProgram& program, const prover::ProverOptions& options, const ClaimDecided& decided) {
   if (program.input_errors()) return;
   const elab::Model& m = program.model;
   program.claims.reserve(m.claims.size());
+  // Once per program: hashing every file again for each claim made a wide spec's check quadratic in its size.
+  const std::vector<kernel::SourceDigest> digests =
+      m.claims.empty() ? std::vector<kernel::SourceDigest>{} : source_digests(*program.sources);
   for (const elab::Claim& c : m.claims) {
     auto lhs = m.side(c.lhs);
     auto rhs = m.side(c.rhs);
@@ -74,7 +77,8 @@ void decide_all(CheckedProgram& program, const prover::ProverOptions& options) {
     program.claims.push_back(
         {&c, prover::decide_claim(m.resources, m.skills, c, std::move(*lhs), std::move(*rhs), options)});
     if (options.observer) options.observer->end();
-    if (auto& cert = program.claims.back().result.certificate) cert->sources = source_digests(*program.sources);
+    if (auto& cert = program.claims.back().result.certificate) cert->sources = digests;
+    if (decided) decided(program, program.claims.back());
   }
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 /// One spec program checked end to end: load, elaborate, decide every claim (kernel-checked).
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -38,9 +39,13 @@ CheckedProgram load_text(const std::string& name, const std::string& text, const
 /// Every file of a program (the root and what it imports) with the digest of its text.
 std::vector<kernel::SourceDigest> source_digests(const diag::SourceManager& sources);
 
+/// Called once per claim, as soon as it is decided (its certificate kernel-checked): a front end may save the
+/// certificate and release it there, so that a program's memory does not grow with its number of claims.
+using ClaimDecided = std::function<void(const CheckedProgram&, CheckedClaim&)>;
+
 /// Decides every claim of a loaded program (nothing when it has input errors); each certificate records the
 /// digests of the program's files.
-void decide_all(CheckedProgram& program, const prover::ProverOptions& options);
+void decide_all(CheckedProgram& program, const prover::ProverOptions& options, const ClaimDecided& decided = {});
 
 /// The exit code of docs/language.md §8 for a set of checked programs.
 int exit_code(const std::vector<CheckedProgram>& programs);

@@ -18,13 +18,15 @@ std::string write_atomically(const fs::path& path, const std::string& content) {
     out << content;
     out.flush();
     if (!out) {
+      out.close();
       fs::remove(temp, ec);
       return "error while writing '" + temp.string() + "'";
     }
   }
   fs::rename(temp, path, ec);
   if (ec) {
-    fs::remove(temp, ec);
+    std::error_code ignored;  // the rename's error is the one to report, not the cleanup's
+    fs::remove(temp, ignored);
     return "cannot move the result into '" + path.string() + "': " + ec.message();
   }
   return {};

@@ -4,12 +4,12 @@
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <mutex>
 
+#include "report/output.hpp"
 #include "sim/campaign/shards.hpp"
 #include "sim/runner/ranks.hpp"
 
@@ -63,27 +63,9 @@ sim::ProgressFactory progress_lines() {
 }
 
 bool write_text_atomically(const std::string& path, const std::string& text) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path temporary = target.string() + ".tmp" + std::to_string(getpid());
-  {
-    std::ofstream out(temporary);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      std::cerr << "error: cannot write " << path << "\n";
-      return false;
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, target, error);
-  if (error) {
-    std::filesystem::remove(temporary, error);
-    std::cerr << "error: cannot write " << path << ": " << error.message() << "\n";
-    return false;
-  }
-  return true;
+  const std::string error = report::write_atomically(path, text);
+  if (!error.empty()) std::cerr << "error: " << error << "\n";
+  return error.empty();
 }
 
 bool emit_json(const nlohmann::json& json, const std::string& path) {
