@@ -126,7 +126,7 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
     driver::CheckedProgram& p = programs.back();
     print_diagnostics(p);
     drop_claims_checked_elsewhere(p, checked_roots);
-    // Claim by claim: each is reported and its certificate saved (with --cert-dir) as soon as it is decided,
+    // Claim by claim: each is rendered and its certificate saved (with --cert-dir) as soon as it is decided,
     // then the certificate is released. Nothing later reads it, and a spec of many claims would otherwise
     // hold every certificate at once.
     driver::decide_all(p, popts, [&](const driver::CheckedProgram& program, driver::CheckedClaim& c) {
