@@ -11,19 +11,20 @@ endif()
 
 set(iinv_module_folders
   cli=src/cli design=src/design lsp=src/lsp sim=sim report=src/report driver=src/driver lint=src/lint
-  index=src/index format=src/format elab=src/elab scenario=src/scenario grammar=grammar ast=src/ast
+  frontend=src/frontend index=src/index format=src/format elab=src/elab scenario=src/scenario grammar=grammar ast=src/ast
   mems=src/mems plot=src/plot prover=src/prover codec=src/codec kernel=src/kernel calculus=src/calculus
   diag=src/diag)
 set(iinv_may_use_cli codec design diag driver elab format kernel lsp mems plot prover report scenario sim)
 set(iinv_may_use_design calculus codec driver elab kernel plot prover report)
-set(iinv_may_use_lsp calculus driver elab format grammar index prover report)
-set(iinv_may_use_sim calculus diag elab plot scenario)
-set(iinv_may_use_report calculus codec driver prover)
-set(iinv_may_use_driver calculus codec diag elab lint prover scenario)
+set(iinv_may_use_lsp calculus driver elab format frontend grammar index prover report)
+set(iinv_may_use_sim calculus diag elab frontend plot scenario)
+set(iinv_may_use_report calculus codec driver frontend prover)
+set(iinv_may_use_driver calculus codec diag elab frontend lint prover scenario)
+set(iinv_may_use_frontend ast diag elab grammar index lint)
 set(iinv_may_use_lint calculus diag elab index)
 set(iinv_may_use_index ast)
 set(iinv_may_use_format ast diag grammar)
-set(iinv_may_use_elab ast calculus diag grammar mems)
+set(iinv_may_use_elab ast calculus diag grammar mems scenario)
 set(iinv_may_use_scenario ast diag)
 set(iinv_may_use_grammar ast diag)
 set(iinv_may_use_ast calculus diag)

@@ -17,7 +17,7 @@ target_include_directories(iinv_sim PUBLIC ${PROJECT_SOURCE_DIR})
 # so Bullet's own warnings do not drown ours.
 target_link_libraries(iinv_sim PUBLIC PkgConfig::BULLET nlohmann_json::nlohmann_json Threads::Threads PRIVATE iinv_warnings)
 # Specs come in through the elaborator (which brings the grammar and the calculus); never the prover.
-target_link_libraries(iinv_sim PUBLIC iinv_elab iinv_calculus iinv_scenario)
+target_link_libraries(iinv_sim PUBLIC iinv_frontend iinv_calculus iinv_scenario)
 if(TARGET iinv_plot)
   target_link_libraries(iinv_sim PUBLIC iinv_plot)
   target_compile_definitions(iinv_sim PUBLIC IINV_SIM_HAVE_PLOT=1)

@@ -5,10 +5,12 @@
 // cut off ("not >= R"). CBC's time is its solve alone. The answers must agree: a difference aborts the run.
 // Besides, `mission <= depot + R minimal` for the first R* is decided and its certificate kernel-checked
 // (not timed against CBC, which proves nothing to the kernel). One line per instance on stderr; the
-// counters give the slowest ratio.
+// counters give the slowest ratio. On small sizes of the same generator (`reductions_small`), both
+// directions are checked against brute force over every agent's cover (tests/prover/brute_force.hpp) too.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <set>
 
@@ -17,6 +19,7 @@
 #include "covering_support.hpp"
 #include "driver/check.hpp"
 #include "placement_ilp.hpp"
+#include "prover/brute_force.hpp"
 #include "prover/claims.hpp"
 #include "reduction_spec.hpp"
 
@@ -120,6 +123,66 @@ void reductions(benchmark::State& state) {
   state.counters["every_cbc_over_iinv_total"] = cbc_total / prover_total;
 }
 BENCHMARK(reductions)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The generator's small sizes, where trying every cover for every agent is feasible: 3 or 4 declarations
+// (one array of 2 or 3), 8 to 10 kinds, 2 or 3 skills; 40 seeds. A direction whose brute force would try
+// more than 10^6 assignments is skipped, and counted. Least cost and every least R* (when the
+// list is not capped) must be brute force's, and the R* lists CBC's re-solving finds.
+void reductions_small(benchmark::State& state) {
+  const ReductionShape small[] = {
+      {3, 1, 2, 8, 2, 2, 3, 2, 3, 3, 0.6},
+      {4, 1, 3, 10, 3, 2, 4, 2, 3, 3, 0.5},
+      {5, 1, 4, 12, 3, 3, 4, 2, 2, 4, 0.8},
+      {6, 1, 2, 10, 4, 2, 3, 2, 4, 4, 0.4},
+  };
+  double ours = 0, brute = 0;
+  std::uint64_t instances = 0, tried = 0, lists = 0, skipped = 0;
+  for (auto _ : state) {
+    for (std::uint64_t seed = 0; seed < 40; ++seed) {
+      const ReductionShape& s = small[seed % std::size(small)];
+      driver::CheckedProgram p = driver::load_text("small.iinv", reduction_spec(7000 + seed, s));
+      if (p.input_errors()) disagree(fmt::format("small seed {}: the generated spec has input errors", seed));
+      const calc::ResourceTable& r = p.model.resources;
+      const calc::Protocol mission = *p.model.side("mission");
+      const calc::Protocol depot = *p.model.side("depot");
+      for (const auto& [from, to] : {std::pair{&mission, &depot}, std::pair{&depot, &mission}}) {
+        auto start = Clock::now();
+        const prover::DirectionResult d =
+            prover::least_reduction(r, p.model.skills, *from, *to, prover::ProverOptions{});
+        ours += since(start);
+        double assignments = 1;  // prod |covers|^count, an upper bound on what brute force tries
+        for (const calc::DemandGroup& g : d.problem.groups)
+          assignments *= std::pow(static_cast<double>(g.covers.size()), static_cast<double>(g.count));
+        if (assignments > 1e6) {
+          ++skipped;
+          continue;
+        }
+        start = Clock::now();
+        const testing::BruteResult b = testing::brute_least(r, d.problem);
+        brute += since(start);
+        tried += b.assignments_tried;
+        std::cerr << fmt::format("small seed {:2} {}: least {} ({} R*), brute force {} ({} tried)\n", seed,
+                                 from == &mission ? "mission <= depot" : "depot <= mission", d.least.value,
+                                 d.least.least_additions.size(), b.least_cost, b.assignments_tried);
+        if (d.unknown || !d.least.complete) disagree(fmt::format("small seed {}: R* not decided", seed));
+        if (d.least.value != b.least_cost)
+          disagree(fmt::format("small seed {}: least cost {} vs brute force {}", seed, d.least.value, b.least_cost));
+        const std::set<calc::ResourceCounts> mine(d.least.least_additions.begin(), d.least.least_additions.end());
+        if (!d.least.alternatives_capped) {
+          ++lists;
+          if (mine != b.least_additions) disagree(fmt::format("small seed {}: the R* lists differ", seed));
+        }
+        ++instances;
+      }
+    }
+  }
+  state.counters["directions"] = static_cast<double>(instances);
+  state.counters["skipped"] = static_cast<double>(skipped);
+  state.counters["full_lists_compared"] = static_cast<double>(lists);
+  state.counters["brute_assignments"] = static_cast<double>(tried);
+  state.counters["brute_over_iinv"] = brute / ours;
+}
+BENCHMARK(reductions_small)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace iinv::bench

@@ -3,6 +3,8 @@
 // hover, completion, definition, references and document symbols, each repeated; median and worst.
 // Baseline in this process: loading and elaborating the same text with the library (what `iinv check`
 // does before deciding claims), so "diagnostics / front end" is the server's own overhead as a ratio.
+// Last, in process: a small document importing the 1 MB spec, edited again and again, re-analysed by the
+// server's workspace (only the edited file parsed again) against a fresh load each time.
 // Usage: lsp_latency_bench [REPEATS]   (default 30)
 #include <algorithm>
 #include <chrono>
@@ -71,8 +73,12 @@ void run(const fs::path& file, const std::string& text, int repeats) {
   // Baseline: the front end alone, in this process.
   std::vector<double> front;
   for (int i = 0; i < std::max(3, repeats / 5); ++i)
-    front.push_back(time_ms([&] { (void)iinv::lsp::analyze(file, text); }));
-  const auto analysis = iinv::lsp::analyze(file, text);
+    front.push_back(time_ms([&] {
+      iinv::frontend::Workspace fresh;
+      (void)iinv::lsp::analyze(fresh, file, text);
+    }));
+  iinv::frontend::Workspace workspace;
+  const auto analysis = iinv::lsp::analyze(workspace, file, text);
   // Positions of names to ask about, spread over the file: every k-th occurrence.
   std::vector<json> names;
   const auto& occ = analysis->index->occurrences();
@@ -82,7 +88,7 @@ void run(const fs::path& file, const std::string& text, int repeats) {
   }
   for (int i = 0; i < repeats && !in_root.empty(); ++i) {
     const auto* o = in_root[(static_cast<std::size_t>(i) * 7919) % in_root.size()];
-    const auto p = analysis->lines[0].position(o->span.begin, iinv::lsp::PositionEncoding::utf16);
+    const auto p = analysis->lines.at(analysis->root_file).position(o->span.begin, iinv::lsp::PositionEncoding::utf16);
     names.push_back({{"line", p.line}, {"character", p.character}});
   }
   LspClient c(file.parent_path());
@@ -131,6 +137,32 @@ void run(const fs::path& file, const std::string& text, int repeats) {
   std::printf("    diagnostics / front end (median) %.2f\n", d.median_ms / f.median_ms);
 }
 
+// A document of a few lines importing `library`, edited `repeats` times: each edit analysed by one workspace
+// (the library's tree reused) and, as the baseline, by a fresh one (everything parsed again).
+void edits_beside_a_large_import(const fs::path& library, int repeats) {
+  const fs::path root = library.parent_path() / "edited.iinv";
+  const std::string head = "import \"" + library.filename().string() + "\";\n";
+  iinv::frontend::Workspace workspace;
+  (void)iinv::lsp::analyze(workspace, root, head);
+  std::vector<double> incremental, fresh;
+  std::string text = head;
+  for (int i = 0; i < repeats; ++i) {
+    text += "skill edit-" + std::to_string(i) + " = move-" + std::to_string(i) + ";\n";
+    incremental.push_back(time_ms([&] { (void)iinv::lsp::analyze(workspace, root, text); }));
+    const std::size_t parsed = workspace.files_parsed();
+    fresh.push_back(time_ms([&] {
+      iinv::frontend::Workspace once;
+      (void)iinv::lsp::analyze(once, root, text);
+    }));
+    if (parsed != 1) std::printf("    (the workspace parsed %zu files, not 1)\n", parsed);
+  }
+  const Stats w = stats(incremental), f = stats(fresh);
+  std::printf("%-28s edits of a small file importing %s\n", "edited.iinv", library.filename().c_str());
+  std::printf("    %-22s median %8.2f ms   worst %8.2f ms\n", "workspace (incremental)", w.median_ms, w.worst_ms);
+  std::printf("    %-22s median %8.2f ms   worst %8.2f ms\n", "fresh load", f.median_ms, f.worst_ms);
+  std::printf("    fresh / incremental (median) %.2f\n", f.median_ms / w.median_ms);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -150,6 +182,7 @@ int main(int argc, char** argv) {
   const std::string text = generated_spec(1 << 20);
   std::ofstream(big) << text;
   run(big, text, std::max(3, repeats / 6));
+  edits_beside_a_large_import(big, std::max(3, repeats / 3));
   fs::remove_all(work);
   return 0;
 }

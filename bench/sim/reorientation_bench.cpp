@@ -22,7 +22,7 @@ struct Fixture {
   std::optional<ProtocolBinding> binding;
   Fixture() {
     iinv::diag::Diagnostics diags;
-    settings = *scenario_settings(*spec, "couch", {}, diags);
+    settings = *scenario_settings(*spec, "couch");
     binding = bind_protocol(*spec->model.protocol("synch-online"), spec->model.skills, spec->model.resources, registry,
                             diags, {});
   }

@@ -15,7 +15,7 @@ std::optional<BoxCarriers> load_box_carriers(const std::string& command, const s
   LoadedSpec& spec = *carriers.spec;
   const bool colour = isatty(STDERR_FILENO) != 0;
   if (!spec.ok) {
-    diag::print_all(std::cerr, spec.sources, spec.diags, colour);
+    diag::print_all(std::cerr, *spec.sources, spec.diags, colour);
     return std::nullopt;
   }
   const diag::Span named = command_line_spans(spec, {"iinv", "sim", command, "-f", file, protocol_name}).back();
@@ -26,7 +26,7 @@ std::optional<BoxCarriers> load_box_carriers(const std::string& command, const s
     binding = bind_protocol(*protocol, spec.model.skills, spec.model.resources, standard_behaviours(), diags, named,
                             spec.model.skill_spans);
   if (!binding) {
-    diag::print_all(std::cerr, spec.sources, diags, colour);
+    diag::print_all(std::cerr, *spec.sources, diags, colour);
     return std::nullopt;
   }
   if (protocol->agents.size() != 2 || binding->body_count != 2) {

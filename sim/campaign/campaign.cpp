@@ -4,8 +4,6 @@
 #include <cmath>
 
 #include "calculus/signature.hpp"
-#include "elab/elaborate.hpp"
-#include "elab/loader.hpp"
 #include "sim/campaign/named_inputs.hpp"
 #include "sim/experiments/signature_check.hpp"
 
@@ -13,22 +11,21 @@ namespace iinv::sim {
 
 std::unique_ptr<LoadedSpec> load_spec(const std::string& path) {
   auto spec = std::make_unique<LoadedSpec>();
-  const elab::LoadedProgram program = elab::load_program(path, spec->sources, spec->diags);
-  if (!spec->diags.has_errors()) spec->model = elab::elaborate(program, spec->diags);
-  spec->ok = !spec->diags.has_errors();
+  frontend::LoadOptions options;
+  options.lint = false;
+  static_cast<frontend::Program&>(*spec) = frontend::load(path, options);
+  spec->ok = !spec->input_errors();
   return spec;
 }
 
 std::optional<ScenarioSettings> scenario_settings(const LoadedSpec& spec, const std::string& name,
-                                                  const std::vector<ast::ScenarioEntry>& overrides,
-                                                  diag::Diagnostics& diags, const ScenarioSettings& base) {
+                                                  const ScenarioOverrides& overrides, const ScenarioSettings& base) {
   const elab::Scenario* scenario = spec.model.scenario(name);
   if (!scenario) return std::nullopt;
   ScenarioSettings settings = base;
   settings.name = name;
-  bool ok = apply_scenario_entries(settings, scenario->entries, diags);
-  ok = apply_scenario_entries(settings, overrides, diags) && ok;
-  if (!ok) return std::nullopt;
+  scenario->settings.apply_to(settings);
+  overrides.apply_to(settings);
   return settings;
 }
 

@@ -10,26 +10,25 @@
 
 #include "diag/diagnostics.hpp"
 #include "elab/model.hpp"
+#include "frontend/program.hpp"
 #include "sim/experiments/reorientation.hpp"
 #include "sim/runner/trial_pool.hpp"
 #include "sim/stats/equivalence_decision.hpp"
 
 namespace iinv::sim {
 
-/// A spec file loaded and elaborated, with its diagnostics (printed by the caller).
-struct LoadedSpec {
-  diag::SourceManager sources;
-  diag::Diagnostics diags;
-  elab::Model model;
+/// A spec file loaded by the front end, without lints (a simulation reports only what stops it), with its
+/// diagnostics (printed by the caller). `ok` when it has no errors.
+struct LoadedSpec : frontend::Program {
   bool ok = false;
 };
 std::unique_ptr<LoadedSpec> load_spec(const std::string& path);
 
-/// The scenario `name` with `overrides` applied on top of `base` (an experiment's own defaults); errors
-/// at `span` (the claim, or none) go to diags.
+/// The scenario `name`'s settings, then `overrides` (a claim's), on top of `base` (an experiment's own
+/// defaults); nullopt when the spec declares no such scenario. Elaboration checked every entry.
 std::optional<ScenarioSettings> scenario_settings(const LoadedSpec& spec, const std::string& name,
-                                                  const std::vector<ast::ScenarioEntry>& overrides,
-                                                  diag::Diagnostics& diags, const ScenarioSettings& base = {});
+                                                  const ScenarioOverrides& overrides = {},
+                                                  const ScenarioSettings& base = {});
 
 /// A progress callback for a campaign of `trials` trials named `what` (an empty one: no progress shown).
 using ProgressFactory =

@@ -15,14 +15,14 @@ std::vector<diag::Span> command_line_spans(LoadedSpec& spec, const std::vector<s
                          static_cast<std::uint32_t>(text.size() + word.size()));
     text += word;
   }
-  const diag::FileId file = spec.sources.add("command line", text + "\n");
+  const diag::FileId file = spec.sources->add("command line", text + "\n");
   std::vector<diag::Span> spans;
   for (const auto& [begin, end] : offsets) spans.push_back({file, begin, end});
   return spans;
 }
 
 diag::Span name_span(const diag::SourceManager& sources, diag::Span within, const std::string& name) {
-  if (within.file >= sources.size() || name.empty()) return within;
+  if (!sources.contains(within.file) || name.empty()) return within;
   const std::string_view text = sources.file(within.file).text();
   auto word_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'; };
   for (std::size_t at = text.find(name, within.begin); at != std::string_view::npos && at + name.size() <= within.end;

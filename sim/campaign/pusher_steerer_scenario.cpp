@@ -53,9 +53,9 @@ std::optional<PusherSteererSettings> load_pusher_steerer_settings(LoadedSpec& sp
   std::optional<ScenarioSettings> settings;
   const diag::Span named = command_line_spans(spec, {"--scenario", name}).back();
   if (has_scenario(spec, name, named, diags))
-    settings = scenario_settings(spec, name, {}, diags, pusher_steerer_scenario_defaults());
+    settings = scenario_settings(spec, name, {}, pusher_steerer_scenario_defaults());
   if (!settings) {
-    diag::print_all(std::cerr, spec.sources, diags, isatty(STDERR_FILENO) != 0);
+    diag::print_all(std::cerr, *spec.sources, diags, isatty(STDERR_FILENO) != 0);
     return std::nullopt;
   }
   return pusher_steerer_settings(*settings);

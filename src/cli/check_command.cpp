@@ -70,7 +70,7 @@ void drop_claims_checked_elsewhere(driver::CheckedProgram& p, const std::set<fs:
   auto& claims = p.model.claims;
   claims.erase(std::remove_if(claims.begin(), claims.end(),
                               [&](const elab::Claim& c) {
-                                if (c.span.file >= p.sources->size()) return false;
+                                if (!p.sources->contains(c.span.file)) return false;
                                 std::error_code ec;
                                 const fs::path own =
                                     fs::weakly_canonical(fs::absolute(p.sources->file(c.span.file).name(), ec), ec);
@@ -115,6 +115,15 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
   if (co.pedantic) popts.least = prover::LeastAdditions::always;
   const report::Style style = text_style(o);
   std::ostringstream text;
+  // To a terminal or a pipe, each claim's text is shown as soon as it is decided, so that a long check shows
+  // its progress; to -o, the report is written whole (atomically) at the end.
+  const bool stream = o.format == "text" && o.output.empty();
+  const auto show_so_far = [&] {
+    if (!stream) return;
+    emit_text(o, text.str());
+    std::cout.flush();
+    text.str("");
+  };
   std::size_t as_written = 0, not_as_written = 0, unknown = 0;
   std::set<fs::path> checked_roots;
   for (const fs::path& f : files) {
@@ -137,6 +146,7 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
         else if (c.result.verdict == prover::Verdict::unknown) ++unknown;
         else ++as_written;
         if (!co.quiet || as_written == before) report::print_claim(text, program, c, style, o.verbose);
+        show_so_far();
       }
       if (!c.result.certificate) return;
       if (!o.cert_dir.empty()) save_certificate(o, program, c);

@@ -15,7 +15,7 @@ namespace {
 
 // The declaration's own file, when it is not the program's root but is checked as a root of its own.
 bool checked_elsewhere(const driver::CheckedProgram& p, const elab::Design& d, const std::set<fs::path>& roots) {
-  if (d.span.file >= p.sources->size()) return false;
+  if (!p.sources->contains(d.span.file)) return false;
   std::error_code ec;
   const fs::path own = fs::weakly_canonical(fs::absolute(p.sources->file(d.span.file).name(), ec), ec);
   return own != fs::weakly_canonical(p.root, ec) && roots.count(own) > 0;

@@ -1,6 +1,7 @@
 #include "diag/source_file.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace iinv::diag {
 
@@ -27,8 +28,17 @@ std::string_view SourceFile::line_text(std::uint32_t line) const {
 }
 
 FileId SourceManager::add(std::string name, std::string text) {
-  files_.push_back(std::make_unique<SourceFile>(std::move(name), std::move(text)));
+  files_.push_back(std::make_shared<const SourceFile>(std::move(name), std::move(text)));
   return static_cast<FileId>(files_.size() - 1);
+}
+
+const SourceFile& SourceManager::file(FileId id) const {
+  if (!contains(id)) throw std::out_of_range("no source file #" + std::to_string(id));
+  return *files_[id];
+}
+
+void SourceManager::release(FileId id) {
+  if (id < files_.size()) files_[id].reset();
 }
 
 }  // namespace iinv::diag

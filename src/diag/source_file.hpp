@@ -41,14 +41,22 @@ class SourceFile {
 };
 
 /// Owns every file of a program (a file and what it imports).
+/// Copies share the files (a text is never changed once added), so an editor's workspace can hand each
+/// snapshot of a program its own manager cheaply; `release` drops a file the workspace no longer reads.
 class SourceManager {
  public:
   FileId add(std::string name, std::string text);
-  const SourceFile& file(FileId id) const { return *files_.at(id); }
+  /// The file `id`; an id never added, or released, is a logic error (std::out_of_range).
+  const SourceFile& file(FileId id) const;
+  /// True when `id` names a file this manager holds.
+  bool contains(FileId id) const { return id < files_.size() && files_[id] != nullptr; }
+  /// One past the largest id handed out (released ids included).
   std::size_t size() const { return files_.size(); }
+  /// Forgets `id`: later copies do not hold its text; ids are never reused.
+  void release(FileId id);
 
  private:
-  std::vector<std::unique_ptr<SourceFile>> files_;
+  std::vector<std::shared_ptr<const SourceFile>> files_;
 };
 
 }  // namespace iinv::diag

@@ -3,60 +3,23 @@
 #include <algorithm>
 
 #include "codec/certificate_digest.hpp"
-#include "elab/elaborate.hpp"
-#include "elab/loader.hpp"
-#include "lint/lint.hpp"
-#include "scenario/scenario.hpp"
 
 namespace iinv::driver {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// Every scenario's keys, units and ranges, and every simulation claim's overrides, as `iinv sim` will read
-// them: a broken scenario fails `iinv check` even where the simulator is not built.
-void check_scenarios(CheckedProgram& p) {
-  for (const elab::Scenario& s : p.model.scenarios) {
-    sim::ScenarioSettings settings;
-    sim::apply_scenario_entries(settings, s.entries, p.diags);
-  }
-  for (const elab::SimulationClaim& c : p.model.simulation_claims) {
-    sim::ScenarioSettings settings;
-    sim::apply_scenario_entries(settings, c.overrides, p.diags);
-  }
-}
-
-}  // namespace
-
-// Elaboration and the scenarios' settings, then the lints (only of a program that elaborates: they are about
-// style, not meaning), then the `# iinv: allow(CODE)` comments.
-void elaborate_and_lint(CheckedProgram& p, const elab::LoadedProgram& loaded, const lint::LintOptions& lints) {
-  p.model = elab::elaborate(loaded, p.diags);
-  check_scenarios(p);
-  if (!p.diags.has_errors()) lint::lint_program(*p.sources, loaded, p.model, p.diags, lints);
-  lint::apply_suppressions(*p.sources, p.diags);
-  p.diags.sort_and_unique();
-}
-
 CheckedProgram load(const fs::path& root, const lint::LintOptions& lints) {
-  CheckedProgram p;
-  p.root = root;
-  elaborate_and_lint(p, elab::load_program(root, *p.sources, p.diags), lints);
-  return p;
+  return CheckedProgram(frontend::load(root, {lints}));
 }
 
 CheckedProgram load_text(const std::string& name, const std::string& text, const lint::LintOptions& lints) {
-  CheckedProgram p;
-  p.root = name;
-  elaborate_and_lint(p, elab::load_text(name, text, fs::current_path(), *p.sources, p.diags), lints);
-  return p;
+  return CheckedProgram(frontend::load_text(name, text, fs::current_path(), {lints}));
 }
 
-std::vector<kernel::SourceDigest> source_digests(const diag::SourceManager& sources) {
+std::vector<kernel::SourceDigest> source_digests(const frontend::Program& program) {
   std::vector<kernel::SourceDigest> out;
-  for (diag::FileId f = 0; f < sources.size(); ++f) {
-    const diag::SourceFile& file = sources.file(f);
+  for (const diag::FileId f : program.files) {
+    const diag::SourceFile& file = program.sources->file(f);
     out.push_back({file.name(), codec::sha256_digest(file.text())});
   }
   return out;
@@ -68,7 +31,7 @@ void decide_all(CheckedProgram& program, const prover::ProverOptions& options, c
   program.claims.reserve(m.claims.size());
   // Once per program: hashing every file again for each claim made a wide spec's check quadratic in its size.
   const std::vector<kernel::SourceDigest> digests =
-      m.claims.empty() ? std::vector<kernel::SourceDigest>{} : source_digests(*program.sources);
+      m.claims.empty() ? std::vector<kernel::SourceDigest>{} : source_digests(program);
   for (const elab::Claim& c : m.claims) {
     auto lhs = m.side(c.lhs);
     auto rhs = m.side(c.rhs);

@@ -1,5 +1,5 @@
 #pragma once
-/// One spec program checked end to end: load, elaborate, decide every claim (kernel-checked).
+/// One spec program checked end to end: loaded by the front end, then every claim decided (kernel-checked).
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -7,6 +7,7 @@
 
 #include "diag/diagnostics.hpp"
 #include "elab/model.hpp"
+#include "frontend/program.hpp"
 #include "lint/lint.hpp"
 #include "prover/claims.hpp"
 
@@ -17,27 +18,21 @@ struct CheckedClaim {
   prover::ClaimResult result;
 };
 
-/// A program and what became of it. `sources` outlives every span in `diags` and `model`.
-struct CheckedProgram {
-  std::filesystem::path root;
-  std::unique_ptr<diag::SourceManager> sources = std::make_unique<diag::SourceManager>();
-  diag::Diagnostics diags;
-  elab::Model model;
+/// A program and what became of its claims.
+struct CheckedProgram : frontend::Program {
+  CheckedProgram() = default;
+  explicit CheckedProgram(frontend::Program loaded) : frontend::Program(std::move(loaded)) {}
   std::vector<CheckedClaim> claims;
-  bool input_errors() const { return diags.has_errors(); }
 };
 
-/// Elaborates a loaded program into `p` (its sources and diagnostics already hold the loading's), checks its
-/// scenarios and runs the lints: what every front end (the CLI, the language server) does after loading.
-void elaborate_and_lint(CheckedProgram& p, const elab::LoadedProgram& loaded, const lint::LintOptions& lints = {});
-
-/// Loads and elaborates a program and runs the lints; claims are not decided yet.
+/// Loads a program through the front end (elaborated, scenarios checked, linted); claims are not decided yet.
 CheckedProgram load(const std::filesystem::path& root, const lint::LintOptions& lints = {});
-/// Loads and elaborates text held in memory (tests and fuzzing).
+/// The same for text held in memory (tests, fuzzing, the command line's synthetic programs); imports
+/// resolve against the current directory.
 CheckedProgram load_text(const std::string& name, const std::string& text, const lint::LintOptions& lints = {});
 
 /// Every file of a program (the root and what it imports) with the digest of its text.
-std::vector<kernel::SourceDigest> source_digests(const diag::SourceManager& sources);
+std::vector<kernel::SourceDigest> source_digests(const frontend::Program& program);
 
 /// Called once per claim, as soon as it is decided (its certificate kernel-checked): a front end may save the
 /// certificate and release it there, so that a program's memory does not grow with its number of claims.

@@ -4,4 +4,4 @@ add_library(iinv_elab STATIC
   protocols.cpp claims.cpp parts.cpp catalogues.cpp)
 target_include_directories(iinv_elab PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # iinv_mems (geometry only: Eigen) validates part polygons where they are declared.
-target_link_libraries(iinv_elab PUBLIC iinv_ast iinv_calculus iinv_grammar PRIVATE iinv_mems iinv_warnings)
+target_link_libraries(iinv_elab PUBLIC iinv_ast iinv_calculus iinv_grammar iinv_scenario PRIVATE iinv_mems iinv_warnings)

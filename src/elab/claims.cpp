@@ -3,6 +3,7 @@
 
 #include "diag/edit_distance.hpp"
 #include "elab/passes.hpp"
+#include "scenario/scenario_entries.hpp"
 
 namespace iinv::elab {
 
@@ -57,10 +58,15 @@ void elaborate_claims(Context& ctx) {
             ctx, [&](const ast::ScenarioDecl& s) { declared = declared || s.name.text == c.scenario.text; });
         if (!declared) unknown_name(ctx, c.scenario, DeclKind::scenario, "E0603");
       }
+      // The overrides are read on top of the scenario's entries, as the simulator will apply them.
+      const Scenario* scenario = ctx.model.scenario(c.scenario.text);
+      sim::ScenarioOverrides overrides;
+      ok = sim::lower_scenario_entries(c.overrides, ctx.diags, overrides, scenario ? &scenario->settings : nullptr) &&
+           ok;
       if (ok)
         ctx.model.simulation_claims.push_back({fmt::format("{}{} ~ {} by simulation {}", c.negated ? "not " : "",
                                                            c.lhs.text, c.rhs.text, c.scenario.text),
-                                               c.negated, c.lhs.text, c.rhs.text, c.scenario.text, c.overrides,
+                                               c.negated, c.lhs.text, c.rhs.text, c.scenario.text, std::move(overrides),
                                                c.span});
       return;
     }

@@ -14,8 +14,8 @@ Model elaborate(const LoadedProgram& program, diag::Diagnostics& diags) {
   elaborate_skills(ctx);
   elaborate_robots(ctx);
   elaborate_protocols(ctx);
-  elaborate_claims(ctx);
   elaborate_parts_and_scenarios(ctx);
+  elaborate_claims(ctx);
   elaborate_catalogues_and_designs(ctx);
   return std::move(ctx.model);
 }

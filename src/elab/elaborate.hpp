@@ -5,7 +5,8 @@
 
 namespace iinv::elab {
 
-/// Runs the declared passes in order: collect names, resources, skills, robots, protocols, claims, parts.
+/// Runs the declared passes in order: collect names, resources, skills, robots, protocols, parts and
+/// scenarios (their keys checked and typed), claims, catalogues and designs.
 /// Every error goes to `diags`; the model holds what could be elaborated.
 Model elaborate(const LoadedProgram& program, diag::Diagnostics& diags);
 

@@ -15,8 +15,8 @@ namespace {
 
 class Loader {
  public:
-  Loader(diag::SourceManager& sources, diag::Diagnostics& diags, const UnsavedFiles* unsaved = nullptr)
-      : sources_(sources), diags_(diags), unsaved_(unsaved) {}
+  Loader(diag::SourceManager& sources, diag::Diagnostics& diags, const LoadHooks& hooks)
+      : sources_(sources), diags_(diags), hooks_(hooks) {}
 
   void load_root(const fs::path& path) {
     std::error_code ec;
@@ -39,10 +39,10 @@ class Loader {
 
  private:
   bool read(const fs::path& path, std::string& text) const {
-    if (unsaved_) {
+    if (hooks_.unsaved) {
       std::error_code ec;
-      const auto it = unsaved_->find(fs::weakly_canonical(path, ec));
-      if (it != unsaved_->end()) {
+      const auto it = hooks_.unsaved->find(fs::weakly_canonical(path, ec));
+      if (it != hooks_.unsaved->end()) {
         text = it->second;
         return true;
       }
@@ -53,8 +53,9 @@ class Loader {
   void visit(const std::string& display, const fs::path& canonical, std::string text) {
     state_[canonical] = State::active;
     chain_.push_back(canonical);
-    const diag::FileId id = sources_.add(display, std::move(text));
-    ast::File file = grammar::parse(sources_, id, diags_);
+    std::shared_ptr<const ast::File> tree = parse(display, canonical, std::move(text));
+    const ast::File& file = *tree;
+    out_.reading_order.push_back(file.file);
     // An import with a syntax error after its path (already reported) is followed all the same, so the
     // names it brings in are declared and their uses raise no follow-on "unknown name" errors. In source
     // order with the others, so "first declared" stays the first in reading order.
@@ -68,8 +69,14 @@ class Loader {
     for (const ast::Import* imp : imports) follow(*imp, canonical.parent_path(), fs::path(display).parent_path());
     chain_.pop_back();
     state_[canonical] = State::done;
-    out_.files.push_back(std::move(file));
+    out_.files.push_back(std::move(tree));
     out_.paths.push_back(canonical);
+  }
+
+  std::shared_ptr<const ast::File> parse(const std::string& display, const fs::path& canonical, std::string text) {
+    if (hooks_.syntax) return hooks_.syntax->parse(display, canonical, std::move(text), sources_, diags_);
+    const diag::FileId id = sources_.add(display, std::move(text));
+    return std::make_shared<const ast::File>(grammar::parse(sources_, id, diags_));
   }
 
   void follow(const ast::Import& imp, const fs::path& dir, const fs::path& display_dir) {
@@ -103,7 +110,7 @@ class Loader {
   enum class State { active, done };
   diag::SourceManager& sources_;
   diag::Diagnostics& diags_;
-  const UnsavedFiles* unsaved_;
+  LoadHooks hooks_;
   std::map<fs::path, State> state_;
   std::vector<fs::path> chain_;
   LoadedProgram out_;
@@ -111,15 +118,16 @@ class Loader {
 
 }  // namespace
 
-LoadedProgram load_program(const fs::path& root, diag::SourceManager& sources, diag::Diagnostics& diags) {
-  Loader loader(sources, diags);
+LoadedProgram load_program(const fs::path& root, diag::SourceManager& sources, diag::Diagnostics& diags,
+                           const LoadHooks& hooks) {
+  Loader loader(sources, diags, hooks);
   loader.load_root(root);
   return loader.result();
 }
 
 LoadedProgram load_text(const std::string& name, std::string text, const fs::path& base, diag::SourceManager& sources,
-                        diag::Diagnostics& diags, const UnsavedFiles* unsaved) {
-  Loader loader(sources, diags, unsaved);
+                        diag::Diagnostics& diags, const LoadHooks& hooks) {
+  Loader loader(sources, diags, hooks);
   loader.load_memory(name, std::move(text), base);
   return loader.result();
 }

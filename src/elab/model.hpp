@@ -9,6 +9,7 @@
 #include "calculus/claim.hpp"
 #include "calculus/protocol.hpp"
 #include "elab/catalogue_model.hpp"
+#include "scenario/scenario.hpp"
 
 namespace iinv::elab {
 
@@ -18,14 +19,15 @@ struct Claim : calc::ClaimStatement {
   diag::Span span;
 };
 
-/// `claim A ~ B by simulation S { overrides };`, for the simulator.
+/// `claim A ~ B by simulation S { overrides };`, for the simulator: the overrides checked, to apply after
+/// the scenario's own entries.
 struct SimulationClaim {
   std::string text;
   bool negated = false;
   std::string lhs;
   std::string rhs;
   std::string scenario;
-  std::vector<ast::ScenarioEntry> overrides;
+  sim::ScenarioOverrides overrides;
   diag::Span span;
 };
 
@@ -36,9 +38,11 @@ struct Part {
   diag::Span span;
 };
 
+/// `scenario NAME { KEY VALUE; ... }`: its entries checked, in SI units; an experiment applies them on top of
+/// its own defaults.
 struct Scenario {
   std::string name;
-  std::vector<ast::ScenarioEntry> entries;
+  sim::ScenarioOverrides settings;
   diag::Span span;
 };
 

@@ -122,8 +122,8 @@ void collect_names(Context& ctx) {
   // In file order over all kinds, so "first declared" is the earlier one in reading order. A broken
   // declaration takes part: its name is declared (its uses are not "unknown"), and a second declaration
   // of it is a mistake of its own, which fixing the syntax error would not fix.
-  for (const ast::File& file : ctx.program.files) {
-    for (const Entry& e : entries_of(file)) {
+  for (const auto& file : ctx.program.files) {
+    for (const Entry& e : entries_of(*file)) {
       auto [it, inserted] = ctx.names.emplace(e.name->text, e.declared);
       if (inserted) continue;
       diag::Diagnostic& diag = ctx.diags.error(

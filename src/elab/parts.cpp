@@ -3,6 +3,7 @@
 
 #include "elab/passes.hpp"
 #include "mems/polygon.hpp"
+#include "scenario/scenario_entries.hpp"
 
 namespace iinv::elab {
 
@@ -42,7 +43,9 @@ void elaborate_parts_and_scenarios(Context& ctx) {
   });
   for_each_decl<ast::ScenarioDecl>(ctx, [&](const ast::ScenarioDecl& s) {
     if (!owns_its_name(ctx, s)) return;
-    ctx.model.scenarios.push_back({s.name.text, s.entries, s.name.span});
+    Scenario scenario{s.name.text, {}, s.name.span};
+    sim::lower_scenario_entries(s.entries, ctx.diags, scenario.settings);
+    ctx.model.scenarios.push_back(std::move(scenario));
   });
 }
 

@@ -84,8 +84,8 @@ calc::Program lower_program(Context& ctx, const ast::Expr& e);
 /// Iterates every declaration of a type across the program's files, in file order.
 template <typename T, typename F>
 void for_each_decl(const Context& ctx, F&& f) {
-  for (const ast::File& file : ctx.program.files) {
-    for (const ast::Declaration& d : file.declarations) {
+  for (const auto& file : ctx.program.files) {
+    for (const ast::Declaration& d : file->declarations) {
       if (const T* t = std::get_if<T>(&d)) f(*t);
     }
   }

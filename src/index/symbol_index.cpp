@@ -152,8 +152,10 @@ class IndexBuilder {
   const diag::SourceManager& sources_;
 };
 
-SymbolIndex::SymbolIndex(const std::vector<ast::File>& files, const diag::SourceManager& sources) {
-  for (const ast::File& f : files) {
+SymbolIndex::SymbolIndex(const std::vector<std::shared_ptr<const ast::File>>& files,
+                         const diag::SourceManager& sources) {
+  for (const auto& file : files) {
+    const ast::File& f = *file;
     IndexBuilder b(*this, f.file, sources);
     for (const ast::Declaration& d : f.declarations) std::visit(b, d);
     for (const ast::Import& imp : f.broken_imports) b(imp);
@@ -172,7 +174,7 @@ SymbolIndex::SymbolIndex(const std::vector<ast::File>& files, const diag::Source
   // The first definition in reading order wins, as elaboration keeps the first and reports the repeat.
   // Files come imports first, so reading order is the order of `files`.
   std::map<diag::FileId, std::size_t> file_order;
-  for (std::size_t i = 0; i < files.size(); ++i) file_order[files[i].file] = i;
+  for (std::size_t i = 0; i < files.size(); ++i) file_order[files[i]->file] = i;
   for (std::size_t i = 0; i < occurrences_.size(); ++i) {
     const Occurrence& o = occurrences_[i];
     if (!o.definition) continue;

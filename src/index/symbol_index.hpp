@@ -3,6 +3,7 @@
 /// of every file of a program. Names are global to a program (one namespace for all kinds); an agent's
 /// name is local to its protocol.
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,7 +47,7 @@ struct ImportSite {
 
 class SymbolIndex {
  public:
-  SymbolIndex(const std::vector<ast::File>& files, const diag::SourceManager& sources);
+  SymbolIndex(const std::vector<std::shared_ptr<const ast::File>>& files, const diag::SourceManager& sources);
 
   /// The occurrence whose name covers `offset` in `file` (its end included, as a cursor after a name is on it).
   const Occurrence* at(diag::FileId file, std::uint32_t offset) const;

@@ -5,7 +5,7 @@
 
 namespace iinv::lint {
 
-inline diag::FileId root_file(const elab::LoadedProgram& loaded) { return loaded.files.back().file; }
+inline diag::FileId root_file(const elab::LoadedProgram& loaded) { return loaded.files.back()->file; }
 
 // A file with claims or designs is a spec; one without is a library of names for others to use.
 inline bool states_goals(const elab::Model& model, diag::FileId file) {

@@ -29,7 +29,7 @@ bool allows(std::string_view line, std::string_view code) {
 }
 
 bool suppressed(const diag::SourceManager& sources, const diag::Diagnostic& d) {
-  if (d.severity != diag::Severity::warning || d.span.file >= sources.size()) return false;
+  if (d.severity != diag::Severity::warning || !sources.contains(d.span.file)) return false;
   const diag::SourceFile& file = sources.file(d.span.file);
   const std::uint32_t line = file.line_column(d.span.begin).line;
   return allows(file.line_text(line), d.code) || (line > 1 && allows(file.line_text(line - 1), d.code));

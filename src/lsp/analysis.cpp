@@ -1,7 +1,5 @@
 #include "lsp/analysis.hpp"
 
-#include "driver/check.hpp"
-
 namespace iinv::lsp {
 
 namespace fs = std::filesystem;
@@ -29,22 +27,20 @@ std::uint32_t Analysis::offset(diag::FileId file, Position p, PositionEncoding e
   return lines.at(file).offset(p, encoding);
 }
 
-std::shared_ptr<const Analysis> analyze(const fs::path& path, std::string text, const std::string& uri,
-                                        const elab::UnsavedFiles* unsaved) {
+std::shared_ptr<const Analysis> analyze(frontend::Workspace& workspace, const fs::path& path, std::string text,
+                                        const std::string& uri, const elab::UnsavedFiles* unsaved) {
   auto a = std::make_shared<Analysis>();
   a->root_uri = uri;
-  a->program.root = path;
-  a->loaded = elab::load_text(path.string(), std::move(text), path.parent_path(), *a->program.sources, a->program.diags,
-                              unsaved);
   // The same checks as `iinv check` (scenarios, lints, suppressions), so the editor shows what CI will say.
-  driver::elaborate_and_lint(a->program, a->loaded);
+  a->program = workspace.load_text(path, std::move(text), unsaved);
+  a->index = a->program.names;
+  a->root_file = a->program.root_file;
   const diag::SourceManager& sources = *a->program.sources;
+  const elab::LoadedProgram& syntax = a->program.syntax;
   a->paths.resize(sources.size());
-  for (std::size_t i = 0; i < a->loaded.files.size(); ++i) a->paths.at(a->loaded.files[i].file) = a->loaded.paths[i];
-  a->paths.at(0) = path;  // the root is file 0, added first
-  a->lines.reserve(sources.size());
-  for (diag::FileId id = 0; id < sources.size(); ++id) a->lines.emplace_back(sources.file(id).text());
-  a->index = std::make_unique<SymbolIndex>(a->loaded.files, sources);
+  for (std::size_t i = 0; i < syntax.files.size(); ++i) a->paths.at(syntax.files[i]->file) = syntax.paths[i];
+  a->paths.at(a->root_file) = path;
+  for (const diag::FileId id : a->program.files) a->lines.emplace(id, LineIndex(sources.file(id).text()));
   return a;
 }
 
@@ -84,9 +80,9 @@ int severity_of(diag::Severity s) {
 /// The root's import statement through which `file` was read: the direct import of it, else the first.
 std::optional<diag::Span> import_leading_to(const Analysis& a, diag::FileId file) {
   std::optional<diag::Span> first;
-  for (const ast::File& f : a.loaded.files) {
-    if (f.file != a.root_file) continue;
-    for (const ast::Declaration& d : f.declarations) {
+  for (const auto& f : a.program.syntax.files) {
+    if (f->file != a.root_file) continue;
+    for (const ast::Declaration& d : f->declarations) {
       const auto* imp = std::get_if<ast::Import>(&d);
       if (!imp) continue;
       if (!first) first = imp->span;

@@ -1,6 +1,7 @@
 #pragma once
-/// One open document checked as the root of its program: loaded (imports followed from disk),
-/// elaborated, indexed. Immutable once built, so the claim checker can read it from its own thread.
+/// One open document checked as the root of its program by the front end's workspace (imports followed from
+/// disk or the editor's other documents; unchanged files not parsed again), with the positions LSP speaks
+/// in. Immutable once built, so the claim checker can read it from its own thread.
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -8,8 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "driver/check.hpp"
 #include "elab/loader.hpp"
+#include "frontend/program.hpp"
+#include "frontend/workspace.hpp"
 #include "index/symbol_index.hpp"
 #include "lsp/json_rpc.hpp"
 #include "lsp/text_positions.hpp"
@@ -26,11 +28,10 @@ using index::SymbolIndex;
 using index::SymbolKind;
 
 struct Analysis {
-  driver::CheckedProgram program;  // sources, diagnostics, model
-  elab::LoadedProgram loaded;      // the ASTs
-  std::unique_ptr<SymbolIndex> index;
-  std::vector<std::filesystem::path> paths;  // per FileId: the file's absolute path (empty if none)
-  std::vector<LineIndex> lines;              // per FileId
+  frontend::Program program;                 // sources, diagnostics, model, syntax trees
+  std::shared_ptr<const SymbolIndex> index;  // the program's names
+  std::vector<std::filesystem::path> paths;  // per FileId: the file's absolute path (empty if not the program's)
+  std::map<diag::FileId, LineIndex> lines;   // the program's files
   diag::FileId root_file = 0;
   std::string root_uri;  // the client's URI for the root (it need not be a `file:` URI)
 
@@ -47,8 +48,9 @@ struct Analysis {
 
 /// Checks `text` as the file at `path` (absolute; imports resolve beside it), known to the client as `uri`;
 /// an import of a file in `unsaved` (the client's other open documents) reads that text, not the disk.
-std::shared_ptr<const Analysis> analyze(const std::filesystem::path& path, std::string text,
-                                        const std::string& uri = "", const elab::UnsavedFiles* unsaved = nullptr);
+std::shared_ptr<const Analysis> analyze(frontend::Workspace& workspace, const std::filesystem::path& path,
+                                        std::string text, const std::string& uri = "",
+                                        const elab::UnsavedFiles* unsaved = nullptr);
 
 /// The root file's diagnostics in LSP form. An error inside an imported file is shown on the import that
 /// brought it in, pointing at the error as related information.

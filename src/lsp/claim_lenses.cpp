@@ -4,13 +4,14 @@
 
 #include <fmt/format.h>
 
+#include "driver/check.hpp"
 #include "report/proof_text.hpp"
 
 namespace iinv::lsp {
 
 namespace {
 
-std::string summary_of(const driver::CheckedProgram& program, const prover::ClaimResult& r) {
+std::string summary_of(const frontend::Program& program, const prover::ClaimResult& r) {
   if (!r.kernel.accepted()) return "fails: the kernel rejected the certificate";
   if (r.verdict == prover::Verdict::unknown) return "unknown (budget)";
   if (r.as_written) return "holds";
@@ -28,7 +29,7 @@ std::string summary_of(const driver::CheckedProgram& program, const prover::Clai
 std::map<std::uint32_t, ClaimVerdict> decide_claims(const Analysis& a, const prover::ProverOptions& options,
                                                     const std::function<bool()>& cancelled) {
   std::map<std::uint32_t, ClaimVerdict> out;
-  const driver::CheckedProgram& program = a.program;
+  const frontend::Program& program = a.program;
   const elab::Model& m = program.model;
   for (const elab::Claim& c : m.claims) {
     if (cancelled()) return {};

@@ -132,7 +132,7 @@ std::optional<std::string> hover_name(const Analysis& a, const Occurrence& def) 
       break;
     case SymbolKind::scenario:
       if (const elab::Scenario* s = m.scenario(name))
-        return fmt::format("**scenario {}**: {} entries", name, s->entries.size());
+        return fmt::format("**scenario {}**: {} entries", name, s->settings.size());
       break;
     case SymbolKind::catalogue: return fmt::format("**catalogue {}**: robot types and parts for `iinv design`", name);
   }

@@ -260,7 +260,7 @@ void Server::check_importers(const fs::path& path, const std::string& uri) {
   const fs::path changed = fs::weakly_canonical(path, ec);
   for (auto& [other_uri, other] : documents_) {
     if (other_uri == uri || !other.analysis) continue;
-    const std::vector<fs::path>& read = other.analysis->loaded.paths;
+    const std::vector<fs::path>& read = other.analysis->program.syntax.paths;
     if (std::find(read.begin(), read.end(), changed) != read.end()) check(other_uri, other);
   }
 }
@@ -289,7 +289,7 @@ void Server::check(const std::string& uri, Document& d) {
     std::error_code ec;
     unsaved.emplace(fs::weakly_canonical(other.path, ec), other.text);
   }
-  d.analysis = analyze(d.path, d.text, uri, &unsaved);
+  d.analysis = analyze(workspace_, d.path, d.text, uri, &unsaved);
   json params = {{"uri", uri}, {"diagnostics", lsp_diagnostics(*d.analysis, encoding_)}};
   params["version"] = d.version;
   writer_.write(notification("textDocument/publishDiagnostics", std::move(params)));
@@ -505,7 +505,7 @@ std::shared_ptr<const Analysis> Server::workspace_file(const fs::path& path) {
     workspace_cache_.erase(path);  // vanished since it was listed
     return nullptr;
   }
-  auto a = analyze(path, std::move(text));
+  auto a = analyze(workspace_, path, std::move(text));
   workspace_cache_[path] = {newest(*a), a};
   return a;
 }

@@ -92,6 +92,8 @@ class Server {
     std::shared_ptr<const Analysis> analysis;
   };
   std::map<std::filesystem::path, Cached> workspace_cache_;
+  /// Every program above is loaded here, so an edit re-parses only the file it changed.
+  frontend::Workspace workspace_;
   std::unique_ptr<ClaimChecker> checker_;
 };
 

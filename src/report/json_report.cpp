@@ -31,7 +31,7 @@ std::string claim_outcome(const prover::ClaimResult& r) {
 }
 
 json position(const diag::SourceManager& sources, diag::Span span) {
-  if (span.file >= sources.size()) return {{"file", ""}, {"line", 0}, {"column", 0}};
+  if (!sources.contains(span.file)) return {{"file", ""}, {"line", 0}, {"column", 0}};
   const diag::SourceFile& f = sources.file(span.file);
   const diag::LineColumn b = f.line_column(span.begin);
   const diag::LineColumn e = f.line_column(std::max(span.end, span.begin));

@@ -252,7 +252,7 @@ void print_direction(std::ostream& out, const calc::ResourceTable& r, const calc
   }
 }
 
-void print_claim(std::ostream& out, const driver::CheckedProgram& program, const driver::CheckedClaim& claim,
+void print_claim(std::ostream& out, const frontend::Program& program, const driver::CheckedClaim& claim,
                  const Style& style, bool verbose) {
   const prover::ClaimResult& r = claim.result;
   const std::string where = diag::location(*program.sources, claim.source->span);

@@ -8,7 +8,7 @@
 namespace iinv::report {
 
 /// One claim: location, verdict, then each direction's unfolding, installation, channels and counts.
-void print_claim(std::ostream& out, const driver::CheckedProgram& program, const driver::CheckedClaim& claim,
+void print_claim(std::ostream& out, const frontend::Program& program, const driver::CheckedClaim& claim,
                  const Style& style, bool verbose);
 
 /// One direction `from <= to + R` in full (used by `prove` and `reduce` too).

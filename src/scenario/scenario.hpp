@@ -1,15 +1,12 @@
 #pragma once
-/// The settings of one simulation experiment, read from a spec's `scenario NAME { KEY VALUE; ... }` block
-/// and a claim's overrides (docs/simulator.md, "Scenario keys": every key, its unit and its range).
-/// Unknown keys, wrong units and values out of range are located diagnostics, never exceptions.
+/// The settings of one simulation experiment (docs/simulator.md, "Scenario keys": every key, its unit and its
+/// range), and a scenario's checked entries as elaboration hands them to the simulator: typed, in SI units,
+/// with no syntax left (scenario_entries.hpp reads them from the syntax tree).
 #include <cstdint>
+#include <functional>
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
-
-#include "ast/declarations.hpp"
-#include "diag/diagnostics.hpp"
 
 namespace iinv::sim {
 
@@ -83,8 +80,19 @@ struct ScenarioKeyInfo {
 };
 const std::vector<ScenarioKeyInfo>& scenario_keys();
 
-/// Applies `entries` on top of `settings`; every problem goes to `diags`. Returns false on any error.
-bool apply_scenario_entries(ScenarioSettings& settings, const std::vector<ast::ScenarioEntry>& entries,
-                            diag::Diagnostics& diags);
+/// A scenario block's (or a claim's overrides') entries, each checked and converted to SI units: applied on
+/// top of an experiment's own defaults, in the order written (a later entry of the same key wins).
+class ScenarioOverrides {
+ public:
+  using Setter = std::function<void(ScenarioSettings&)>;
+  void add(Setter set) { setters_.push_back(std::move(set)); }
+  /// `later`'s entries after this one's: a claim's overrides after its scenario's.
+  void append(const ScenarioOverrides& later);
+  void apply_to(ScenarioSettings& settings) const;
+  std::size_t size() const { return setters_.size(); }
+
+ private:
+  std::vector<Setter> setters_;
+};
 
 }  // namespace iinv::sim

@@ -17,7 +17,9 @@ TEST(Codes, ProgramsTooDeepForLoweringAreE0412) {
   elab::LoadedProgram loaded = elab::load_text("deep.iinv", "resource m : effector;\nskill a uses m;\nskill b = a;\n",
                                                fs::temp_directory_path(), sources, diags);
   ASSERT_FALSE(diags.has_errors());
-  for (ast::Declaration& d : loaded.files.front().declarations) {
+  auto root = std::make_shared<ast::File>(*loaded.files.front());
+  loaded.files.front() = root;
+  for (ast::Declaration& d : root->declarations) {
     auto* skill = std::get_if<ast::SkillDecl>(&d);
     if (!skill || skill->name.text != "b") continue;
     for (int i = 0; i < 600; ++i) {

@@ -117,6 +117,32 @@ TEST(ElaborateClaims, TheStatementAsWritten) {
   EXPECT_EQ(c.additions.at(e->id("eye")), 1u);
 }
 
+// A scenario's entries come out typed and in SI units; a claim's overrides are read on top of its scenario,
+// so an epsilon in centimetres is right where the scenario compares poses (docs/simulator.md: epsilon's unit
+// follows `compare`), and wrong (an angle is needed) where it compares the default, theta.
+TEST(ElaborateScenarios, AClaimsOverridesAreReadOnTopOfItsScenario) {
+  const std::string base =
+      "resource motor : effector;\n"
+      "skill a uses motor;\n"
+      "skill b uses motor;\n"
+      "scenario poses { compare pose; trials 7; }\n"
+      "scenario angles { trials 7; }\n";
+  const auto e = elaborate_text(base + "claim a ~ b by simulation poses { epsilon 5 cm; seed 3; };\n");
+  ASSERT_EQ(e->codes(), "");
+  ASSERT_EQ(e->model.simulation_claims.size(), 1u);
+  sim::ScenarioSettings settings;
+  e->model.scenario("poses")->settings.apply_to(settings);
+  e->model.simulation_claims[0].overrides.apply_to(settings);
+  EXPECT_EQ(settings.compare, sim::CompareCoordinates::pose);
+  EXPECT_EQ(settings.trials, 7u);
+  EXPECT_EQ(settings.seed, 3u);
+  EXPECT_DOUBLE_EQ(settings.epsilon, 0.05);  // 5 cm
+
+  // "claim a ~ b by simulation angles { epsilon " is 43 bytes: the value starts at column 44 of line 6.
+  const auto wrong = elaborate_text(base + "claim a ~ b by simulation angles { epsilon 5 cm; };\n");
+  EXPECT_EQ(wrong->codes(), "6:44 E0903\n");
+}
+
 TEST(ElaborateErrors, ADuplicateIsReportedOnceAndTheFirstDeclarationStands) {
   const auto e = elaborate_text(
       "resource a : sensor;\n"

@@ -48,7 +48,7 @@ TEST(Reorientation, SkillWithoutBehaviourIsAnErrorNamingIt) {
   auto spec = spec_from_text("magic.iinv", lying_robots);
   ASSERT_TRUE(spec->ok);
   diag::Diagnostics diags;
-  auto settings = scenario_settings(*spec, "short", {}, diags);
+  auto settings = scenario_settings(*spec, "short");
   ASSERT_TRUE(settings);
   EXPECT_FALSE(run_campaign(*spec, "magic", *settings, {}, diags, {}));
   ASSERT_TRUE(diags.has_errors());
@@ -61,7 +61,7 @@ TEST(Reorientation, UndeclaredResourceFailsTheRun) {
   auto spec = spec_from_text("liar.iinv", lying_robots);
   ASSERT_TRUE(spec->ok);
   diag::Diagnostics diags;
-  auto settings = scenario_settings(*spec, "short", {}, diags);
+  auto settings = scenario_settings(*spec, "short");
   ASSERT_TRUE(settings);
   auto campaign = run_campaign(*spec, "liar", *settings, {}, diags, {});
   ASSERT_TRUE(campaign);
@@ -74,7 +74,7 @@ TEST(Reorientation, UndeclaredMessagesFailTheRun) {
   auto spec = spec_from_text("chatty.iinv", lying_robots);
   ASSERT_TRUE(spec->ok);
   diag::Diagnostics diags;
-  auto settings = scenario_settings(*spec, "short", {}, diags);
+  auto settings = scenario_settings(*spec, "short");
   ASSERT_TRUE(settings);
   auto campaign = run_campaign(*spec, "chatty", *settings, {}, diags, {});
   ASSERT_TRUE(campaign);
@@ -87,7 +87,7 @@ TEST(Reorientation, UndeclaredMessagesFailTheRun) {
 // Trials 0-3 of the couch scenario (seed 1) on two threads.
 std::optional<Campaign> four_couch_trials(const LoadedSpec& spec, const std::string& protocol) {
   diag::Diagnostics diags;
-  auto settings = scenario_settings(spec, "couch", {}, diags);
+  auto settings = scenario_settings(spec, "couch");
   if (!settings) return std::nullopt;
   settings->trials = 4;
   CampaignOptions options;
@@ -131,7 +131,7 @@ TEST(Reorientation, SameResultsForOneAndTwoThreads) {
   auto spec = load_spec(reorientation_spec);
   ASSERT_TRUE(spec->ok);
   diag::Diagnostics diags;
-  auto settings = scenario_settings(*spec, "couch", {}, diags);
+  auto settings = scenario_settings(*spec, "couch");
   ASSERT_TRUE(settings);
   settings->trials = 2;
   settings->time_limit = 4.0;
@@ -156,7 +156,7 @@ TEST(Reorientation, TwoSeedsEquivalentAndSixtyDegreesDifferent) {
   auto spec = load_spec(reorientation_spec);
   ASSERT_TRUE(spec->ok);
   diag::Diagnostics diags;
-  auto settings = scenario_settings(*spec, "couch-60", {}, diags);
+  auto settings = scenario_settings(*spec, "couch-60");
   ASSERT_TRUE(settings);
   settings->trials = 6;
   CampaignOptions left, right;

@@ -89,7 +89,7 @@ TEST_F(Report, EveryPanelHoldsItsData) {
   auto spec = load_spec(std::string(IINV_SOURCE_DIR) + "/specs/sim/reorientation-sim.iinv");
   ASSERT_TRUE(spec->ok);
   diag::Diagnostics diags;
-  auto settings = scenario_settings(*spec, "couch", {}, diags);
+  auto settings = scenario_settings(*spec, "couch");
   ASSERT_TRUE(settings);
   settings->trials = 3;
   settings->time_limit = 3.0;

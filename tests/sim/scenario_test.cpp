@@ -1,4 +1,5 @@
-// Scenario keys read from spec text: units converted, unknown keys and bad values located errors.
+// Scenario keys read from spec text by elaboration: units converted, unknown keys and bad values located errors,
+// and the typed settings applied on top of the defaults.
 #include <gtest/gtest.h>
 
 #include "elab/elaborate.hpp"
@@ -20,10 +21,10 @@ std::unique_ptr<Parsed> parse(const std::string& body) {
   auto p = std::make_unique<Parsed>();
   const auto loaded = elab::load_text("test.iinv", "scenario s { " + body + " }\n", ".", p->sources, p->diags);
   p->model = elab::elaborate(loaded, p->diags);
-  EXPECT_FALSE(p->diags.has_errors()) << "the spec itself must parse";
+  p->ok = !p->diags.has_errors();
   const elab::Scenario* scenario = p->model.scenario("s");
-  EXPECT_NE(scenario, nullptr);
-  if (scenario) p->ok = apply_scenario_entries(p->settings, scenario->entries, p->diags);
+  EXPECT_NE(scenario, nullptr) << "a scenario with bad entries is still declared";
+  if (scenario) scenario->settings.apply_to(p->settings);
   return p;
 }
 

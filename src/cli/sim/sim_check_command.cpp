@@ -36,13 +36,13 @@ int check_claims(const CommonOptions& o, const SpecOptions& options) {
   for (const auto& claim : spec->model.simulation_claims) {
     diag::Diagnostics diags;
     const auto settings = scenario_with_overrides(*spec, claim.scenario, claim.overrides, options, diags,
-                                                  sim::name_span(spec->sources, claim.span, claim.scenario));
+                                                  sim::name_span(*spec->sources, claim.span, claim.scenario));
     if (!settings) return 2;
     const auto comparison_options = iinv::cli::comparison_options(options);
     if (!comparison_options) return 2;
     const auto comparison = sim::run_comparison(*spec, claim.lhs, claim.rhs, *settings, *comparison_options, diags,
-                                                sim::name_span(spec->sources, claim.span, claim.lhs),
-                                                sim::name_span(spec->sources, claim.span, claim.rhs));
+                                                sim::name_span(*spec->sources, claim.span, claim.lhs),
+                                                sim::name_span(*spec->sources, claim.span, claim.rhs));
     if (!comparison) {
       print_diagnostics(*spec, diags);
       return 2;
@@ -66,11 +66,11 @@ int check_claims(const CommonOptions& o, const SpecOptions& options) {
     if (has_violations(results[0]) || has_violations(results[1])) claim_exit = 1;
     code = worst(code, claim_exit);
     const char* outcome = claim_exit == 0 ? "holds" : claim_exit == 1 ? "FAILS" : "inconclusive";
-    std::cout << diag::location(spec->sources, claim.span) << ": claim " << claim.text << ": " << outcome << "\n  "
+    std::cout << diag::location(*spec->sources, claim.span) << ": claim " << claim.text << ": " << outcome << "\n  "
               << merged->summary << "\n";
     for (const auto& side : results) print_violations(side);
     claims.push_back({{"claim", claim.text},
-                      {"location", diag::location(spec->sources, claim.span)},
+                      {"location", diag::location(*spec->sources, claim.span)},
                       {"outcome", outcome},
                       {"equivalence", equivalence},
                       {"results", results}});

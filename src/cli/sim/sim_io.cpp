@@ -39,7 +39,7 @@ int input_error(const std::string& message) {
 }
 
 void print_diagnostics(const sim::LoadedSpec& spec, const diag::Diagnostics& diags) {
-  diag::print_all(std::cerr, spec.sources, diags, isatty(STDERR_FILENO) != 0);
+  diag::print_all(std::cerr, *spec.sources, diags, isatty(STDERR_FILENO) != 0);
 }
 
 int finish(int code) { return sim::Ranks::world().broadcast(code); }

@@ -36,18 +36,14 @@ std::unique_ptr<sim::LoadedSpec> load_spec_file(const CommonOptions& o) {
 }
 
 std::optional<sim::ScenarioSettings> scenario_with_overrides(const sim::LoadedSpec& spec, const std::string& name,
-                                                             const std::vector<ast::ScenarioEntry>& overrides,
+                                                             const sim::ScenarioOverrides& overrides,
                                                              const SpecOptions& options, diag::Diagnostics& diags,
                                                              diag::Span named) {
   if (!sim::has_scenario(spec, name, named, diags)) {
     print_diagnostics(spec, diags);
     return std::nullopt;
   }
-  auto settings = sim::scenario_settings(spec, name, overrides, diags);
-  if (!settings) {
-    print_diagnostics(spec, diags);
-    return std::nullopt;
-  }
+  auto settings = sim::scenario_settings(spec, name, overrides);
   if (options.seed) settings->seed = *options.seed;
   if (options.max_trials) settings->max_trials = *options.max_trials;
   if (!options.trials.empty() && !options.sequential()) {

@@ -37,7 +37,7 @@ std::unique_ptr<sim::LoadedSpec> load_spec_file(const CommonOptions& o);
 /// The scenario `name` (located at `named`) with `overrides` and then --seed, --trials, --max-trials applied;
 /// nullopt after printing `diags` (which the caller's later steps add to) or why.
 std::optional<sim::ScenarioSettings> scenario_with_overrides(const sim::LoadedSpec& spec, const std::string& name,
-                                                             const std::vector<ast::ScenarioEntry>& overrides,
+                                                             const sim::ScenarioOverrides& overrides,
                                                              const SpecOptions& options, diag::Diagnostics& diags,
                                                              diag::Span named);
 
