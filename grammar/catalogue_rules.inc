@@ -5,6 +5,7 @@
 IINV_CONSTRUCT(catalogue_decl_class, "the catalogue declaration");
 IINV_CONSTRUCT(catalogue_robot_class, "the catalogue's robot entry");
 IINV_CONSTRUCT(catalogue_part_class, "the catalogue's resource entry");
+IINV_CONSTRUCT(catalogue_channel_class, "the catalogue's channel entry");
 IINV_CONSTRUCT(design_decl_class, "the design declaration");
 struct catalogue_name_class;
 struct front_point_class;
@@ -13,6 +14,7 @@ const auto catalogue_name_def = prim::name;
 const x3::rule<catalogue_decl_class, ast::CatalogueDecl> catalogue_decl = "a catalogue declaration";
 const x3::rule<catalogue_robot_class, ast::CatalogueRobotItem> catalogue_robot = "a catalogue robot entry";
 const x3::rule<catalogue_part_class, ast::CataloguePartItem> catalogue_part = "a catalogue resource entry";
+const x3::rule<catalogue_channel_class, ast::CatalogueChannelItem> catalogue_channel = "a catalogue channel entry";
 const x3::rule<design_decl_class, ast::DesignDecl> design_decl = "a design declaration";
 const x3::rule<front_point_class, ast::FrontPointSyntax> front_point = "a front point `(COST, BITS, BODIES)`";
 
@@ -23,11 +25,20 @@ const auto catalogue_robot_def = annotated[kw("robot") > robot_name[assign(&ast:
                                  *catalogue_robot_attribute > ';'];
 const auto catalogue_part_def = annotated[kw("resource") > resource_name[assign(&ast::CataloguePartItem::resource)] >
                                 *(kw("cost") > prim::count[append_number(&ast::CataloguePartItem::cost)]) > ';'];
+const auto set_broadcast = [](auto& ctx) { x3::_val(ctx).broadcast = true; };
+const auto catalogue_channel_attribute =
+    (kw("bits") > prim::count[append_number(&ast::CatalogueChannelItem::bits)]) |
+    (kw("cost") > prim::count[append_number(&ast::CatalogueChannelItem::cost)]);
+const auto catalogue_channel_def =
+    annotated[(kw("link") | kw("broadcast")[set_broadcast]) > *catalogue_channel_attribute > ';'];
 const auto catalogue_entry = catalogue_robot[append(&ast::CatalogueDecl::robots)] |
-                             catalogue_part[append(&ast::CatalogueDecl::parts)];
+                             catalogue_part[append(&ast::CatalogueDecl::parts)] |
+                             catalogue_channel[append(&ast::CatalogueDecl::channels)];
 const auto catalogue_decl_def = annotated[kw("catalogue") > catalogue_name[assign(&ast::CatalogueDecl::name)] > '{' >
     *recovering[catalogue_entry] >
-    named(lit('}'), "a catalogue entry (`robot NAME cost N [limit M];` or `resource NAME cost N;`) or '}'")];
+    named(lit('}'),
+          "a catalogue entry (`robot NAME cost N [limit M];`, `resource NAME cost N;`, `link bits N cost C;` or "
+          "`broadcast bits N cost C;`) or '}'")];
 
 const auto set_spanned = [](auto& ctx) { return std::make_pair(x3::_attr(ctx).value, x3::_attr(ctx).span); };
 const auto set_point_cost = [](auto& ctx) { x3::_val(ctx).cost = set_spanned(ctx); };
@@ -65,4 +76,5 @@ const auto design_decl_def = annotated[kw("design") > side_name[append(&ast::Des
     catalogue_name[assign(&ast::DesignDecl::catalogue)] > *design_option > ':' > design_expectation >
     end_of<design_decl_class>];
 
-BOOST_SPIRIT_DEFINE(catalogue_name, catalogue_decl, catalogue_robot, catalogue_part, design_decl, front_point)
+BOOST_SPIRIT_DEFINE(catalogue_name, catalogue_decl, catalogue_robot, catalogue_part, catalogue_channel, design_decl,
+                    front_point)

@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -34,6 +35,15 @@ constexpr std::uint64_t our_budget = 200'000;           // search nodes per quer
 constexpr double cbc_seconds = 20;                      // per least-cost solve
 constexpr double cbc_front_seconds = 60;                // per front (the chain of solves)
 constexpr std::uint64_t brute_force_nodes = 5'000'000;  // the prover's nodes over all teams of one lab
+
+// IINV_DESIGN_BENCH_ONLY=SHAPE or SHAPE:SEED runs only those instances (for profiling one lab).
+bool skipped(bench::Shape shape, std::uint64_t seed) {
+  const char* only = std::getenv("IINV_DESIGN_BENCH_ONLY");
+  if (!only || !*only) return false;
+  const std::string want = only;
+  const std::string name = bench::shape_name(shape);
+  return want != name && want != name + ":" + std::to_string(seed);
+}
 
 [[noreturn]] void disagree(const std::string& what) {
   std::cerr << "DIFFERENT ANSWERS: " << what << std::endl;
@@ -115,6 +125,7 @@ void front_vs_brute_force(benchmark::State& state) {
   for (auto _ : state) {
     for (bench::Shape shape : bench::all_shapes) {
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        if (skipped(shape, seed)) continue;
         const Lab lab = load_lab(shape, seed, size);
         auto start = Clock::now();
         const design::DesignResult r = our_front(lab);
@@ -162,6 +173,7 @@ void least_vs_cbc(benchmark::State& state) {
   for (auto _ : state) {
     for (bench::Shape shape : bench::all_shapes) {
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        if (skipped(shape, seed)) continue;
         const Lab lab = load_lab(shape, seed, size);
         const design::TeamProblem& p = *lab.problem;
         auto start = Clock::now();
@@ -205,6 +217,7 @@ void front_vs_cbc(benchmark::State& state) {
   for (auto _ : state) {
     for (bench::Shape shape : bench::all_shapes) {
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        if (skipped(shape, seed)) continue;
         const Lab lab = load_lab(shape, seed, size);
         auto start = Clock::now();
         const design::DesignResult r = our_front(lab);

@@ -116,14 +116,30 @@ std::string random_lab(Writer& w, const LabSize& size, bool scarce, bool correla
   return w.out.str();
 }
 
-std::string specialists_lab(Writer& w, const LabSize& size) {
-  const int sensors = std::max(4, size.types / 2);
+// Resources drive, arm (exclusive effectors) and sensors s0..: their names.
+std::vector<std::string> drive_arm_sensors(Writer& w, int sensors) {
   std::vector<std::string> names = {"drive", "arm"};
   w.out << "resource drive : effector;\nresource arm : effector;\n";
   for (int s = 0; s < sensors; ++s) {
     w.out << fmt::format("resource s{} : sensor;\n", s);
     names.push_back(fmt::format("s{}", s));
   }
+  return names;
+}
+
+// Eight skills over an arm (one in `arm_one_in`) or the drive, and `lo`-`hi` of the sensors s0...
+void sensor_skills(Writer& w, int sensors, int arm_one_in, int lo, int hi) {
+  for (int k = 0; k < 8; ++k) {
+    std::string uses = w.pick(0, arm_one_in - 1) == 0 ? "arm" : "drive";
+    const int n = w.pick(lo, hi);
+    for (int i = 0; i < n; ++i) uses += fmt::format(", s{}", w.pick(0, sensors - 1));
+    w.out << fmt::format("skill k{} uses {};\n", k, uses);
+  }
+}
+
+std::string specialists_lab(Writer& w, const LabSize& size) {
+  const int sensors = std::max(4, size.types / 2);
+  const std::vector<std::string> names = drive_arm_sensors(w, sensors);
   std::vector<int> items(static_cast<std::size_t>(size.types));
   for (int t = 0; t < size.types; ++t) {
     std::string inv = "drive";
@@ -134,12 +150,7 @@ std::string specialists_lab(Writer& w, const LabSize& size) {
     items[static_cast<std::size_t>(t)] = 1 + n + (arm ? 1 : 0);
     w.out << fmt::format("robot T{} has {};\n", t, inv);
   }
-  for (int k = 0; k < 8; ++k) {
-    std::string uses = w.pick(0, 2) == 0 ? "arm" : "drive";
-    const int n = w.pick(1, 2);
-    for (int i = 0; i < n; ++i) uses += fmt::format(", s{}", w.pick(0, sensors - 1));
-    w.out << fmt::format("skill k{} uses {};\n", k, uses);
-  }
+  sensor_skills(w, sensors, 3, 1, 2);
   task(w, names, 8, size.agents);
   w.out << "catalogue lab {\n";
   for (int t = 0; t < size.types; ++t) {
@@ -192,6 +203,42 @@ std::string substitutes_lab(Writer& w, const LabSize& size) {
   return w.out.str();
 }
 
+// Written after the other shapes, to check the search was not tuned to them: a quarter of the types carry
+// a drive, an arm and most sensors at a price near their parts'; the rest are drones (a drive and one
+// sensor) at 2-6. Tasks need two or three sensors per agent, so teams trade one all-rounder against
+// drones plus parts, and parts cost more than a drone.
+std::string fleet_lab(Writer& w, const LabSize& size) {
+  const int sensors = std::max(4, size.types / 3);
+  const std::vector<std::string> names = drive_arm_sensors(w, sensors);
+  const int rounders = std::max(1, size.types / 4);
+  std::vector<int> cost(static_cast<std::size_t>(size.types));
+  for (int t = 0; t < size.types; ++t) {
+    std::string inv = "drive";
+    if (t < rounders) {
+      inv += ", arm";
+      int carried = 0;
+      for (int s = 0; s < sensors; ++s) {
+        if (w.pick(0, 3) > 0) inv += fmt::format(", s{}", s), ++carried;
+      }
+      cost[static_cast<std::size_t>(t)] = 10 + 5 * carried + w.pick(-3, 3);
+    } else {
+      inv += fmt::format(", s{}", w.pick(0, sensors - 1));
+      cost[static_cast<std::size_t>(t)] = w.pick(2, 6);
+    }
+    w.out << fmt::format("robot T{} has {};\n", t, inv);
+  }
+  sensor_skills(w, sensors, 4, 2, 3);
+  task(w, names, 8, size.agents);
+  w.out << "catalogue lab {\n";
+  for (int t = 0; t < size.types; ++t) {
+    w.out << fmt::format("  robot T{} cost {}{};\n", t, cost[static_cast<std::size_t>(t)], limit_text(size, 0));
+  }
+  w.out << fmt::format("  resource arm cost {};\n", w.pick(20, 30));
+  for (int s = 0; s < sensors; ++s) w.out << fmt::format("  resource s{} cost {};\n", s, w.pick(6, 12));
+  w.out << "}\n";
+  return w.out.str();
+}
+
 }  // namespace
 
 const char* shape_name(Shape s) {
@@ -201,6 +248,7 @@ const char* shape_name(Shape s) {
     case Shape::correlated: return "correlated";
     case Shape::substitutes: return "substitutes";
     case Shape::scarce: return "scarce";
+    case Shape::fleet: return "fleet";
   }
   return "?";
 }
@@ -213,6 +261,7 @@ std::string lab_spec(Shape shape, std::uint64_t seed, const LabSize& size) {
     case Shape::correlated: return random_lab(w, size, false, true);
     case Shape::substitutes: return substitutes_lab(w, size);
     case Shape::scarce: return random_lab(w, size, true, false);
+    case Shape::fleet: return fleet_lab(w, size);
   }
   return {};
 }

@@ -13,9 +13,10 @@ enum class Shape {
   correlated,   // robot prices follow what they carry at part prices, within 30%: near-ties everywhere
   substitutes,  // every sensor has two providers, robots carry either: many covers per demand
   scarce,       // every type is limited to a few bodies, a total just above the task's agents
+  fleet,        // a few dear all-rounders and many cheap one-sensor drones; parts dearer than drones
 };
-inline const std::vector<Shape> all_shapes = {Shape::random, Shape::specialists, Shape::correlated, Shape::substitutes,
-                                              Shape::scarce};
+inline const std::vector<Shape> all_shapes = {Shape::random,      Shape::specialists, Shape::correlated,
+                                              Shape::substitutes, Shape::scarce,      Shape::fleet};
 const char* shape_name(Shape s);
 
 struct LabSize {

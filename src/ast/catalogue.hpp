@@ -26,11 +26,20 @@ struct CataloguePartItem {
   Span span;
 };
 
-/// `catalogue NAME { robot ...; resource ...; }`
+/// `link bits N cost C;` or `broadcast bits N cost C;` inside a catalogue: a channel a team may buy.
+struct CatalogueChannelItem {
+  bool broadcast = false;
+  std::vector<SpannedCount> bits;
+  std::vector<SpannedCount> cost;
+  Span span;
+};
+
+/// `catalogue NAME { robot ...; resource ...; link ...; broadcast ...; }`
 struct CatalogueDecl {
   Name name;
   std::vector<CatalogueRobotItem> robots;
   std::vector<CataloguePartItem> parts;
+  std::vector<CatalogueChannelItem> channels;
   Span span;
 };
 

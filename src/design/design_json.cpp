@@ -171,12 +171,24 @@ json serving_json(const prover::ClaimResult& c) {
           {"kernel", c.kernel.accepted() ? "accepted" : kernel::rejection_name(c.kernel.rejection)}};
 }
 
+json channels_json(const ChannelPlan& plan) {
+  json out = json::array();
+  for (const calc::Channel& c : plan.bought) {
+    out.push_back({{"kind", c.kind == calc::Channel::Kind::link ? "link" : "broadcast"},
+                   {"bits", c.bits},
+                   {"count", c.multiplicity}});
+  }
+  return out;
+}
+
 json ties_json(const elab::Model& model, const DesignResult& r, const FrontPoint& p) {
   json out = json::array();
   for (const TiedPoint& t : p.ties) {
+    const TeamProblem& tp = *r.tasks[t.task].problem;
     out.push_back({{"task", r.tasks[t.task].task},
-                   {"team", team_json(*r.tasks[t.task].problem, t.team)},
+                   {"team", team_json(tp, t.team)},
                    {"additions", counts_json(model.resources, t.additions)},
+                   {"channels", channels_json(tp.plans[t.plan])},
                    {"serving", serving_json(t.serving)}});
   }
   return out;
@@ -276,6 +288,7 @@ json design_json(const elab::Model& model, const DesignResult& r) {
         no_cheaper.push_back({{"task", other.task},
                               {"max_bodies", s.least.max_bodies},
                               {"at_least", s.least.threshold},
+                              {"channel_cost", nc.channel_cost},
                               {"checked", s.check_error.empty()}});
       }
     }
@@ -285,6 +298,7 @@ json design_json(const elab::Model& model, const DesignResult& r) {
                      {"bodies", p.bodies},
                      {"team", team_json(tp, p.team)},
                      {"additions", counts_json(model.resources, p.additions)},
+                     {"channels", channels_json(tp.plans[p.plan])},
                      {"proved", p.proved},
                      {"lower_bound", p.lower_bound},
                      {"serving", serving_json(p.serving)},

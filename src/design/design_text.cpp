@@ -14,6 +14,12 @@ std::string additions_text(const elab::Model& model, const calc::ResourceCounts&
   return a.empty() ? "-" : calc::format_counts(model.resources, a);
 }
 
+// The team's bodies, then any channels it buys.
+std::string team_text(const TeamProblem& p, const Team& team, std::size_t plan) {
+  const std::string channels = channels_text(p.plans[plan].bought);
+  return team_name(p, team) + (channels.empty() ? "" : " + " + channels);
+}
+
 struct TreeCounts {
   std::size_t nodes = 0, priced = 0, fixed = 0, kernel_nodes = 0;
 };
@@ -60,7 +66,7 @@ std::string front_table(const elab::Model& model, const DesignResult& r) {
   for (const FrontPoint& p : r.front) {
     const TeamProblem& tp = *r.tasks[p.task].problem;
     rows.push_back({std::to_string(p.cost), std::to_string(p.bits), std::to_string(p.bodies), r.tasks[p.task].task,
-                    team_name(tp, p.team), additions_text(model, p.additions),
+                    team_text(tp, p.team, p.plan), additions_text(model, p.additions),
                     p.proved ? "proved" : fmt::format("not proved (>= {})", p.lower_bound), teams_here_text(p)});
   }
   std::vector<std::size_t> width(rows[0].size(), 0);
@@ -94,9 +100,14 @@ void print_design(std::ostream& out, const elab::Model& model, const DesignResul
   out << (r.certificates_ok ? "  [certificates checked]" : "") << "\n";
   for (const TaskDesign& t : r.tasks) {
     const TeamProblem& p = *t.problem;
-    out << fmt::format("  task {}: {} agent{}, k* = {} bits (a team brings no channels), bodies {}..{}{}\n", t.task,
-                       p.min_bodies, p.min_bodies == 1 ? "" : "s", p.task_bits, p.min_bodies, p.max_bodies,
-                       t.excluded_by_bits ? "; not searched: k* is above max-bits" : "");
+    out << fmt::format("  task {}: {} agent{}, k* = {} bits ({}), bodies {}..{}{}\n", t.task, p.min_bodies,
+                       p.min_bodies == 1 ? "" : "s", p.task_bits,
+                       p.plans.size() > 1 ? "with no channels bought" : "a team brings no channels", p.min_bodies,
+                       p.max_bodies, t.excluded_by_bits ? "; not searched: k* is above max-bits" : "");
+    for (std::size_t i = 1; i < p.plans.size(); ++i) {
+      out << fmt::format("    channels: k* = {} for {} ({})\n", p.plans[i].bits, p.plans[i].cost,
+                         channels_text(p.plans[i].bought));
+    }
     for (const TaskSolve& s : t.solves) {
       TreeCounts c;
       count(s.least.tree, c);
@@ -149,10 +160,10 @@ void print_design(std::ostream& out, const elab::Model& model, const DesignResul
       }
       const TaskSolve& s = other.solves[nc.solve];
       out << fmt::format(
-          "    nothing cheaper for {} (k* = {}): every team of at most {} bodies costs at least {} "
-          "(team tree, {})\n",
-          other.task, other.problem->task_bits, s.least.max_bodies, s.least.threshold,
-          s.check_error.empty() ? "checked" : "NOT accepted");
+          "    nothing cheaper for {} (k* <= {}): every team of at most {} bodies costs at least {} "
+          "(team tree, {}){}\n",
+          other.task, p.bits, s.least.max_bodies, s.least.threshold, s.check_error.empty() ? "checked" : "NOT accepted",
+          nc.channel_cost > 0 ? fmt::format(", plus at least {} for its channels", nc.channel_cost) : "");
     }
   }
 }

@@ -1,10 +1,12 @@
 #include "design/front.hpp"
 
 #include <algorithm>
+#include <memory>
 
 #include <fmt/format.h>
 
 #include "design/team_check.hpp"
+#include "design/team_lp.hpp"
 
 namespace iinv::design {
 
@@ -16,12 +18,13 @@ namespace {
 
 // The least team at each body bound, from the query's bound down: each search's team sets the next bound
 // one below its own body count, so every step of the cost-against-bodies staircase is found once.
-void solve_task(TaskDesign& t, prover::Budget& budget, DesignResult& out) {
+// One team LP serves the whole chain (and later the task's tie searches): each search only tightens bounds.
+void solve_task(TaskDesign& t, TeamLp& lp, prover::Budget& budget, DesignResult& out) {
   const TeamProblem& p = *t.problem;
   std::uint64_t bound = p.max_bodies;
   while (bound >= p.min_bodies) {
     TaskSolve s;
-    s.least = least_team(p, bound, budget);
+    s.least = least_team(p, bound, budget, lp);
     out.nodes += s.least.nodes;
     if (s.least.status == LeastTeam::Status::budget) {
       out.budget_exhausted = true;
@@ -44,19 +47,23 @@ bool dominates(const FrontPoint& a, const FrontPoint& b) {
 
 // `TASK <=k TEAM + R`, decided by the prover and checked by the kernel. The design needs only "does T + R
 // serve A?": the claim's least additions R* would be a second, costlier search that nothing here reads.
+// The search's own installation is handed over, so the prover need not search for it again.
 prover::ClaimResult serve(const TaskDesign& t, const Team& team, const calc::ResourceCounts& additions,
-                          const elab::Model& model, const prover::ProverOptions& options) {
+                          const calc::Assignment& installation, std::size_t plan, const elab::Model& model,
+                          const prover::ProverOptions& options) {
   const TeamProblem& p = *t.problem;
-  calc::Protocol protocol = team_protocol(p, team);
+  const ChannelPlan& channels = p.plans[plan];
+  calc::Protocol protocol = team_protocol(p, team, channels.bought);
   calc::ClaimStatement claim;
   claim.lhs = t.task;
   claim.rhs = protocol.name;
-  claim.bits = p.task_bits;
+  claim.bits = channels.bits;
   claim.additions = additions;
-  claim.text = fmt::format("{} <={} {}", t.task, p.task_bits, protocol.name);
+  claim.text = fmt::format("{} <={} {}", t.task, channels.bits, protocol.name);
   if (!additions.empty()) claim.text += " + " + calc::format_counts(model.resources, additions);
   prover::ProverOptions serving = options;
   serving.least = prover::LeastAdditions::when_not_as_written;
+  serving.installation_hint = &installation;
   return prover::decide_claim(model.resources, p.skills, claim, p.task, std::move(protocol), serving);
 }
 
@@ -73,23 +80,34 @@ void record_serving(const prover::ClaimResult& r, FrontPoint& point, DesignResul
 
 // Every task at the point's bits may have teams at its cost and bodies: the point is proved, so none of
 // them is cheaper and "at most the cost" finds exactly the ties.
-void find_ties(FrontPoint& point, const elab::Model& model, const prover::ProverOptions& options,
-               std::uint64_t& nodes_left, DesignResult& out) {
+void find_ties(FrontPoint& point, const std::vector<std::unique_ptr<TeamLp>>& lps, const elab::Model& model,
+               const prover::ProverOptions& options, std::uint64_t& nodes_left, DesignResult& out) {
   point.teams_here = 0;
   for (std::size_t i = 0; i < out.tasks.size(); ++i) {
     const TaskDesign& t = out.tasks[i];
-    if (t.excluded_by_bits || t.problem->task_bits != point.bits || point.bodies < t.problem->min_bodies ||
-        point.bodies > t.problem->max_bodies) {
-      continue;
+    if (t.excluded_by_bits || point.bodies < t.problem->min_bodies || point.bodies > t.problem->max_bodies) continue;
+    // Only the task's least channels within the point's bits can leave its bodies the point's cost (any
+    // dearer purchase would need a team cheaper than the proved least), and only if they leave exactly its bits.
+    const auto plan = cheapest_plan_within(t.problem->plans, point.bits);
+    if (!plan || t.problem->plans[*plan].bits != point.bits) continue;
+    const std::uint64_t channel_cost = t.problem->plans[*plan].cost;
+    if (channel_cost > point.cost) continue;
+    // The task's team tree at the point's bodies, checked: only its leaves at or below the cost can hold ties.
+    const TeamNode* proof = nullptr;
+    for (const TaskSolve& s : t.solves) {
+      if (s.least.max_bodies >= point.bodies && s.check_error.empty() && s.least.threshold >= point.cost - channel_cost)
+        proof = &s.least.tree;
     }
-    const Ties ties = tied_teams(*t.problem, point.bodies, point.cost, i == point.task ? point.team : Team{},
-                                 tie_list_cap, std::min(tie_budget, nodes_left));
+    const Ties ties =
+        tied_teams(*t.problem, *lps[i], point.bodies, point.cost - channel_cost, i == point.task ? point.team : Team{},
+                   tie_list_cap, std::min(tie_budget, nodes_left), proof);
     nodes_left -= std::min(nodes_left, ties.nodes);
     point.teams_here += ties.count;
     point.ties_complete = point.ties_complete && ties.complete;
     for (const TiedTeam& tied : ties.teams) {
       if (point.ties.size() >= tie_list_cap) break;
-      TiedPoint tp{i, tied.team, tied.additions, serve(t, tied.team, tied.additions, model, options)};
+      TiedPoint tp{i, tied.team, tied.additions, *plan,
+                   serve(t, tied.team, tied.additions, tied.installation, *plan, model, options)};
       record_serving(tp.serving, point, out);
       point.ties.push_back(std::move(tp));
     }
@@ -129,28 +147,40 @@ DesignResult run_design(const elab::Model& model, const DesignQuery& query, cons
       out.error = made.error;
     } else {
       t.problem = std::move(made.problem);
-      t.excluded_by_bits = query.max_bits && t.problem->task_bits > *query.max_bits;
-      if (!t.excluded_by_bits) solve_task(t, budget, out);
+      // Excluded when even the most channels the catalogue sells leave more bits than allowed.
+      t.excluded_by_bits = query.max_bits && t.problem->plans.back().bits > *query.max_bits;
     }
     out.tasks.push_back(std::move(t));
   }
   if (out.input_error) return out;
+  std::vector<std::unique_ptr<TeamLp>> lps;  // per task, once the tasks no longer move
+  for (TaskDesign& t : out.tasks) {
+    lps.push_back(t.excluded_by_bits ? nullptr : std::make_unique<TeamLp>(*t.problem));
+    if (lps.back()) solve_task(t, *lps.back(), budget, out);
+  }
 
-  // Candidates: every search's team; the front keeps those no other beats (ties to the first found).
+  // Candidates: every search's team with each of its task's channel plans (within max-bits); the front
+  // keeps those no other beats (ties to the first found).
   std::vector<FrontPoint> candidates;
   for (std::size_t i = 0; i < out.tasks.size(); ++i) {
+    const TeamProblem& p = *out.tasks[i].problem;
     for (const TaskSolve& s : out.tasks[i].solves) {
-      if (s.least.team.empty() || s.least.cost >= out.tasks[i].problem->no_team_cost) continue;
-      FrontPoint fp;
-      fp.task = i;
-      fp.cost = s.least.cost;
-      fp.bits = out.tasks[i].problem->task_bits;
-      fp.bodies = TeamProblem::bodies(s.least.team);
-      fp.team = s.least.team;
-      fp.additions = s.least.additions;
-      fp.proved = s.least.status == LeastTeam::Status::found;
-      fp.lower_bound = s.least.lower_bound;
-      candidates.push_back(std::move(fp));
+      if (s.least.team.empty() || s.least.cost >= p.no_team_cost) continue;
+      for (std::size_t plan = 0; plan < p.plans.size(); ++plan) {
+        if (query.max_bits && p.plans[plan].bits > *query.max_bits) continue;
+        FrontPoint fp;
+        fp.task = i;
+        fp.plan = plan;
+        fp.cost = s.least.cost + p.plans[plan].cost;
+        fp.bits = p.plans[plan].bits;
+        fp.bodies = TeamProblem::bodies(s.least.team);
+        fp.team = s.least.team;
+        fp.additions = s.least.additions;
+        fp.installation = s.least.installation;
+        fp.proved = s.least.status == LeastTeam::Status::found;
+        fp.lower_bound = s.least.lower_bound + p.plans[plan].cost;
+        candidates.push_back(std::move(fp));
+      }
     }
   }
   for (std::size_t i = 0; i < candidates.size(); ++i) {
@@ -167,14 +197,19 @@ DesignResult run_design(const elab::Model& model, const DesignQuery& query, cons
   });
   std::uint64_t tie_nodes_left = query_tie_budget;
   for (FrontPoint& point : out.front) {
-    point.serving = serve(out.tasks[point.task], point.team, point.additions, model, options);
+    point.serving =
+        serve(out.tasks[point.task], point.team, point.additions, point.installation, point.plan, model, options);
     record_serving(point.serving, point, out);
-    // Nothing cheaper: for each task at no more bits, its search whose body bound covers the point's.
+    // Nothing cheaper: for each task whose channels can get within the point's bits, its search whose body
+    // bound covers the point's, plus the least those channels cost (a team's bodies never bear on them).
     for (std::size_t i = 0; i < out.tasks.size(); ++i) {
       const TaskDesign& t = out.tasks[i];
-      if (t.excluded_by_bits || t.problem->task_bits > point.bits) continue;
+      if (t.excluded_by_bits) continue;
+      const auto plan = cheapest_plan_within(t.problem->plans, point.bits);
+      if (!plan) continue;
       NoCheaper nc;
       nc.task = i;
+      nc.channel_cost = t.problem->plans[*plan].cost;
       if (point.bodies < t.problem->min_bodies) {
         nc.too_few_bodies = true;
         point.no_cheaper.push_back(nc);
@@ -187,10 +222,10 @@ DesignResult run_design(const elab::Model& model, const DesignQuery& query, cons
       if (pick == t.solves.size()) continue;  // not searched that low (budget): the point is not proved
       nc.solve = pick;
       const TaskSolve& s = t.solves[pick];
-      if (!s.check_error.empty() || s.least.threshold < point.cost) point.proved = false;
+      if (!s.check_error.empty() || s.least.threshold + nc.channel_cost < point.cost) point.proved = false;
       point.no_cheaper.push_back(nc);
     }
-    if (point.proved) find_ties(point, model, options, tie_nodes_left, out);
+    if (point.proved) find_ties(point, lps, model, options, tie_nodes_left, out);
   }
   return out;
 }

@@ -40,8 +40,9 @@ struct TaskDesign {
 /// Evidence that no team cheaper than a point serves a task at no more bits and bodies.
 struct NoCheaper {
   std::size_t task = 0;
-  std::size_t solve = 0;        // which of the task's solves covers the point's body count
-  bool too_few_bodies = false;  // the point has fewer bodies than the task has agents: nothing to prove
+  std::size_t solve = 0;           // which of the task's solves covers the point's body count
+  std::uint64_t channel_cost = 0;  // the least its channels cost within the point's bits (team_channels.hpp)
+  bool too_few_bodies = false;     // the point has fewer bodies than the task has agents: nothing to prove
 };
 
 /// Another team at a point's very (cost, bits, bodies): for the point's task or another at the same bits.
@@ -49,6 +50,7 @@ struct TiedPoint {
   std::size_t task = 0;
   Team team;
   calc::ResourceCounts additions;
+  std::size_t plan = 0;         // the channels it buys: its task's plans[plan]
   prover::ClaimResult serving;  // `TASK <=k TEAM + R`, decided and kernel-checked like the point's
 };
 
@@ -59,6 +61,8 @@ struct FrontPoint {
   std::uint64_t bodies = 0;
   Team team;
   calc::ResourceCounts additions;
+  calc::Assignment installation;  // the search's, handed to the serving claim
+  std::size_t plan = 0;           // the channels it buys: its task's plans[plan] (0: none)
   bool proved = false;            // found by a complete search (false: the best found within budget)
   std::uint64_t lower_bound = 0;  // what is proved of this point's cost
   prover::ClaimResult serving;    // `TASK <=k TEAM + R`, decided and kernel-checked

@@ -33,6 +33,12 @@ std::string team_price_error(const TeamProblem& p, const std::array<calc::Resour
 
 std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRegion& region, std::uint64_t max_bodies,
                                               const std::array<calc::ResourceCounts, 2>& prices) {
+  return team_price_bound(p, region, p.min_bodies, max_bodies, prices);
+}
+
+std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRegion& region, std::uint64_t min_bodies,
+                                              std::uint64_t max_bodies,
+                                              const std::array<calc::ResourceCounts, 2>& prices) {
   // A's side: each group's agents at their cheapest cover.
   Wide value = 0;
   for (const calc::DemandGroup& g : p.base.groups) {
@@ -56,7 +62,7 @@ std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRe
     high_total += region[r].hi;
     reduced.emplace_back(rc, r);
   }
-  const std::uint64_t lowest = p.min_bodies;
+  const std::uint64_t lowest = min_bodies;
   if (low_total > max_bodies || high_total < lowest || lowest > max_bodies) return std::nullopt;
   std::sort(reduced.begin(), reduced.end());
   std::uint64_t total = low_total;

@@ -18,6 +18,10 @@ namespace iinv::design {
 /// lies within [min_bodies, max_bodies] (then every bound holds).
 std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRegion& region, std::uint64_t max_bodies,
                                               const std::array<calc::ResourceCounts, 2>& prices);
+/// The same over the teams of [min_bodies, max_bodies] bodies (a tie search pins the count).
+std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRegion& region, std::uint64_t min_bodies,
+                                              std::uint64_t max_bodies,
+                                              const std::array<calc::ResourceCounts, 2>& prices);
 
 /// Why `prices` may not be used (a price above its resource's weight), or "".
 std::string team_price_error(const TeamProblem& p, const std::array<calc::ResourceCounts, 2>& prices);

@@ -85,13 +85,16 @@ TeamLp::TeamLp(const TeamProblem& p) : p_(p), model_(std::make_unique<ClpSimplex
 
 TeamLp::~TeamLp() = default;
 
-TeamLpSolution TeamLp::solve(const TeamRegion& region, std::uint64_t max_bodies) {
+TeamLpSolution TeamLp::solve(const TeamRegion& region, std::uint64_t min_bodies, std::uint64_t max_bodies) {
   for (std::size_t r = 0; r < region.size(); ++r) {
     model_->setColumnBounds(first_body_column_ + static_cast<int>(r), static_cast<double>(region[r].lo),
                             static_cast<double>(region[r].hi));
   }
-  model_->setRowBounds(body_row_, static_cast<double>(p_.min_bodies), static_cast<double>(max_bodies));
-  model_->dual();
+  model_->setRowBounds(body_row_, static_cast<double>(min_bodies), static_cast<double>(max_bodies));
+  // Only bounds change between solves, so CLP keeps its work areas (option 1): building and freeing them
+  // on every solve was a large part of a search's time. (Keeping the factorization too, option 2, trips
+  // an assertion of CLP's dual after bound changes.)
+  model_->dual(0, 1);
   TeamLpSolution out;
   if (!model_->isProvenOptimal()) return out;
   out.solved = true;

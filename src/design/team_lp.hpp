@@ -18,7 +18,8 @@ struct TeamLpSolution {
   std::vector<std::vector<double>> covers;     // group -> cover -> agents, fractional (a rounding hint)
 };
 
-/// One model per search; each solve changes only the bounds of the body counts and of the body total.
+/// One model per task, shared by the chain of least-cost searches and the tie searches: each solve changes
+/// only the bounds of the body counts and of the body total, so CLP's dual simplex starts from the last basis.
 class TeamLp {
  public:
   explicit TeamLp(const TeamProblem& p);
@@ -26,7 +27,7 @@ class TeamLp {
   TeamLp(const TeamLp&) = delete;
   TeamLp& operator=(const TeamLp&) = delete;
 
-  TeamLpSolution solve(const TeamRegion& region, std::uint64_t max_bodies);
+  TeamLpSolution solve(const TeamRegion& region, std::uint64_t min_bodies, std::uint64_t max_bodies);
 
  private:
   const TeamProblem& p_;

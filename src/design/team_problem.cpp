@@ -61,6 +61,12 @@ TeamProblemOrError make_team_problem(const elab::Model& model, const elab::Catal
   // whose instances is used can be left out at no extra cost (docs/design.md).
   p.max_bodies = max_bodies.value_or(std::max(p.min_bodies, demand_units));
   p.task_bits = calc::match_channels(task.channels, {}).unmatched_bits;
+  ChannelPlans plans = channel_plans(task.channels, catalogue.channels);
+  if (!plans.error.empty()) {
+    out.error = plans.error;
+    return out;
+  }
+  p.plans = std::move(plans.plans);
 
   std::map<calc::ResourceId, std::uint64_t> part_cost;
   std::uint64_t dearest_part = 0;
@@ -101,12 +107,20 @@ TeamProblemOrError make_team_problem(const elab::Model& model, const elab::Catal
   return out;
 }
 
-calc::Protocol team_protocol(const TeamProblem& p, const Team& team) {
+calc::Protocol team_protocol(const TeamProblem& p, const Team& team, const std::vector<calc::Channel>& channels) {
   calc::Protocol out;
   out.name = "team(" + team_name(p, team) + ")";
   for (std::size_t r = 0; r < p.types.size(); ++r) {
     if (team[r] == 0) continue;
     out.agents.push_back(body_agent(p, r, team[r], p.skills[p.types[r].body_skill].uses));
+  }
+  // Endpoints take no part in a reduction (§3.4): a bought channel is written from and to the first body.
+  for (calc::Channel c : channels) {
+    if (!out.agents.empty()) {
+      c.from = out.agents.front().name;
+      c.to = {out.agents.front().name};
+    }
+    out.channels.push_back(std::move(c));
   }
   return out;
 }

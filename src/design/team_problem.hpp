@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "calculus/covering.hpp"
+#include "design/team_channels.hpp"
 #include "elab/model.hpp"
 
 namespace iinv::design {
@@ -33,7 +34,9 @@ struct TeamProblem {
   std::vector<RobotType> types;
   std::uint64_t min_bodies = 0;  // one body per agent of A (array elements counted)
   std::uint64_t max_bodies = 0;  // the query's bound, or the default of docs/design.md
-  std::uint64_t task_bits = 0;   // k*: a team brings no channels, so every bit of A's channels is added
+  std::uint64_t task_bits = 0;   // k* of a team that buys no channels: every bit of A's channels is added
+  /// The catalogue's channels: the least cost of each k* below task_bits (plans[0] buys nothing).
+  std::vector<ChannelPlan> plans;
   /// More than any team of the search space costs with least additions: a cost at or above it means the
   /// team lacks a resource that cannot be added.
   std::uint64_t no_team_cost = 0;
@@ -51,8 +54,8 @@ TeamProblemOrError make_team_problem(const elab::Model& model, const elab::Catal
                                      const calc::Protocol& task, std::optional<std::uint64_t> max_bodies);
 
 /// The team as a protocol: one agent (an array when several) per robot type used, each running its body
-/// skill, whose signature is therefore what the body brings. No channels, no off-board resources.
-calc::Protocol team_protocol(const TeamProblem& p, const Team& team);
+/// skill, whose signature is therefore what the body brings; the channels it buys; no off-board resources.
+calc::Protocol team_protocol(const TeamProblem& p, const Team& team, const std::vector<calc::Channel>& channels = {});
 /// `Lily + 2 x Camel`
 std::string team_name(const TeamProblem& p, const Team& team);
 /// A's covering problem with the team's bodies available.

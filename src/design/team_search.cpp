@@ -26,8 +26,8 @@ constexpr double integral_tolerance = 1e-6;
 
 class Search {
  public:
-  Search(const TeamProblem& p, std::uint64_t max_bodies, prover::Budget& budget)
-      : p_(p), max_bodies_(max_bodies), budget_(budget), lp_(p) {
+  Search(const TeamProblem& p, std::uint64_t max_bodies, prover::Budget& budget, TeamLp& lp)
+      : p_(p), max_bodies_(max_bodies), budget_(budget), lp_(lp) {
     best_.cost = p.no_team_cost;
   }
 
@@ -62,6 +62,7 @@ class Search {
     best_.cost = cost;
     best_.team = t;
     best_.additions = calc::additions_needed(problem, x);
+    best_.installation = x;
   }
 
   // The LP's body counts rounded up (more supply, the likelier to serve), put within the region and the
@@ -99,10 +100,17 @@ class Search {
     return n;
   }
 
-  TeamNode node(TeamRegion& region, std::uint64_t parent_bound) {
+  TeamNode node(TeamRegion& region, std::uint64_t parent_bound,
+                const std::array<calc::ResourceCounts, 2>& parent_prices = {}) {
     if (!budget_.spend()) return leaf(TeamNode::Kind::open, parent_bound);
     ++nodes_;
-    const TeamLpSolution lp = lp_.solve(region, max_bodies_);
+    // Any prices give a true bound: the parent's often close a child without solving its LP.
+    if (!parent_prices[0].empty() || !parent_prices[1].empty()) {
+      const auto inherited = team_price_bound(p_, region, max_bodies_, parent_prices);
+      if (!inherited) return leaf(TeamNode::Kind::priced, 0);
+      if (*inherited >= best_.cost) return leaf(TeamNode::Kind::priced, *inherited, parent_prices);
+    }
+    const TeamLpSolution lp = lp_.solve(region, p_.min_bodies, max_bodies_);
     std::array<calc::ResourceCounts, 2> prices;
     if (lp.solved) prices = lp.prices;
     const auto bound = team_price_bound(p_, region, max_bodies_, prices);
@@ -146,7 +154,7 @@ class Search {
     split.bound = *bound;
     for (const calc::CountInterval& c : ranges) {
       region[type] = c;
-      split.children.push_back({c, node(region, *bound)});
+      split.children.push_back({c, node(region, *bound, prices)});
     }
     region[type] = whole;
     std::sort(split.children.begin(), split.children.end(),
@@ -190,7 +198,7 @@ class Search {
   const TeamProblem& p_;
   std::uint64_t max_bodies_;
   prover::Budget& budget_;
-  TeamLp lp_;
+  TeamLp& lp_;
   LeastTeam best_;
   std::uint64_t nodes_ = 0;
 };
@@ -198,7 +206,12 @@ class Search {
 }  // namespace
 
 LeastTeam least_team(const TeamProblem& p, std::uint64_t max_bodies, prover::Budget& budget) {
-  return Search(p, max_bodies, budget).run();
+  TeamLp lp(p);
+  return least_team(p, max_bodies, budget, lp);
+}
+
+LeastTeam least_team(const TeamProblem& p, std::uint64_t max_bodies, prover::Budget& budget, TeamLp& lp) {
+  return Search(p, max_bodies, budget, lp).run();
 }
 
 }  // namespace iinv::design

@@ -25,6 +25,7 @@ struct LeastTeam {
   std::uint64_t lower_bound = 0;  // what is proved: every team costs at least this much
   Team team;
   calc::ResourceCounts additions;
+  calc::Assignment installation;  // A's agents on the team's covers, needing exactly `additions`
   /// Proves that every team of at most `max_bodies` bodies costs at least `threshold` (= cost when found,
   /// no_team_cost when none); it has open leaves when the budget ran out.
   TeamNode tree;
@@ -33,6 +34,10 @@ struct LeastTeam {
   std::uint64_t nodes = 0;  // team nodes searched (the prover's nodes are in the budget too)
 };
 
+class TeamLp;
+
 LeastTeam least_team(const TeamProblem& p, std::uint64_t max_bodies, prover::Budget& budget);
+/// The same on a team LP the caller keeps for the problem (a chain of searches shares its basis).
+LeastTeam least_team(const TeamProblem& p, std::uint64_t max_bodies, prover::Budget& budget, TeamLp& lp);
 
 }  // namespace iinv::design

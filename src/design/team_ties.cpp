@@ -12,39 +12,48 @@ namespace {
 
 class TieSearch {
  public:
-  TieSearch(const TeamProblem& p, std::uint64_t bodies, std::uint64_t cost, const Team& known, std::size_t list_cap,
-            std::uint64_t budget_nodes)
-      : p_(exactly(p, bodies)),
-        bodies_(bodies),
-        cost_(cost),
-        known_(known),
-        list_cap_(list_cap),
-        budget_(budget_nodes),
-        lp_(p_) {}
+  TieSearch(const TeamProblem& p, TeamLp& lp, std::uint64_t bodies, std::uint64_t cost, const Team& known,
+            std::size_t list_cap, std::uint64_t budget_nodes)
+      : p_(p), bodies_(bodies), cost_(cost), known_(known), list_cap_(list_cap), budget_(budget_nodes), lp_(lp) {}
 
-  Ties run() {
+  Ties run(const TeamNode* proof) {
     TeamRegion region = full_region(p_);
-    node(region);
+    if (proof) within(*proof, region);
+    else node(region);
     out_.complete = !budget_.exhausted;
     out_.nodes = budget_.nodes_used;
     return std::move(out_);
   }
 
  private:
-  // The same problem with the body count pinned: the bound and the LP then see only teams of that size.
-  static TeamProblem exactly(const TeamProblem& p, std::uint64_t bodies) {
-    TeamProblem q = p;
-    q.min_bodies = bodies;
-    q.max_bodies = bodies;
-    return q;
+  // The least-cost search's leaves tile the teams; a leaf's bound holds for the teams of exactly `bodies_`
+  // bodies in its region too, so a leaf above the cost holds no tie.
+  void within(const TeamNode& n, TeamRegion& region) {
+    if (budget_.exhausted) return;
+    if (n.kind != TeamNode::Kind::split) {
+      if (n.kind == TeamNode::Kind::open || n.bound <= cost_) node(region);
+      return;
+    }
+    const calc::CountInterval whole = region[n.type];
+    for (const TeamChild& c : n.children) {
+      region[n.type] = c.range;
+      within(c.node, region);
+    }
+    region[n.type] = whole;
   }
 
-  void node(TeamRegion& region) {
+  void node(TeamRegion& region, const std::array<calc::ResourceCounts, 2>& parent_prices = {}) {
     if (!budget_.spend()) return;
-    const TeamLpSolution lp = lp_.solve(region, bodies_);
+    // The parent's prices bound a child too (any prices do): many regions close without an LP.
+    if (!parent_prices[0].empty() || !parent_prices[1].empty()) {
+      const auto inherited = team_price_bound(p_, region, bodies_, bodies_, parent_prices);
+      if (!inherited || *inherited > cost_) return;
+    }
+    // The body count pinned: the LP and the bound see only teams of exactly the point's size.
+    const TeamLpSolution lp = lp_.solve(region, bodies_, bodies_);
     std::array<calc::ResourceCounts, 2> prices;
     if (lp.solved) prices = lp.prices;
-    const auto bound = team_price_bound(p_, region, bodies_, prices);
+    const auto bound = team_price_bound(p_, region, bodies_, bodies_, prices);
     if (!bound || *bound > cost_) return;  // nothing here, or everything here is dearer
     std::size_t type = region.size();
     for (std::size_t r = 0; r < region.size(); ++r) {
@@ -57,7 +66,7 @@ class TieSearch {
     const std::uint64_t v = std::clamp(static_cast<std::uint64_t>(std::max(0.0, at)), whole.lo, whole.hi - 1);
     for (const calc::CountInterval c : {calc::CountInterval{whole.lo, v}, calc::CountInterval{v + 1, whole.hi}}) {
       region[type] = c;
-      node(region);
+      node(region, prices);
       if (budget_.exhausted) break;
     }
     region[type] = whole;
@@ -79,16 +88,18 @@ class TieSearch {
     const prover::LowerBoundProof proof = prover::prove_lower_bound(dense, cost_ - robots + 1, budget_);
     if (proof.status != prover::LowerBoundProof::Status::counterexample) return;
     ++out_.count;
-    if (out_.teams.size() < list_cap_) out_.teams.push_back({t, calc::additions_needed(problem, proof.counterexample)});
+    if (out_.teams.size() < list_cap_) {
+      out_.teams.push_back({t, calc::additions_needed(problem, proof.counterexample), proof.counterexample});
+    }
   }
 
-  TeamProblem p_;
+  const TeamProblem& p_;
   std::uint64_t bodies_;
   std::uint64_t cost_;
   Team known_;
   std::size_t list_cap_;
   prover::Budget budget_;
-  TeamLp lp_;
+  TeamLp& lp_;
   Ties out_;
 };
 
@@ -96,7 +107,13 @@ class TieSearch {
 
 Ties tied_teams(const TeamProblem& p, std::uint64_t bodies, std::uint64_t cost, const Team& known, std::size_t list_cap,
                 std::uint64_t budget_nodes) {
-  return TieSearch(p, bodies, cost, known, list_cap, budget_nodes).run();
+  TeamLp lp(p);
+  return tied_teams(p, lp, bodies, cost, known, list_cap, budget_nodes, nullptr);
+}
+
+Ties tied_teams(const TeamProblem& p, TeamLp& lp, std::uint64_t bodies, std::uint64_t cost, const Team& known,
+                std::size_t list_cap, std::uint64_t budget_nodes, const TeamNode* proof) {
+  return TieSearch(p, lp, bodies, cost, known, list_cap, budget_nodes).run(proof);
 }
 
 }  // namespace iinv::design

@@ -12,6 +12,7 @@ namespace iinv::design {
 struct TiedTeam {
   Team team;
   calc::ResourceCounts additions;  // what it adds at that cost
+  calc::Assignment installation;   // A's agents on its covers, needing exactly `additions`
 };
 
 struct Ties {
@@ -34,5 +35,11 @@ inline constexpr std::size_t tie_list_cap = 16;
 /// (the point's own team) is counted but not listed.
 Ties tied_teams(const TeamProblem& p, std::uint64_t bodies, std::uint64_t cost, const Team& known = {},
                 std::size_t list_cap = tie_list_cap, std::uint64_t budget_nodes = tie_budget);
+class TeamLp;
+/// The same on the task's team LP (the least-cost searches' own: no model built per point). With `proof`, a
+/// tree proving that every team of at most `bodies` or more bodies costs at least `cost`, only its leaves
+/// whose bound is not above `cost` are searched: every other leaf's region holds no team at that cost.
+Ties tied_teams(const TeamProblem& p, TeamLp& lp, std::uint64_t bodies, std::uint64_t cost, const Team& known,
+                std::size_t list_cap, std::uint64_t budget_nodes, const TeamNode* proof = nullptr);
 
 }  // namespace iinv::design

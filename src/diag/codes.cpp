@@ -15,7 +15,7 @@ constexpr std::string_view sim = "docs/simulator.md, \"Scenario keys\"";
 
 // The table is laid out by hand, one field a line where a field is long: clang-format would pack them.
 // clang-format off
-constexpr std::array<CodeInfo, 77> codes = {{
+constexpr std::array<CodeInfo, 78> codes = {{
     {"E0001", "syntax error: something else was expected here",
      "the caret marks the first token that does not fit; compare the statement with docs/language.md §3",
      "resource motor effector;\n", "",
@@ -259,6 +259,9 @@ constexpr std::array<CodeInfo, 77> codes = {{
     {"E0810", "a stated front point dominated by another", "drop the dominated point: a front lists only points nothing beats",
      "resource motor : effector;\nrobot Lily has motor;\nskill push uses motor;\nprotocol t { agent a : Lily runs push; }\ncatalogue lab { robot Lily cost 5; }\ndesign t from lab : front (5, 0, 1), (6, 0, 1);\n", "",
      "A Pareto front holds no point that another is at least as good as in cost, bits and bodies.", lang},
+    {"E0811", "a catalogue channel without `bits`", "give the bits of one message: `link bits N cost C;`",
+     "resource motor : effector;\nrobot Lily has motor;\ncatalogue lab { robot Lily cost 5; link cost 1; }\n", "",
+     "A catalogue channel carries a task's channel of at most its bits; without `bits` it says nothing of which.", lang},
     {"E0901", "unknown scenario key", "the keys are listed in docs/simulator.md, \"Scenario keys\"",
      "scenario s { trails 8; }\n", "`iinv sim check`",
      "Each simulator key is listed with its unit and range; a near miss gets \"did you mean\".", sim},

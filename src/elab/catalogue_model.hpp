@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "calculus/counts.hpp"
+#include "calculus/protocol.hpp"
 #include "diag/source_file.hpp"
 
 namespace iinv::elab {
@@ -25,10 +26,20 @@ struct CataloguePart {
   diag::Span span;
 };
 
+/// A channel a team may buy, any number of times: a link or a broadcast of `bits` bits per message, at a
+/// price per channel. A task's channel is carried by one of the same kind with at least its bits (§5.4).
+struct CatalogueChannel {
+  calc::Channel::Kind kind = calc::Channel::Kind::link;
+  std::uint64_t bits = 0;
+  std::uint64_t cost = 0;
+  diag::Span span;
+};
+
 struct Catalogue {
   std::string name;
   std::vector<CatalogueRobot> robots;
   std::vector<CataloguePart> parts;
+  std::vector<CatalogueChannel> channels;
   diag::Span span;
 };
 

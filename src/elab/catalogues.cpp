@@ -19,8 +19,35 @@ std::optional<std::uint64_t> single(Context& ctx, const std::vector<ast::Spanned
   return values[0].first;
 }
 
+// `link bits N cost C;`: both attributes required, each kind and size offered once.
+void elaborate_channel(Context& ctx, const ast::CatalogueDecl& c, const ast::CatalogueChannelItem& ch, Catalogue& out) {
+  const char* kind = ch.broadcast ? "broadcast" : "link";
+  const auto bits = single(ctx, ch.bits, "bits");
+  const auto cost = single(ctx, ch.cost, "cost");
+  if (!bits) {
+    diag::Diagnostic& d = ctx.diags.error(ch.span, "E0811", fmt::format("a catalogue {} without `bits`", kind));
+    d.help = fmt::format("give the bits of one message it carries: `{} bits N cost C;`", kind);
+    return;
+  }
+  if (!cost) {
+    diag::Diagnostic& d = ctx.diags.error(ch.span, "E0804", fmt::format("the {} of {} bits has no cost", kind, *bits));
+    d.help = fmt::format("give its price per channel: `{} bits {} cost C;`", kind, *bits);
+    return;
+  }
+  const auto k = ch.broadcast ? calc::Channel::Kind::broadcast : calc::Channel::Kind::link;
+  for (const CatalogueChannel& other : out.channels) {
+    if (other.kind != k || other.bits != *bits) continue;
+    diag::Diagnostic& d = ctx.diags.error(
+        ch.span, "E0805", fmt::format("'{} bits {}' is listed twice in catalogue '{}'", kind, *bits, c.name.text));
+    d.notes.push_back({other.span, "first listed here"});
+    d.help = "offer each kind and size of channel once; a team may buy any number of them";
+    return;
+  }
+  out.channels.push_back({k, *bits, *cost, ch.span});
+}
+
 void elaborate_catalogue(Context& ctx, const ast::CatalogueDecl& c) {
-  Catalogue out{c.name.text, {}, {}, c.name.span};
+  Catalogue out{c.name.text, {}, {}, {}, c.name.span};
   std::map<std::string, diag::Span> seen;
   auto first_time = [&](const ast::Name& n) {
     auto [it, inserted] = seen.emplace(n.text, n.span);
@@ -74,6 +101,7 @@ void elaborate_catalogue(Context& ctx, const ast::CatalogueDecl& c) {
     }
     out.parts.push_back({*id, *cost, p.span});
   }
+  for (const ast::CatalogueChannelItem& ch : c.channels) elaborate_channel(ctx, c, ch, out);
   ctx.model.catalogues.emplace(out.name, std::move(out));
 }
 

@@ -80,12 +80,23 @@ void reset_searches(DirectionResult& d) {
   d.unknown_reason.clear();
 }
 
+// A given assignment is an installation when its counts add up and `extra` holds what `to` lacks for it.
+bool serves(const calc::ResourceTable& resources, const DirectionResult& d, const calc::Assignment& x) {
+  if (!calc::assignment_shape_ok(d.problem, x)) return false;
+  return calc::measure_value(resources, calc::Measure{d.extra, true}, calc::additions_needed(d.problem, x)) == 0;
+}
+
 // Does `to + extra` serve `from`, and (for `minimal`) is no cheaper addition enough? What the verdict needs.
 // False when the cover lists grew and the searches must run again.
 bool search_direction(const calc::ResourceTable& resources, DirectionResult& d, bool want_minimal,
-                      const ProverOptions& options, Budget& budget) {
+                      const calc::Assignment* hint, const ProverOptions& options, Budget& budget) {
   budget.progress = {"installation", std::nullopt, 0};
-  d.feasibility = find_installation(resources, d.problem, d.extra, budget, options.lp_from_counts);
+  if (hint && serves(resources, d, *hint)) {
+    d.feasibility.status = Feasibility::Status::feasible;
+    d.feasibility.witness = *hint;
+  } else {
+    d.feasibility = find_installation(resources, d.problem, d.extra, budget, options.lp_from_counts);
+  }
   if (d.feasibility.status == Feasibility::Status::budget)
     mark_unknown(d, std::string("installation search: ") + budget.why());
   if (d.feasibility.status == Feasibility::Status::infeasible) {
@@ -161,12 +172,12 @@ bool search_direction(const calc::ResourceTable& resources, DirectionResult& d, 
 constexpr int most_restarts = 64;
 
 void decide_direction(const calc::ResourceTable& resources, DirectionResult& d, bool want_minimal,
-                      const ProverOptions& options, Budget& budget) {
+                      const calc::Assignment* hint, const ProverOptions& options, Budget& budget) {
   const std::uint64_t before = budget.nodes_used;
   bool settled = false;
   for (int restart = 0; restart < most_restarts && !settled; ++restart) {
     reset_searches(d);
-    settled = search_direction(resources, d, want_minimal, options, budget);
+    settled = search_direction(resources, d, want_minimal, hint, options, budget);
   }
   if (!settled) {
     reset_searches(d);
@@ -283,7 +294,8 @@ ClaimResult decide_claim(const calc::ResourceTable& resources, const calc::Skill
   }
   Budget budget = claim_budget(options);
   for (std::size_t i = 0; i < r.directions.size(); ++i) {
-    decide_direction(resources, r.directions[i], claim.minimal && i == 0, options, budget);
+    decide_direction(resources, r.directions[i], claim.minimal && i == 0, i == 0 ? options.installation_hint : nullptr,
+                     options, budget);
   }
   const Outcome o = outcome_of(r);
   r.verdict = !o.truth ? Verdict::refuted : o.unknown ? Verdict::unknown : Verdict::holds;
@@ -305,7 +317,7 @@ DirectionResult least_reduction(const calc::ResourceTable& resources, const calc
                                 const calc::Protocol& from, const calc::Protocol& to, const ProverOptions& options) {
   DirectionResult d = prepare_direction(resources, skills, from, to, {}, std::nullopt, options.cover_cap);
   Budget budget = claim_budget(options);
-  decide_direction(resources, d, false, options, budget);
+  decide_direction(resources, d, false, nullptr, options, budget);
   find_least(resources, d, options, budget);
   if (!d.least.complete) {
     mark_unknown(d, budget.exhausted ? std::string("least additions: ") + budget.why() : too_many_covers);

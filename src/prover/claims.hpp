@@ -31,6 +31,9 @@ struct ProverOptions {
   std::size_t cover_cap = 4096;
   BudgetObserver* observer = nullptr;         // progress of long searches
   const std::atomic<bool>* cancel = nullptr;  // stops the claim's searches when set (docs/editors.md)
+  /// An installation the caller already has for the claim's first direction (a design's team search found
+  /// it): taken as the witness when it is complete and `to + extra` serves it, searched for otherwise.
+  const calc::Assignment* installation_hint = nullptr;
 };
 
 /// The search results of `from <= to + extra` (both kept alive by the owning ClaimResult).

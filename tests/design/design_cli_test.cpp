@@ -1,5 +1,7 @@
 // `iinv check` decides `design` declarations like claims: exit codes, and the text, JSON and SARIF
 // reports. The least costs are by hand: one agent needs a motor and an eye, which one R0 (5) brings.
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_fixture.hpp"
@@ -87,6 +89,29 @@ TEST_F(Cli, DesignSavesTheTiesCertificatesForVerify) {
   ASSERT_TRUE(std::filesystem::exists(dir_ / "certs/design-1-point-1-tie-1.cert.json"));
   const auto v = iinv("verify certs/design-1-point-1-tie-1.cert.json");
   EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
+}
+
+TEST_F(Cli, BoughtChannelCertificatesVerifyAndEditsAreRejected) {
+  // The ring of docs/language.md §11: two bots (3 each) and, at k* = 0, both 1-bit links bought at 2: 10.
+  write(
+      "ring.iinv",
+      "resource motor : effector;\nresource radio : communication;\nskill push uses motor;\n"
+      "skill wait-token uses radio;\nrobot bot has motor, radio;\n"
+      "protocol ring {\n  agent a, b : bot runs repeat (wait-token ; push);\n  link a -> b, b -> a : token bits 1;\n}\n"
+      "catalogue shop { robot bot cost 3; link bits 1 cost 2; }\n");
+  const auto r = iinv("design -f ring.iinv ring --from shop --max-bits 0 --cert-dir certs");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("2 x bot + 2 links of 1 bit"), std::string::npos) << r.out;
+  const auto path = dir_ / "certs/design-1-point-1.cert.json";
+  ASSERT_TRUE(std::filesystem::exists(path));
+  EXPECT_EQ(iinv("verify certs/design-1-point-1.cert.json").exit_code, 0);
+  // The evidence edited: the matching claims one bit unmatched, which is not what it leaves (0).
+  nlohmann::json cert = nlohmann::json::parse(std::ifstream(path));
+  ASSERT_EQ(cert["directions"][0]["channels"]["unmatched_bits"], 0);
+  cert["directions"][0]["channels"]["unmatched_bits"] = 1;
+  std::ofstream(path) << cert.dump(1);
+  const auto v = iinv("verify certs/design-1-point-1.cert.json");
+  EXPECT_EQ(v.exit_code, 1) << v.out << v.err;
 }
 
 }  // namespace

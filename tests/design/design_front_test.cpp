@@ -20,7 +20,7 @@ TEST(DesignFront, BundledSpecComesOutAsWritten) {
   // has one, so 17; Lily + Tommy would be 22 and a Camel alone lacks orientation and path-info.
   driver::CheckedProgram p = driver::load(std::filesystem::path(IINV_SOURCE_DIR) / "specs/design.iinv");
   ASSERT_FALSE(p.input_errors());
-  ASSERT_EQ(p.model.designs.size(), 7u);
+  ASSERT_EQ(p.model.designs.size(), 9u);
   prover::ProverOptions options;
   for (const elab::Design& d : p.model.designs) {
     design::DesignResult r = design::run_design(p.model, design::query_of(d), options);

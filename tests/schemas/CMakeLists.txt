@@ -18,7 +18,7 @@ if(TARGET iinv AND Python3_FOUND)
     add_test(NAME design_json_schema
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_design.py $<TARGET_FILE:iinv>
               ${CMAKE_SOURCE_DIR}/schemas ${CMAKE_SOURCE_DIR}/specs/design.iinv asynch-online@couch-lab
-              pusher-steerer@cornell-lab)
+              pusher-steerer@cornell-lab synch-online@radio-lab)
     set_tests_properties(design_json_schema PROPERTIES TIMEOUT 60)
   else()
     message(STATUS "python3-jsonschema not found: the json_schemas test is not registered")
