@@ -24,7 +24,7 @@ void solve_task(TaskDesign& t, TeamLp& lp, prover::Budget& budget, DesignResult&
   std::uint64_t bound = p.max_bodies;
   while (bound >= p.min_bodies) {
     TaskSolve s;
-    s.least = least_team(p, bound, budget, lp);
+    s.least = least_team(p, bound, budget, lp, t.solves.empty() ? nullptr : &t.solves.back().least);
     out.nodes += s.least.nodes;
     if (s.least.status == LeastTeam::Status::budget) {
       out.budget_exhausted = true;

@@ -31,6 +31,21 @@ class Search {
     best_.cost = p.no_team_cost;
   }
 
+  // The previous least team less one body of some type, its agents where they were: each is one
+  // evaluation of the measure, no search.
+  void seed(const LeastTeam& previous) {
+    if (previous.team.empty() || previous.installation.empty()) return;
+    for (std::size_t r = 0; r < previous.team.size(); ++r) {
+      if (previous.team[r] == 0) continue;
+      Team t = previous.team;
+      --t[r];
+      if (!admissible(t)) continue;
+      const calc::CoveringProblem problem = problem_with_team(p_, t);
+      const calc::DenseCovering dense(p_.weighted, problem, calc::Measure{});
+      offer(t, problem, dense, previous.installation);
+    }
+  }
+
   LeastTeam run() {
     TeamRegion region = full_region(p_);
     best_.tree = node(region, 0);
@@ -210,8 +225,11 @@ LeastTeam least_team(const TeamProblem& p, std::uint64_t max_bodies, prover::Bud
   return least_team(p, max_bodies, budget, lp);
 }
 
-LeastTeam least_team(const TeamProblem& p, std::uint64_t max_bodies, prover::Budget& budget, TeamLp& lp) {
-  return Search(p, max_bodies, budget, lp).run();
+LeastTeam least_team(const TeamProblem& p, std::uint64_t max_bodies, prover::Budget& budget, TeamLp& lp,
+                     const LeastTeam* previous) {
+  Search search(p, max_bodies, budget, lp);
+  if (previous) search.seed(*previous);
+  return search.run();
 }
 
 }  // namespace iinv::design

@@ -37,7 +37,11 @@ struct LeastTeam {
 class TeamLp;
 
 LeastTeam least_team(const TeamProblem& p, std::uint64_t max_bodies, prover::Budget& budget);
-/// The same on a team LP the caller keeps for the problem (a chain of searches shares its basis).
-LeastTeam least_team(const TeamProblem& p, std::uint64_t max_bodies, prover::Budget& budget, TeamLp& lp);
+/// The same on a team LP the caller keeps for the problem (a chain of searches shares its basis). With
+/// `previous` (the chain's last least team, more bodies than `max_bodies` allows), each team one body short of
+/// it, on its installation, is an incumbent before the root: on a front where each body less costs a
+/// part more, one of them is usually the least.
+LeastTeam least_team(const TeamProblem& p, std::uint64_t max_bodies, prover::Budget& budget, TeamLp& lp,
+                     const LeastTeam* previous = nullptr);
 
 }  // namespace iinv::design
