@@ -121,14 +121,15 @@ const PushSchedule* AgentIo::schedule() {
   return &*schedule_;
 }
 
-bool AgentIo::send(const std::string& to, const std::string& label, std::uint64_t bits) {
+bool AgentIo::send(const std::string& to, const std::string& label, std::uint64_t bits, std::uint64_t value) {
   used_.insert(used::radio);
   const double now = world_.time();
   auto it = last_sent_.find(to);
   if (it != last_sent_.end() && now - it->second < round_ - 1e-12) return false;
   last_sent_[to] = now;
   last_send_time_ = now;
-  channel_.send({name_, to, label, bits, now});
+  answering_.erase(label);
+  channel_.send({name_, to, label, bits, now, value});
   return true;
 }
 
@@ -138,6 +139,7 @@ std::optional<Message> AgentIo::receive_message(const std::string& label) {
   used_.insert(used::radio);
   Message message;
   if (!channel_.receive(name_, label, &message)) return std::nullopt;
+  answering_.insert(message.label);
   return message;
 }
 
@@ -190,7 +192,15 @@ void AgentIo::after_world_step() {
   // A step without drive command neither counts nor clears the timer: push-track alternates prim-push
   // (0.2 s) with align (drive unpowered), and a timer cleared by every align phase never reached
   // blocked?'s 0.3 s, so a robot pushing a jammed object never passed the token.
-  if (drive_in_effect_) stall_time_ = stalled ? stall_time_ + world_.time_step() : 0.0;
+  // A gap longer than an align phase clears it: a robot that stood still since its last stall (a
+  // stationary robot waiting for the token) has not pushed, and a timer kept from its last turn answered
+  // blocked? before it drove at all, so the token circled without anyone pushing.
+  if (drive_in_effect_) {
+    stall_time_ = stalled ? stall_time_ + world_.time_step() : 0.0;
+    last_drive_time_ = world_.time();
+  } else if (world_.time() - last_drive_time_ > stall_hold_time + 1e-9) {
+    stall_time_ = 0.0;
+  }
 }
 
 }  // namespace iinv::sim

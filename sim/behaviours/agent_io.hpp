@@ -83,6 +83,9 @@ class AgentIo {
   /// last slip_hold_time seconds.
   double contact_slip_speed();
   static constexpr double slip_hold_time = 0.4;  ///< [s] two control periods
+  /// The stall timer holds through a drive-off gap this long (push-track's align phase, one control period)
+  /// and clears after a longer one: a robot that stood still for a while has no stall to report.
+  static constexpr double stall_hold_time = 0.2;  ///< [s] one control period
   /// Force sensor: how long the drive has been at its force limit while commanded [s].
   double time_at_force_limit();
 
@@ -111,9 +114,12 @@ class AgentIo {
   // Communication.
   /// Sends over the radio; false when this agent already sent to `to` in the current round (a channel
   /// carries one message per round), so the caller retries next tick.
-  bool send(const std::string& to, const std::string& label, std::uint64_t bits);
+  bool send(const std::string& to, const std::string& label, std::uint64_t bits, std::uint64_t value = 0);
   bool receive(const std::string& label);
   std::optional<Message> receive_message(const std::string& label);
+  /// Whether this agent took a message labelled `label` since it last sent one with that label: the
+  /// program's own memory of whether it is answering a message or speaking unasked.
+  bool answering(const std::string& label) const { return answering_.count(label) != 0; }
   /// The radio's round [s]: one message per channel per round.
   void set_round(double seconds) { round_ = seconds; }
   double round() const { return round_; }
@@ -156,6 +162,7 @@ class AgentIo {
   double round_ = 0.2;
   double last_send_time_ = 0.0;
   std::map<std::string, double> last_sent_;
+  std::set<std::string> answering_;
   std::vector<std::string> link_targets_;
   bool halted_ = false;
   // Sensor circuits that run every step whether or not a behaviour reads them (debounce, stall timer).
@@ -169,6 +176,7 @@ class AgentIo {
   double contact_turn_ = 0.0;
   double slip_peak_time_ = 0.0;
   double stall_time_ = 0.0;
+  double last_drive_time_ = 0.0;
 };
 
 }  // namespace iinv::sim

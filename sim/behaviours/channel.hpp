@@ -15,6 +15,7 @@ struct Message {
   std::string label;
   std::uint64_t bits = 0;
   double time = 0.0;
+  std::uint64_t value = 0;  ///< the content, within `bits` (a controller signal: which of its meanings)
 };
 
 class Channel {

@@ -31,13 +31,20 @@ class ReceiveToken : public Behaviour {
   Status tick(AgentIo& io) override { return answer(io.receive("token")); }
 };
 
-// A robot's signal to the global controller (its only link), retried until the round allows it.
+// A robot's signal to the global controller (its only link), retried until the round allows it. Its one
+// bit says whether it answers the controller's last signal (an activation or a stop: "my turn is over",
+// value 1) or is sent unasked (value 0: "arrived", or "the slip I sensed has stopped"). Without it, a slip
+// report sent just as the controller activated that robot read as the end of its turn: the controller
+// activated the next robot while the first, taking its activation, pushed too, and the two pushed against
+// each other until both schedules timed out (global-offline's stops at about 81 degrees).
 class Signal : public Behaviour {
  public:
   explicit Signal(const BehaviourSettings& settings) : settings_(settings) {}
   Status tick(AgentIo& io) override {
     if (io.link_targets().empty()) return Status::failure;
-    return io.send(io.link_targets()[0], "signal", settings_.signal_bits) ? Status::success : Status::running;
+    const std::uint64_t answer_bit = io.answering("signal") ? 1 : 0;
+    return io.send(io.link_targets()[0], "signal", settings_.signal_bits, answer_bit) ? Status::success
+                                                                                      : Status::running;
   }
 
  private:
@@ -52,10 +59,10 @@ class Signalled : public Behaviour {
 
 // The global controller's loop (the paper, protocol 1). Once every robot has reported (it reached its
 // contact point), it activates the robots in schedule order, one at a time. A signal from the active robot
-// means its turn ended (position termination): the next one is activated. A signal from a stationary robot
-// means the slip it sensed has stopped: the object is jammed between the robots, which ends the step, so
-// the controller signals the active robot to stop (its program pushes until schedule-done? or signalled?)
-// and waits for its reply (the link's 2 bits: activate or stop). A signal sent no later than the activation
+// that answers its activation means its turn ended (position termination): the next one is activated. A
+// signal from a stationary robot means the slip it sensed has stopped: the object is jammed between the robots, which
+// ends the step, so the controller signals the active robot to stop (its program pushes until schedule-done? or
+// signalled?) and waits for its reply (the link's 2 bits: activate or stop). A signal sent no later than the activation
 // predates it; stationary robots' reports within `jam_settle_rounds` radio rounds of an activation are
 // about the end of the previous turn. The order is the controller's wiring (its links, in the spec's
 // order). State persists across the repeat's restarts: the controller's program is one loop.
@@ -70,8 +77,10 @@ class Coordinate : public Behaviour {
     while (auto message = io.receive_message("signal")) {
       reported_.insert(message->from);
       if (active_ < 0 || message->time <= activated_at_) continue;
-      if (message->from == robots[static_cast<std::size_t>(active_)]) turn_over_ = true;
-      else if (message->time > activated_at_ + settings_.jam_settle_rounds * round) jammed_ = true;
+      if (message->from == robots[static_cast<std::size_t>(active_)]) {
+        // The active robot's unasked report predates its activation (it was still waiting out a slip).
+        if (message->value == 1) turn_over_ = true;
+      } else if (message->time > activated_at_ + settings_.jam_settle_rounds * round) jammed_ = true;
     }
     if (pending_ < 0) {
       if (active_ < 0 && reported_.size() == robots.size()) pending_ = 0;
