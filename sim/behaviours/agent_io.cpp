@@ -68,6 +68,12 @@ int AgentIo::last_contact_mode() {
   return last_contact_mode_;
 }
 
+double AgentIo::turn_to_last_contact() {
+  used_.insert(used::bumper);
+  used_.insert(used::rotate_motor);
+  return had_contact_ ? last_contact_bearing_ - unwrapped_heading_ : 0.0;
+}
+
 double AgentIo::turn_during_contact() {
   used_.insert(used::bumper);
   used_.insert(used::rotate_motor);
@@ -77,6 +83,11 @@ double AgentIo::turn_during_contact() {
 double AgentIo::contact_slip_speed() {
   used_.insert(used::slip_sensor);
   return slip_speed_;
+}
+
+double AgentIo::free_drive_time() {
+  used_.insert(used::force_sensor);
+  return free_drive_time_;
 }
 
 double AgentIo::time_at_force_limit() {
@@ -177,6 +188,7 @@ void AgentIo::after_world_step() {
     contact_turn_ = unwrapped_heading_ - contact_onset_heading_;
     had_contact_ = true;
     last_contact_mode_ = reading.mode;
+    last_contact_bearing_ = unwrapped_heading_ + bumper_mode_angle(reading.mode);
     last_contact_time_ = world_.time();
   }
   // The slip sensor holds its peak for slip_hold_time: a pusher's align phases (drive unpowered for up to a
@@ -197,9 +209,11 @@ void AgentIo::after_world_step() {
   // blocked? before it drove at all, so the token circled without anyone pushing.
   if (drive_in_effect_) {
     stall_time_ = stalled ? stall_time_ + world_.time_step() : 0.0;
+    if (!stalled) free_drive_time_ += world_.time_step();
     last_drive_time_ = world_.time();
   } else if (world_.time() - last_drive_time_ > stall_hold_time + 1e-9) {
     stall_time_ = 0.0;
+    free_drive_time_ = 0.0;
   }
 }
 

@@ -75,6 +75,9 @@ class AgentIo {
   double time_since_contact();
   /// The bumper's last non-zero contact mode (0 if it never touched).
   int last_contact_mode();
+  /// How far the robot must turn [rad] to face where its bumper last touched (the last contact's bumper
+  /// angle, less the turn since, from the steering encoder); 0 before any contact.
+  double turn_to_last_contact();
   /// Steering encoder and bumper together: how far the robot has turned [rad, counter-clockwise positive]
   /// during its current (or last) contact episode, from the contact's onset to its last touch. A robot
   /// tracking a face turns with it, so the sign says which way the object turned under its push.
@@ -88,6 +91,9 @@ class AgentIo {
   static constexpr double stall_hold_time = 0.2;  ///< [s] one control period
   /// Force sensor: how long the drive has been at its force limit while commanded [s].
   double time_at_force_limit();
+  /// Force sensor and drive encoder: how long the drive has run free (commanded, wheels turning) since the
+  /// robot last stood still for longer than stall_hold_time [s].
+  double free_drive_time();
 
   // Effectors (reset to "unpowered" before every control tick).
   void drive(double speed);
@@ -173,10 +179,12 @@ class AgentIo {
   double unwrapped_heading_ = 0.0;
   double previous_heading_ = 0.0;
   double contact_onset_heading_ = 0.0;
+  double last_contact_bearing_ = 0.0;  // unwrapped heading plus the bumper angle, at the last contact
   double contact_turn_ = 0.0;
   double slip_peak_time_ = 0.0;
   double stall_time_ = 0.0;
   double last_drive_time_ = 0.0;
+  double free_drive_time_ = 0.0;
 };
 
 }  // namespace iinv::sim

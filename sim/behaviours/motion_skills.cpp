@@ -127,20 +127,30 @@ class Steer : public Behaviour {
   double ticks_ = 0.0;
 };
 
+// Moves toward the object until the bumper touches. Before any contact that is straight ahead (robots
+// start facing it); after a contact break it is where the bumper last touched: the robot first turns by
+// the last contact's bumper angle less its own turn since (steering encoder). Driving along whatever
+// heading it had instead sent a robot whose contact had turned it (compliant steering) straight away from
+// the object, for the whole search timeout (synch-online's stops at about 45 degrees).
 class GuardedMove : public Behaviour {
  public:
   explicit GuardedMove(const BehaviourSettings& settings) : settings_(settings), period_(settings.search_timeout) {}
-  void start(AgentIo&) override { period_.restart(); }
+  void start(AgentIo& io) override {
+    period_.restart();
+    target_heading_ = io.heading() + io.turn_to_last_contact();
+  }
   Status tick(AgentIo& io) override {
     if (io.bumper().mode != 0) return Status::success;
-    io.drive(settings_.search_speed);
-    io.hold_heading();
+    const double error = wrap_angle(target_heading_ - io.heading());
+    io.steer(4.0 * error);
+    if (std::abs(error) < radians(10.0)) io.drive(settings_.search_speed);
     return period_.advance(io) ? Status::failure : Status::running;
   }
 
  private:
   BehaviourSettings settings_;
   Period period_;
+  double target_heading_ = 0.0;
 };
 
 // Drives on a circle of radius search_speed / spin_rate until the bumper touches again, turning toward

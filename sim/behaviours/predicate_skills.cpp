@@ -23,6 +23,21 @@ class Blocked : public Behaviour {
   BehaviourSettings settings_;
 };
 
+// The object is held (the paper's immobilised object): blocked?, and since the robot last stood still (it
+// waited for its turn) its drive has not run free for one control period, one prim-push: its push moved
+// nothing before it stalled.
+class Immobilised : public Behaviour {
+ public:
+  explicit Immobilised(const BehaviourSettings& settings) : settings_(settings) {}
+  Status tick(AgentIo& io) override {
+    return answer(io.time_at_force_limit() >= settings_.blocked_time &&
+                  io.free_drive_time() < settings_.control_period);
+  }
+
+ private:
+  BehaviourSettings settings_;
+};
+
 // Contact break: the bumper touched before and has been free for contact_break_time.
 class EndOfFace : public Behaviour {
  public:
@@ -88,6 +103,9 @@ class ScheduleDone : public Behaviour {
 
 std::unique_ptr<Behaviour> make_blocked(const BehaviourSettings& settings) {
   return std::make_unique<Blocked>(settings);
+}
+std::unique_ptr<Behaviour> make_immobilised(const BehaviourSettings& settings) {
+  return std::make_unique<Immobilised>(settings);
 }
 std::unique_ptr<Behaviour> make_end_of_face(const BehaviourSettings& settings) {
   return std::make_unique<EndOfFace>(settings);

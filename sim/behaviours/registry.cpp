@@ -34,6 +34,7 @@ BehaviourRegistry standard_behaviours(const BehaviourSettings& settings) {
   registry.add("goto", [settings](const std::string& label) { return make_goto(settings, label); });
   registry.add("wait", [](const std::string&) { return make_wait(); });
   registry.add("blocked?", [settings](const std::string&) { return make_blocked(settings); });
+  registry.add("immobilised?", [settings](const std::string&) { return make_immobilised(settings); });
   registry.add("end-of-face?", [settings](const std::string&) { return make_end_of_face(settings); });
   registry.add("active-slip?", [settings](const std::string&) { return make_active_slip(settings); });
   registry.add("schedule-done?", [settings](const std::string&) { return make_schedule_done(settings); });
