@@ -1,7 +1,10 @@
 // What a robot remembers between the turns of a reorientation protocol: the stall timer's hold through an
 // align phase (and not through a wait for the token), whether its last push moved anything (immobilised?),
-// and whether a controller signal answers one.
+// where it last touched the object (guarded-move), and whether a controller signal answers one.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
 
 #include "sim/behaviours/agent_io.hpp"
 #include "sim/behaviours/behaviour.hpp"
@@ -60,6 +63,44 @@ TEST(ProtocolMemory, ImmobilisedWhenThePushMovedNothing) {
   run_for(world, io, 0.35, true);
   EXPECT_TRUE(holds("blocked?"));
   EXPECT_TRUE(holds("immobilised?"));
+}
+
+// guarded-move after a contact break: a robot touching a wall dead ahead (mode 8, bearing 0) backs off
+// 7.5 cm (0.5 s at 0.15 m/s) and turns a quarter turn left with the drive off. guarded-move then turns back
+// to the last contact's bearing (0, within its 10 degree drive gate) and drives until it touches the wall
+// again; along its new heading (+y, parallel to the wall) it would never touch it.
+TEST(ProtocolMemory, GuardedMoveHeadsWhereTheBumperLastTouched) {
+  PlanarWorld world(0.002);
+  const RobotSpec spec;
+  const RobotId robot = world.add_robot(spec, {0, 0, 0});
+  world.add_wall({spec.radius + 0.025, -1}, {spec.radius + 0.025, 1}, 0.05);
+  Channel channel;
+  AgentIo io("r", world, robot, channel, 1);
+  run_for(world, io, 0.01, false);
+  ASSERT_EQ(io.bumper().mode, 8);
+  run_for(world, io, 0.5, true, -0.15);
+  for (int i = 0; i < 1000 && io.heading() < std::numbers::pi / 2; ++i) {
+    io.begin_tick();
+    io.steer(1.0);
+    io.end_tick();
+    world.step();
+    io.after_world_step();
+  }
+  ASSERT_EQ(io.bumper().mode, 0);
+  const BehaviourRegistry registry = standard_behaviours();
+  auto move = registry.make("guarded-move", "object");
+  move->start(io);
+  Status status = Status::running;
+  while (status == Status::running && world.time() < 10.0) {
+    io.begin_tick();
+    status = move->tick(io);
+    io.end_tick();
+    world.step();
+    io.after_world_step();
+  }
+  EXPECT_EQ(status, Status::success);
+  EXPECT_LT(std::abs(io.heading()), radians(10.0));
+  EXPECT_NEAR(world.robot_pose(robot).x, 0.0, 0.01);  // the rim back at the wall's face, x = radius
 }
 
 // A robot's signal says in its one bit whether it answers the controller (1) or is sent unasked (0): the
