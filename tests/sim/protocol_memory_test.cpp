@@ -24,16 +24,25 @@ void run_for(PlanarWorld& world, AgentIo& io, double seconds, bool drive, double
   }
 }
 
+// A robot at the origin facing +x, with a wall whose face is `gap` ahead of its rim.
+struct WallScene {
+  explicit WallScene(double gap) {
+    const double x = RobotSpec{}.radius + gap + 0.025;
+    world.add_wall({x, -1}, {x, 1}, 0.05);
+  }
+  PlanarWorld world{0.002};
+  RobotId robot = world.add_robot(RobotSpec{}, {0, 0, 0});
+  Channel channel;
+  AgentIo io{"r", world, robot, channel, 1};
+};
+
 // A robot touching a wall drives into it: its wheels do not turn, so the stall timer counts the 0.5 s of
 // drive (less the first step, which starts the command). An off gap of 0.1 s, under the 0.2 s hold (one
 // control period, AgentIo::stall_hold_time), keeps it; a further 0.2 s (0.3 s off in all) clears it.
 TEST(ProtocolMemory, StallTimerHoldsThroughAnAlignPhaseOnly) {
-  PlanarWorld world(0.002);
-  const RobotSpec spec;
-  const RobotId robot = world.add_robot(spec, {0, 0, 0});
-  world.add_wall({spec.radius + 0.025, -1}, {spec.radius + 0.025, 1}, 0.05);
-  Channel channel;
-  AgentIo io("r", world, robot, channel, 1);
+  WallScene scene(0.0);
+  PlanarWorld& world = scene.world;
+  AgentIo& io = scene.io;
   run_for(world, io, 0.5, true);
   const double stalled = io.time_at_force_limit();
   EXPECT_GE(stalled, 0.49);
@@ -48,12 +57,9 @@ TEST(ProtocolMemory, StallTimerHoldsThroughAnAlignPhaseOnly) {
 // it is blocked but its push moved (not immobilised). After 0.3 s standing still (over the 0.2 s hold) it
 // pushes the wall again: stalled from the first step, after 0.3 s it is blocked and immobilised.
 TEST(ProtocolMemory, ImmobilisedWhenThePushMovedNothing) {
-  PlanarWorld world(0.002);
-  const RobotSpec spec;
-  const RobotId robot = world.add_robot(spec, {0, 0, 0});
-  world.add_wall({spec.radius + 0.30 + 0.025, -1}, {spec.radius + 0.30 + 0.025, 1}, 0.05);
-  Channel channel;
-  AgentIo io("r", world, robot, channel, 1);
+  WallScene scene(0.30);
+  PlanarWorld& world = scene.world;
+  AgentIo& io = scene.io;
   const BehaviourRegistry registry = standard_behaviours();
   auto holds = [&](const char* skill) { return registry.make(skill, "")->tick(io) == Status::success; };
   run_for(world, io, 1.5 + 0.35, true);
@@ -70,12 +76,9 @@ TEST(ProtocolMemory, ImmobilisedWhenThePushMovedNothing) {
 // to the last contact's bearing (0, within its 10 degree drive gate) and drives until it touches the wall
 // again; along its new heading (+y, parallel to the wall) it would never touch it.
 TEST(ProtocolMemory, GuardedMoveHeadsWhereTheBumperLastTouched) {
-  PlanarWorld world(0.002);
-  const RobotSpec spec;
-  const RobotId robot = world.add_robot(spec, {0, 0, 0});
-  world.add_wall({spec.radius + 0.025, -1}, {spec.radius + 0.025, 1}, 0.05);
-  Channel channel;
-  AgentIo io("r", world, robot, channel, 1);
+  WallScene scene(0.0);
+  PlanarWorld& world = scene.world;
+  AgentIo& io = scene.io;
   run_for(world, io, 0.01, false);
   ASSERT_EQ(io.bumper().mode, 8);
   run_for(world, io, 0.5, true, -0.15);
@@ -100,7 +103,7 @@ TEST(ProtocolMemory, GuardedMoveHeadsWhereTheBumperLastTouched) {
   }
   EXPECT_EQ(status, Status::success);
   EXPECT_LT(std::abs(io.heading()), radians(10.0));
-  EXPECT_NEAR(world.robot_pose(robot).x, 0.0, 0.01);  // the rim back at the wall's face, x = radius
+  EXPECT_NEAR(world.robot_pose(scene.robot).x, 0.0, 0.01);  // the rim back at the wall's face, x = radius
 }
 
 // A robot's signal says in its one bit whether it answers the controller (1) or is sent unasked (0): the
