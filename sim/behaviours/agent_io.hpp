@@ -75,6 +75,9 @@ class AgentIo {
   double time_since_contact();
   /// The bumper's last non-zero contact mode (0 if it never touched).
   int last_contact_mode();
+  /// How far the robot must turn [rad] to face where its bumper last touched (the last contact's bumper
+  /// angle, less the turn since, from the steering encoder); 0 before any contact.
+  double turn_to_last_contact();
   /// Steering encoder and bumper together: how far the robot has turned [rad, counter-clockwise positive]
   /// during its current (or last) contact episode, from the contact's onset to its last touch. A robot
   /// tracking a face turns with it, so the sign says which way the object turned under its push.
@@ -83,8 +86,14 @@ class AgentIo {
   /// last slip_hold_time seconds.
   double contact_slip_speed();
   static constexpr double slip_hold_time = 0.4;  ///< [s] two control periods
+  /// The stall timer holds through a drive-off gap this long (push-track's align phase, one control period)
+  /// and clears after a longer one: a robot that stood still for a while has no stall to report.
+  static constexpr double stall_hold_time = 0.2;  ///< [s] one control period
   /// Force sensor: how long the drive has been at its force limit while commanded [s].
   double time_at_force_limit();
+  /// Force sensor and drive encoder: how long the drive has run free (commanded, wheels turning) since the
+  /// robot last stood still for longer than stall_hold_time [s].
+  double free_drive_time();
 
   // Effectors (reset to "unpowered" before every control tick).
   void drive(double speed);
@@ -111,9 +120,12 @@ class AgentIo {
   // Communication.
   /// Sends over the radio; false when this agent already sent to `to` in the current round (a channel
   /// carries one message per round), so the caller retries next tick.
-  bool send(const std::string& to, const std::string& label, std::uint64_t bits);
+  bool send(const std::string& to, const std::string& label, std::uint64_t bits, std::uint64_t value = 0);
   bool receive(const std::string& label);
   std::optional<Message> receive_message(const std::string& label);
+  /// Whether this agent took a message labelled `label` since it last sent one with that label: the
+  /// program's own memory of whether it is answering a message or speaking unasked.
+  bool answering(const std::string& label) const { return answering_.count(label) != 0; }
   /// The radio's round [s]: one message per channel per round.
   void set_round(double seconds) { round_ = seconds; }
   double round() const { return round_; }
@@ -156,6 +168,7 @@ class AgentIo {
   double round_ = 0.2;
   double last_send_time_ = 0.0;
   std::map<std::string, double> last_sent_;
+  std::set<std::string> answering_;
   std::vector<std::string> link_targets_;
   bool halted_ = false;
   // Sensor circuits that run every step whether or not a behaviour reads them (debounce, stall timer).
@@ -166,9 +179,12 @@ class AgentIo {
   double unwrapped_heading_ = 0.0;
   double previous_heading_ = 0.0;
   double contact_onset_heading_ = 0.0;
+  double last_contact_bearing_ = 0.0;  // unwrapped heading plus the bumper angle, at the last contact
   double contact_turn_ = 0.0;
   double slip_peak_time_ = 0.0;
   double stall_time_ = 0.0;
+  double last_drive_time_ = 0.0;
+  double free_drive_time_ = 0.0;
 };
 
 }  // namespace iinv::sim
