@@ -210,6 +210,18 @@ TEST_F(Contract, MemsAndSimRefuseFormatsTheyDoNotWrite) {
 #endif
 }
 
+// A misspelt part is an input error (exit 2) that names the nearest part declared: "trj" is one edit from
+// "tri" and five from "square" (Levenshtein distances, counted by hand).
+TEST_F(Contract, AnUnknownPartSuggestsTheNearestDeclared) {
+  write("parts.iinv",
+        "part tri { polygon (0 mm, 0 mm), (4 mm, 0 mm), (0 mm, 3 mm); }\n"
+        "part square { polygon (0 mm, 0 mm), (2 mm, 0 mm), (2 mm, 2 mm), (0 mm, 2 mm); }\n");
+  const RunResult r = iinv("mems -f parts.iinv plan --part trj");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no part named 'trj'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("did you mean 'tri'?"), std::string::npos) << r.err;
+}
+
 TEST_F(Contract, AFileThatCannotBeReadIsE0100) {
   const RunResult r = iinv("check missing.iinv");
   EXPECT_EQ(r.exit_code, 2);

@@ -4,6 +4,7 @@
 #include "cli/common.hpp"
 #include "cli/mems/part_options.hpp"
 #include "cli/subcommands.hpp"
+#include "diag/edit_distance.hpp"
 
 namespace iinv::cli {
 
@@ -25,6 +26,9 @@ std::optional<std::vector<Eigen::Vector2d>> find_part(const CommonOptions& o, co
   const elab::Part* part = p.model.part(name);
   if (!part) {
     error = "no part named '" + name + "' in " + std::to_string(inputs.size()) + " spec file(s)";
+    std::vector<std::string> names;
+    for (const elab::Part& declared : p.model.parts) names.push_back(declared.name);
+    if (auto guess = diag::closest_name(name, names)) error += "; did you mean '" + *guess + "'?";
     return std::nullopt;
   }
   std::vector<Eigen::Vector2d> polygon;
