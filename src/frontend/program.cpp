@@ -11,9 +11,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Diagnostics come sorted by file id; a workspace's ids are not in reading order (an edited file gets a new
-// one), so the files are put back in the order a fresh load reads them, where its ids count up.
+// Diagnostics come sorted by file id. A workspace's ids are not in reading order (an edited file gets a new
+// one), so there the files are put back in the order a fresh load reads them, where its ids count up.
 diag::Diagnostics in_reading_order(diag::Diagnostics diags, const std::vector<diag::FileId>& files) {
+  if (std::is_sorted(files.begin(), files.end())) return diags;  // a fresh load: nothing to move
   std::map<diag::FileId, std::size_t> rank;
   for (std::size_t i = 0; i < files.size(); ++i) rank.emplace(files[i], i);
   const auto rank_of = [&](diag::FileId f) {
