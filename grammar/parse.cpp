@@ -2,7 +2,7 @@
 // declaration at a time so a syntax error costs one statement, then recover and go on.
 #include "grammar/parse.hpp"
 
-#include <algorithm>
+#include <cstddef>
 
 #include "grammar/broken.hpp"
 #include "grammar/lexical.hpp"
@@ -24,6 +24,25 @@ void keep_broken(ast::File& result, const parse_state& state, const char* statem
   if (auto import = broken_import(state, statement, error, end)) result.broken_imports.push_back(std::move(*import));
 }
 
+// How many declarations a text holds, for reserving the list: a ';' or a '}' at the top level ends one.
+// Counting every ';' instead over-reserved several times over (a protocol's items end in ';' too), and the
+// list of variants was the largest allocation of a wide spec. Comments and strings are skipped by the
+// lexer; an unbalanced text only makes the estimate wrong, which costs a re-growth, not an error.
+std::size_t top_level_statements(const char* p, const char* end) {
+  std::size_t statements = 0;
+  int depth = 0;
+  while ((p = lex::skip_trivia(p, end)) != end) {
+    const char* const next = lex::token_end(p, end);
+    if (next == p + 1) {
+      if (*p == '{') ++depth;
+      if (*p == '}' && depth > 0 && --depth == 0) ++statements;
+      if (*p == ';' && depth == 0) ++statements;
+    }
+    p = next;
+  }
+  return statements;
+}
+
 }  // namespace
 
 ast::File parse(const diag::SourceManager& sources, diag::FileId file, diag::Diagnostics& diags) {
@@ -33,8 +52,7 @@ ast::File parse(const diag::SourceManager& sources, diag::FileId file, diag::Dia
 
   ast::File result;
   result.file = file;
-  // Every declaration ends in ';' or '}': a bound that saves re-growing (and moving) a large file's list.
-  result.declarations.reserve(static_cast<std::size_t>(std::count(begin, end, ';') + std::count(begin, end, '}')));
+  result.declarations.reserve(top_level_statements(begin, end));
   parse_state state;
   state.base_ = begin;
   state.file_ = file;

@@ -96,10 +96,9 @@ std::size_t warning_count(const std::vector<driver::CheckedProgram>& programs) {
   return n;
 }
 
-// The lints that need verdicts, printed (and counted for --werror) like those found while loading.
-void lint_decided_claims(driver::CheckedProgram& p) {
-  diag::Diagnostics found;
-  driver::lint_additions(p, found);
+// The lints that need verdicts (found claim by claim), printed and counted for --werror like those found
+// while loading.
+void report_decided_claim_lints(driver::CheckedProgram& p, diag::Diagnostics found) {
   lint::apply_suppressions(*p.sources, found);
   diag::print_all(std::cerr, *p.sources, found, report::terminal_style(2).colour);
   for (const diag::Diagnostic& d : found.items()) p.diags.add(d);
@@ -135,10 +134,12 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
     driver::CheckedProgram& p = programs.back();
     print_diagnostics(p);
     drop_claims_checked_elsewhere(p, checked_roots);
-    // Claim by claim: each is rendered and its certificate saved (with --cert-dir) as soon as it is decided,
-    // then the certificate is released. Nothing later reads it, and a spec of many claims would otherwise
-    // hold every certificate at once.
+    // Claim by claim: each is rendered, linted and its certificate saved (with --cert-dir) as soon as it is
+    // decided, then what the text report has shown is released (a machine report, written at the end, still
+    // needs it). A spec of many claims would otherwise hold every claim's evidence at once.
+    diag::Diagnostics claim_lints;
     driver::decide_all(p, popts, [&](const driver::CheckedProgram& program, driver::CheckedClaim& c) {
+      if (co.pedantic) driver::lint_additions(program, c, claim_lints);
       if (o.format == "text") {
         const std::size_t before = as_written;
         if (!c.result.kernel.accepted() || (c.result.verdict != prover::Verdict::unknown && !c.result.as_written))
@@ -148,11 +149,11 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
         if (!co.quiet || as_written == before) report::print_claim(text, program, c, style, o.verbose);
         show_so_far();
       }
-      if (!c.result.certificate) return;
-      if (!o.cert_dir.empty()) save_certificate(o, program, c);
-      c.result.certificate.reset();
+      if (c.result.certificate && !o.cert_dir.empty()) save_certificate(o, program, c);
+      if (o.format == "text") driver::release_evidence(c);
+      else c.result.certificate.reset();
     });
-    if (co.pedantic) lint_decided_claims(p);
+    if (co.pedantic) report_decided_claim_lints(p, std::move(claim_lints));
   }
   // `design` declarations are decided like claims, once every program is loaded (results point into them).
   const design::CheckedDesigns designs = design::decide_designs(programs, checked_roots, popts);

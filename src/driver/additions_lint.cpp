@@ -6,26 +6,24 @@
 
 namespace iinv::driver {
 
-void lint_additions(const CheckedProgram& program, diag::Diagnostics& diags) {
+void lint_additions(const CheckedProgram& program, const CheckedClaim& c, diag::Diagnostics& diags) {
   const calc::ResourceTable& r = program.model.resources;
-  for (const CheckedClaim& c : program.claims) {
-    const prover::ClaimResult& result = c.result;
-    const calc::ClaimStatement& s = result.claim;
-    if (s.negated || s.minimal || s.additions.empty() || !result.as_written || result.directions.empty()) continue;
-    const prover::Optimum& least = result.directions.front().least;
-    // Only a least proved so: a best-found R* could still be beaten, and then the warning would not be news.
-    if (!least.searched || !least.complete || least.least_additions.empty()) continue;
-    const std::uint64_t written = calc::total_cost(r, s.additions);
-    if (least.value >= written) continue;
-    std::string alternatives;
-    for (const calc::ResourceCounts& a : least.least_additions) {
-      alternatives += (alternatives.empty() ? "{" : " | {") + calc::format_counts(r, a) + "}";
-    }
-    diags
-        .warning(c.source->span, "W0614",
-                 fmt::format("the additions cost {}, but {} (cost {}) serves too", written, alternatives, least.value))
-        .help = "add only what R* lists, or write `minimal` to have the checker hold the claim to least additions";
+  const prover::ClaimResult& result = c.result;
+  const calc::ClaimStatement& s = result.claim;
+  if (s.negated || s.minimal || s.additions.empty() || !result.as_written || result.directions.empty()) return;
+  const prover::Optimum& least = result.directions.front().least;
+  // Only a least proved so: a best-found R* could still be beaten, and then the warning would not be news.
+  if (!least.searched || !least.complete || least.least_additions.empty()) return;
+  const std::uint64_t written = calc::total_cost(r, s.additions);
+  if (least.value >= written) return;
+  std::string alternatives;
+  for (const calc::ResourceCounts& a : least.least_additions) {
+    alternatives += (alternatives.empty() ? "{" : " | {") + calc::format_counts(r, a) + "}";
   }
+  diags
+      .warning(c.source->span, "W0614",
+               fmt::format("the additions cost {}, but {} (cost {}) serves too", written, alternatives, least.value))
+      .help = "add only what R* lists, or write `minimal` to have the checker hold the claim to least additions";
 }
 
 }  // namespace iinv::driver

@@ -5,9 +5,9 @@
 
 namespace iinv::driver {
 
-/// Adds W0614 to `diags` for every claim of `program` that holds as written as `A <=k B + R` (not `minimal`,
-/// not negated) where R costs more than the least additions R*, proved least within the claim's budget.
-/// The claims must have been decided with `LeastAdditions::always`.
-void lint_additions(const CheckedProgram& program, diag::Diagnostics& diags);
+/// Adds W0614 to `diags` when `claim`, of `program`, holds as written as `A <=k B + R` (not `minimal`, not
+/// negated) where R costs more than the least additions R*, proved least within the claim's budget. The
+/// claim must have been decided with `LeastAdditions::always`, and its evidence not yet released.
+void lint_additions(const CheckedProgram& program, const CheckedClaim& claim, diag::Diagnostics& diags);
 
 }  // namespace iinv::driver

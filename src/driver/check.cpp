@@ -45,6 +45,14 @@ void decide_all(CheckedProgram& program, const prover::ProverOptions& options, c
   }
 }
 
+void release_evidence(CheckedClaim& claim) {
+  prover::ClaimResult& r = claim.result;
+  r.lhs.reset();
+  r.rhs.reset();
+  std::vector<prover::DirectionResult>().swap(r.directions);  // clear() would keep the capacity
+  r.certificate.reset();
+}
+
 int exit_code(const std::vector<CheckedProgram>& programs) {
   bool errors = false, failed = false, unknown = false;
   for (const CheckedProgram& p : programs) {

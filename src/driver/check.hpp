@@ -34,6 +34,12 @@ CheckedProgram load_text(const std::string& name, const std::string& text, const
 /// Every file of a program (the root and what it imports) with the digest of its text.
 std::vector<kernel::SourceDigest> source_digests(const frontend::Program& program);
 
+/// Drops what only a full report of the claim reads: both sides, the searches' problems, trees and
+/// installations, and the certificate. Kept: the statement, the verdict, the kernel's word and the nodes
+/// spent, which the exit code and the summary read. A front end that has rendered a claim calls it, so that
+/// a program's memory does not grow with its number of claims.
+void release_evidence(CheckedClaim& claim);
+
 /// Called once per claim, as soon as it is decided (its certificate kernel-checked): a front end may save the
 /// certificate and release it there, so that a program's memory does not grow with its number of claims.
 using ClaimDecided = std::function<void(const CheckedProgram&, CheckedClaim&)>;

@@ -48,7 +48,7 @@ class IndexBuilder {
 
   void operator()(const ast::ProtocolDecl& d) {
     DeclaredSymbol& protocol = def(d.name, SymbolKind::protocol, d.span);
-    const std::string& scope = d.name.text;
+    const std::string_view scope = d.name.text;
     for (const ast::ProtocolItem& item : d.items) {
       if (const auto* a = std::get_if<ast::AgentItem>(&item)) {
         for (const ast::AgentName& n : a->names) {
@@ -131,10 +131,10 @@ class IndexBuilder {
     return list.back();
   }
   void use(const ast::Name& n, SymbolKind expected) { record(n, "", false, expected); }
-  void local(const std::string& scope, const ast::Name& n, bool definition) {
+  void local(std::string_view scope, const ast::Name& n, bool definition) {
     record(n, scope, definition, SymbolKind::agent);
   }
-  void record(const ast::Name& n, const std::string& scope, bool definition, SymbolKind kind) {
+  void record(const ast::Name& n, std::string_view scope, bool definition, SymbolKind kind) {
     if (n.text.empty() || n.span.end <= n.span.begin) return;  // a name error recovery left empty
     ix_.occurrences_.push_back({n.text, scope, n.span, definition, kind});
   }
@@ -152,8 +152,8 @@ class IndexBuilder {
   const diag::SourceManager& sources_;
 };
 
-SymbolIndex::SymbolIndex(const std::vector<std::shared_ptr<const ast::File>>& files,
-                         const diag::SourceManager& sources) {
+SymbolIndex::SymbolIndex(const std::vector<std::shared_ptr<const ast::File>>& files, const diag::SourceManager& sources)
+    : files_(files) {
   for (const auto& file : files) {
     const ast::File& f = *file;
     IndexBuilder b(*this, f.file, sources);
@@ -164,13 +164,17 @@ SymbolIndex::SymbolIndex(const std::vector<std::shared_ptr<const ast::File>>& fi
   // An alias re-binds agents of its base, which may itself be an alias: scope them to the protocol that
   // declares them (the chain is cut at a repeat, so a cyclic alias, already an error, cannot loop).
   for (Occurrence& o : occurrences_) {
-    std::set<std::string> seen;
+    std::set<std::string_view> seen;
     while (!o.scope.empty() && alias_base_.count(o.scope) && seen.insert(o.scope).second)
       o.scope = alias_base_[o.scope];
   }
-  std::stable_sort(occurrences_.begin(), occurrences_.end(), [](const Occurrence& a, const Occurrence& b) {
+  // Files are walked in order, so the list is usually sorted already, and a stable sort's buffer (as large
+  // as the list) is spared.
+  const auto by_place = [](const Occurrence& a, const Occurrence& b) {
     return std::tie(a.span.file, a.span.begin) < std::tie(b.span.file, b.span.begin);
-  });
+  };
+  if (!std::is_sorted(occurrences_.begin(), occurrences_.end(), by_place))
+    std::stable_sort(occurrences_.begin(), occurrences_.end(), by_place);
   // The first definition in reading order wins, as elaboration keeps the first and reports the repeat.
   // Files come imports first, so reading order is the order of `files`.
   std::map<diag::FileId, std::size_t> file_order;
@@ -178,7 +182,7 @@ SymbolIndex::SymbolIndex(const std::vector<std::shared_ptr<const ast::File>>& fi
   for (std::size_t i = 0; i < occurrences_.size(); ++i) {
     const Occurrence& o = occurrences_[i];
     if (!o.definition) continue;
-    auto [it, inserted] = first_definition_.emplace(key(o.scope, o.name), i);
+    auto [it, inserted] = first_definition_.emplace(ScopedName{o.scope, o.name}, i);
     if (!inserted) {
       const Occurrence& old = occurrences_[it->second];
       if (file_order[o.span.file] < file_order[old.span.file]) it->second = i;
@@ -201,7 +205,7 @@ const Occurrence* SymbolIndex::at(diag::FileId file, std::uint32_t offset) const
 }
 
 const Occurrence* SymbolIndex::definition_of(const Occurrence& o) const {
-  const auto it = first_definition_.find(key(o.scope, o.name));
+  const auto it = first_definition_.find(ScopedName{o.scope, o.name});
   return it == first_definition_.end() ? nullptr : &occurrences_[it->second];
 }
 
@@ -234,8 +238,8 @@ const std::vector<ClaimSite>& SymbolIndex::claims(diag::FileId file) const {
   return it == claims_.end() ? none : it->second;
 }
 
-bool SymbolIndex::declares(const std::string& scope, const std::string& name) const {
-  return first_definition_.count(key(scope, name)) > 0;
+bool SymbolIndex::declares(std::string_view scope, std::string_view name) const {
+  return first_definition_.count(ScopedName{scope, name}) > 0;
 }
 
 }  // namespace iinv::index

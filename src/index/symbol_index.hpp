@@ -6,6 +6,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "ast/declarations.hpp"
@@ -16,9 +18,11 @@ enum class SymbolKind { resource, robot, skill, protocol, part, scenario, agent,
 const char* symbol_kind_name(SymbolKind k);
 
 /// One occurrence of a name. `scope` is the protocol for an agent, empty for a global name.
+// `name` and `scope` view the syntax trees' names, which the index keeps alive: a wide spec has several
+// occurrences per line, and two strings apiece made the index the front end's largest part.
 struct Occurrence {
-  std::string name;
-  std::string scope;
+  std::string_view name;
+  std::string_view scope;
   diag::Span span;
   bool definition = false;
   std::optional<SymbolKind> kind;  // known for definitions; for uses, what the place expects
@@ -61,16 +65,17 @@ class SymbolIndex {
   const std::vector<DeclaredSymbol>& symbols(diag::FileId file) const;
   const std::vector<ClaimSite>& claims(diag::FileId file) const;
   /// True when `name` is declared in `scope` (a protocol for agents, empty for globals).
-  bool declares(const std::string& scope, const std::string& name) const;
+  bool declares(std::string_view scope, std::string_view name) const;
 
  private:
-  static std::string key(const std::string& scope, const std::string& name) { return scope + "\n" + name; }
+  using ScopedName = std::pair<std::string_view, std::string_view>;  // (scope, name)
+  std::vector<std::shared_ptr<const ast::File>> files_;              // what the views point into
   std::vector<Occurrence> occurrences_;
-  std::map<std::string, std::size_t> first_definition_;
+  std::map<ScopedName, std::size_t> first_definition_;
   std::map<diag::FileId, std::vector<DeclaredSymbol>> symbols_;
   std::map<diag::FileId, std::vector<ClaimSite>> claims_;
   std::map<diag::FileId, std::vector<ImportSite>> imports_;
-  std::map<std::string, std::string> alias_base_;  // protocol alias -> the protocol it re-binds
+  std::map<std::string_view, std::string_view> alias_base_;  // protocol alias -> the protocol it re-binds
   friend class IndexBuilder;
 };
 

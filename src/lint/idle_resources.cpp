@@ -24,8 +24,8 @@ std::set<calc::ResourceId> covered(const calc::AgentSignature& a) {
 }
 
 // Where each agent is declared, by protocol and name (an agent that came from a re-binding has none).
-std::map<std::pair<std::string, std::string>, diag::Span> agent_spans(const index::SymbolIndex& names) {
-  std::map<std::pair<std::string, std::string>, diag::Span> spans;
+std::map<std::pair<std::string_view, std::string_view>, diag::Span> agent_spans(const index::SymbolIndex& names) {
+  std::map<std::pair<std::string_view, std::string_view>, diag::Span> spans;
   for (const index::Occurrence& o : names.occurrences()) {
     if (o.definition && o.kind == index::SymbolKind::agent) spans.emplace(std::make_pair(o.scope, o.name), o.span);
   }
@@ -34,11 +34,11 @@ std::map<std::pair<std::string, std::string>, diag::Span> agent_spans(const inde
 
 }  // namespace
 
-void idle_resources(const diag::SourceManager& sources, const elab::LoadedProgram& loaded, const elab::Model& model,
+void idle_resources(const index::SymbolIndex& names, const elab::LoadedProgram& loaded, const elab::Model& model,
                     diag::Diagnostics& diags) {
   if (loaded.files.empty()) return;
   const diag::FileId root = root_file(loaded);
-  const auto agents = agent_spans(index::SymbolIndex(loaded.files, sources));
+  const auto agents = agent_spans(names);
   for (const calc::Protocol& p : model.protocols) {
     const auto span = model.protocol_spans.find(p.name);
     if (p.is_skill || span == model.protocol_spans.end() || span->second.file != root) continue;

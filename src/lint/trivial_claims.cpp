@@ -19,10 +19,10 @@ void trivial_claims(const elab::LoadedProgram& loaded, const elab::Model& model,
   }
 }
 
-void lint_program(const diag::SourceManager& sources, const elab::LoadedProgram& loaded, const elab::Model& model,
+void lint_program(const index::SymbolIndex& names, const elab::LoadedProgram& loaded, const elab::Model& model,
                   diag::Diagnostics& diags, const LintOptions& options) {
-  unused_declarations(sources, loaded, model, diags);
-  if (options.pedantic) idle_resources(sources, loaded, model, diags);
+  unused_declarations(names, loaded, model, diags);
+  if (options.pedantic) idle_resources(names, loaded, model, diags);
   trivial_claims(loaded, model, diags);
 }
 

@@ -1,5 +1,5 @@
 #include <map>
-#include <string>
+#include <string_view>
 #include <utility>
 
 #include <fmt/format.h>
@@ -28,14 +28,13 @@ bool used_in_specs(index::SymbolKind k) {
 
 }  // namespace
 
-void unused_declarations(const diag::SourceManager& sources, const elab::LoadedProgram& loaded,
-                         const elab::Model& model, diag::Diagnostics& diags) {
+void unused_declarations(const index::SymbolIndex& names, const elab::LoadedProgram& loaded, const elab::Model& model,
+                         diag::Diagnostics& diags) {
   if (loaded.files.empty()) return;
   const diag::FileId root = root_file(loaded);
   if (!states_goals(model, root)) return;
-  const index::SymbolIndex names(loaded.files, sources);
   // Occurrences per scope and name in one pass (references_of per name would be quadratic on large specs).
-  std::map<std::pair<std::string, std::string>, std::size_t> occurrences;
+  std::map<std::pair<std::string_view, std::string_view>, std::size_t> occurrences;
   for (const index::Occurrence& o : names.occurrences()) ++occurrences[{o.scope, o.name}];
   for (const index::Occurrence& o : names.occurrences()) {
     if (!o.definition || o.span.file != root || !o.kind || !used_in_specs(*o.kind)) continue;

@@ -1,6 +1,9 @@
 #include "lsp/completion.hpp"
 
 #include <set>
+#include <string_view>
+
+#include <fmt/format.h>
 
 #include "calculus/resources.hpp"
 
@@ -188,7 +191,7 @@ json complete(const Analysis& a, std::uint32_t offset, const std::vector<Scenari
     place = place_at(text, begin);
   }
   json items = json::array();
-  auto offer = [&](const std::string& label) { return label.compare(0, prefix.size(), prefix) == 0; };
+  auto offer = [&](std::string_view label) { return label.compare(0, prefix.size(), prefix) == 0; };
   if (place.unit) {
     for (const std::string& u : units()) {
       if (offer(u)) items.push_back(item(u, item_unit, "unit", "0"));
@@ -215,10 +218,10 @@ json complete(const Analysis& a, std::uint32_t offset, const std::vector<Scenari
     if (*o.kind == SymbolKind::agent && o.scope != place.scope) continue;
     if (!place.names.empty() && !place.names.count(*o.kind)) continue;
     if (place.names.empty() && *o.kind == SymbolKind::agent) continue;
-    if (!offered.insert(o.scope + "\n" + o.name).second) continue;
+    if (!offered.insert(fmt::format("{}\n{}", o.scope, o.name)).second) continue;
     // Enough to choose from; more typed letters narrow it (the reply is marked incomplete).
     if (items.size() >= max_completion_items) break;
-    items.push_back(item(o.name, item_kind(*o.kind), symbol_kind_name(*o.kind), "0"));
+    items.push_back(item(std::string(o.name), item_kind(*o.kind), symbol_kind_name(*o.kind), "0"));
   }
   if (place.keywords) {
     static const std::set<std::string> program_keywords = {"repeat", "if",  "then", "else", "until",

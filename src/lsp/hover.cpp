@@ -105,7 +105,7 @@ std::string agent_hover(const elab::Model& m, const std::string& protocol, const
 
 std::optional<std::string> hover_name(const Analysis& a, const Occurrence& def) {
   const elab::Model& m = a.program.model;
-  const std::string& name = def.name;
+  const std::string name(def.name);  // the model looks names up as strings
   if (!def.kind) return std::nullopt;
   switch (*def.kind) {
     case SymbolKind::resource:
@@ -125,7 +125,7 @@ std::optional<std::string> hover_name(const Analysis& a, const Occurrence& def) 
     case SymbolKind::protocol:
       if (const calc::Protocol* p = m.protocol(name)) return protocol_hover(m, *p);
       break;
-    case SymbolKind::agent: return agent_hover(m, def.scope, name);
+    case SymbolKind::agent: return agent_hover(m, std::string(def.scope), name);
     case SymbolKind::part:
       if (const elab::Part* p = m.part(name))
         return fmt::format("**part {}**: a polygon of {} vertices", name, p->polygon.size());

@@ -2,6 +2,7 @@
 
 #include <map>
 #include <set>
+#include <string_view>
 #include <tuple>
 
 #include "grammar/lexical.hpp"
@@ -61,7 +62,7 @@ json symbol(const Analysis& a, const DeclaredSymbol& s, PositionEncoding encodin
   return j;
 }
 
-bool subsequence(const std::string& query, const std::string& name) {
+bool subsequence(const std::string& query, std::string_view name) {
   auto low = [](char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; };
   std::size_t i = 0;
   for (char c : name) {
@@ -75,7 +76,8 @@ bool subsequence(const std::string& query, const std::string& name) {
 std::optional<Target> target_of(const Analysis& a, const Occurrence& o) {
   const Occurrence* def = a.index->definition_of(o);
   if (!def) return std::nullopt;
-  return Target{a.paths.at(def->span.file), def->span.begin, def->name, def->scope, def->kind};
+  return Target{a.paths.at(def->span.file), def->span.begin, std::string(def->name), std::string(def->scope),
+                def->kind};
 }
 
 json find_references(const Programs& programs, const Target& t, bool include_declaration, PositionEncoding encoding) {

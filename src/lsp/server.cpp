@@ -382,7 +382,7 @@ json Server::rename(const json& params) {
   const auto t = target_of(*a, *o);
   if (!t)
     throw RequestError{error_code::request_failed,
-                       "'" + o->name + "' is declared nowhere; declare it before renaming it"};
+                       "'" + std::string(o->name) + "' is declared nowhere; declare it before renaming it"};
   const std::string new_name = string_field(params, "newName");
   const Programs all = programs();
   if (const std::string problem = rename_problem(all, *t, new_name); !problem.empty()) {
