@@ -47,16 +47,12 @@ void finish_load(Program& p, elab::LoadedProgram loaded, const LoadOptions& opti
   if (p.files.empty() && p.sources->size() > 0) p.files.push_back(static_cast<diag::FileId>(p.sources->size() - 1));
   if (!p.files.empty()) p.root_file = p.files.front();
   p.model = elab::elaborate(loaded, p.diags);
-  // One index serves the lints and, with keep_syntax, the lookups by position.
-  const bool lint = options.lint && !p.diags.has_errors();
-  std::shared_ptr<const index::SymbolIndex> names;
-  if (lint || options.keep_syntax) names = std::make_shared<const index::SymbolIndex>(loaded.files, *p.sources);
-  if (lint) lint::lint_program(*names, loaded, p.model, p.diags, options.lints);
+  if (options.lint && !p.diags.has_errors()) lint::lint_program(loaded, p.model, p.diags, options.lints);
   lint::apply_suppressions(*p.sources, p.diags);
   p.diags.sort_and_unique();
   p.diags = in_reading_order(std::move(p.diags), p.files);
   if (options.keep_syntax) {
-    p.names = std::move(names);
+    p.names = std::make_shared<const index::SymbolIndex>(loaded.files, *p.sources);
     p.syntax = std::move(loaded);
   }
 }

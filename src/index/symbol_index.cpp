@@ -5,103 +5,26 @@
 
 namespace iinv::index {
 
-const char* symbol_kind_name(SymbolKind k) {
-  switch (k) {
-    case SymbolKind::resource: return "resource";
-    case SymbolKind::robot: return "robot";
-    case SymbolKind::skill: return "skill";
-    case SymbolKind::protocol: return "protocol";
-    case SymbolKind::part: return "part";
-    case SymbolKind::scenario: return "scenario";
-    case SymbolKind::agent: return "agent";
-    case SymbolKind::catalogue: return "catalogue";
-  }
-  return "name";
-}
-
-/// Walks one file's declarations and records what they declare and use.
-class IndexBuilder {
+/// Keeps every place the walk reports, for one file.
+class IndexBuilder : public NameVisitor {
  public:
   IndexBuilder(SymbolIndex& index, diag::FileId file, const diag::SourceManager& sources)
       : ix_(index), file_(file), sources_(sources) {}
 
-  void operator()(const ast::Import& d) { ix_.imports_[file_].push_back({d.path, d.path_span}); }
-
-  void operator()(const ast::ResourceDecl& d) {
-    def(d.name, SymbolKind::resource, d.span);
-    for (const auto& list : d.provides) {
-      for (const ast::Name& n : list) use(n, SymbolKind::resource);
-    }
-    for (const ast::Name& n : d.realizes) use(n, SymbolKind::skill);
+  void occurrence(const ast::Name& n, std::string_view scope, bool definition, SymbolKind kind) override {
+    ix_.occurrences_.push_back({n.text, scope, n.span, definition, kind});
   }
-
-  void operator()(const ast::RobotDecl& d) {
-    def(d.name, SymbolKind::robot, d.span);
-    for (const ast::CountedName& n : d.inventory) use(n.name, SymbolKind::resource);
+  void declaration(const ast::Name& n, SymbolKind kind, diag::Span whole) override {
+    ix_.symbols_[file_].push_back({n.text, kind, whole, n.span, {}});
   }
-
-  void operator()(const ast::SkillDecl& d) {
-    def(d.name, SymbolKind::skill, d.span);
-    for (const ast::CountedName& n : d.uses) use(n.name, SymbolKind::resource);
-    if (d.composite) expression(d.body);
+  void agent(const ast::Name& n, diag::Span item) override {
+    auto& list = ix_.symbols_[file_];
+    if (!list.empty()) list.back().children.push_back({n.text, SymbolKind::agent, item, n.span, {}});
   }
+  void alias(std::string_view alias, std::string_view base) override { ix_.alias_base_[alias] = base; }
+  void import(const ast::Import& d) override { ix_.imports_[file_].push_back({d.path, d.path_span}); }
 
-  void operator()(const ast::ProtocolDecl& d) {
-    DeclaredSymbol& protocol = def(d.name, SymbolKind::protocol, d.span);
-    const std::string_view scope = d.name.text;
-    for (const ast::ProtocolItem& item : d.items) {
-      if (const auto* a = std::get_if<ast::AgentItem>(&item)) {
-        for (const ast::AgentName& n : a->names) {
-          local(scope, n.name, true);
-          protocol.children.push_back({n.name.text, SymbolKind::agent, a->span, n.name.span, {}});
-        }
-        use(a->robot, SymbolKind::robot);
-        expression(a->program);
-      } else if (const auto* u = std::get_if<ast::UsesItem>(&item)) {
-        for (const ast::CountedName& n : u->resources) use(n.name, SymbolKind::resource);
-      } else if (const auto* l = std::get_if<ast::LinkItem>(&item)) {
-        for (const ast::LinkSegment& s : l->segments) {
-          local(scope, s.from, false);
-          for (const ast::Name& n : s.to) local(scope, n, false);
-        }
-      } else if (const auto* b = std::get_if<ast::BroadcastItem>(&item)) {
-        local(scope, b->from, false);
-        for (const ast::Name& n : b->to) local(scope, n, false);
-      } else if (const auto* c = std::get_if<ast::CoupleItem>(&item)) {
-        for (const ast::Name& n : c->agents) local(scope, n, false);
-      }
-    }
-  }
-
-  void operator()(const ast::ProtocolAlias& d) {
-    def(d.name, SymbolKind::protocol, d.span);
-    use(d.base, SymbolKind::protocol);
-    ix_.alias_base_[d.name.text] = d.base.text;
-    for (const auto& [agent, robot] : d.rebinds) {
-      local(d.base.text, agent, false);  // re-scoped to the protocol that declares the agent, see finish()
-      use(robot, SymbolKind::robot);
-    }
-  }
-
-  void operator()(const ast::PartDecl& d) { def(d.name, SymbolKind::part, d.span); }
-
-  void operator()(const ast::CatalogueDecl& d) {
-    def(d.name, SymbolKind::catalogue, d.span);
-    for (const ast::CatalogueRobotItem& r : d.robots) use(r.robot, SymbolKind::robot);
-    for (const ast::CataloguePartItem& p : d.parts) use(p.resource, SymbolKind::resource);
-  }
-
-  void operator()(const ast::DesignDecl& d) {
-    for (const ast::Name& task : d.tasks) use(task, SymbolKind::protocol);
-    use(d.catalogue, SymbolKind::catalogue);
-  }
-  void operator()(const ast::ScenarioDecl& d) { def(d.name, SymbolKind::scenario, d.span); }
-
-  void operator()(const ast::ClaimDecl& d) {
-    use(d.lhs, SymbolKind::protocol);
-    use(d.rhs, SymbolKind::protocol);
-    for (const ast::CountedName& n : d.additions) use(n.name, SymbolKind::resource);
-    if (d.by_simulation) use(d.scenario, SymbolKind::scenario);
+  void claim(const ast::ClaimDecl& d) override {
     const std::string& text = sources_.file(file_).text();
     std::string written;
     if (d.span.end <= text.size() && d.span.begin < d.span.end)
@@ -117,36 +40,7 @@ class IndexBuilder {
     ix_.claims_[file_].push_back({d.span, flat});
   }
 
-  void broken(const ast::BrokenDecl& b) {
-    static constexpr SymbolKind kinds[] = {SymbolKind::resource, SymbolKind::robot, SymbolKind::skill,
-                                           SymbolKind::protocol, SymbolKind::part,  SymbolKind::scenario};
-    def(b.name, kinds[static_cast<int>(b.kind)], b.span);
-  }
-
  private:
-  DeclaredSymbol& def(const ast::Name& n, SymbolKind kind, diag::Span whole) {
-    record(n, "", true, kind);
-    auto& list = ix_.symbols_[file_];
-    list.push_back({n.text, kind, whole, n.span, {}});
-    return list.back();
-  }
-  void use(const ast::Name& n, SymbolKind expected) { record(n, "", false, expected); }
-  void local(std::string_view scope, const ast::Name& n, bool definition) {
-    record(n, scope, definition, SymbolKind::agent);
-  }
-  void record(const ast::Name& n, std::string_view scope, bool definition, SymbolKind kind) {
-    if (n.text.empty() || n.span.end <= n.span.begin) return;  // a name error recovery left empty
-    ix_.occurrences_.push_back({n.text, scope, n.span, definition, kind});
-  }
-
-  void expression(const ast::Expr& e) {
-    if (e.kind == ast::ExprKind::skill) use(e.name, SymbolKind::skill);
-    for (const auto& all : e.condition.any_of_all) {
-      for (const ast::ConditionTerm& t : all) use(t.predicate, SymbolKind::skill);
-    }
-    for (const ast::Expr& c : e.children) expression(c);
-  }
-
   SymbolIndex& ix_;
   diag::FileId file_;
   const diag::SourceManager& sources_;
@@ -155,11 +49,8 @@ class IndexBuilder {
 SymbolIndex::SymbolIndex(const std::vector<std::shared_ptr<const ast::File>>& files, const diag::SourceManager& sources)
     : files_(files) {
   for (const auto& file : files) {
-    const ast::File& f = *file;
-    IndexBuilder b(*this, f.file, sources);
-    for (const ast::Declaration& d : f.declarations) std::visit(b, d);
-    for (const ast::Import& imp : f.broken_imports) b(imp);
-    for (const ast::BrokenDecl& d : f.broken) b.broken(d);
+    IndexBuilder b(*this, file->file, sources);
+    walk_names(*file, b);
   }
   // An alias re-binds agents of its base, which may itself be an alias: scope them to the protocol that
   // declares them (the chain is cut at a repeat, so a cyclic alias, already an error, cannot loop).

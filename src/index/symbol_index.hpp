@@ -11,11 +11,9 @@
 #include <vector>
 
 #include "ast/declarations.hpp"
+#include "index/name_walk.hpp"
 
 namespace iinv::index {
-
-enum class SymbolKind { resource, robot, skill, protocol, part, scenario, agent, catalogue };
-const char* symbol_kind_name(SymbolKind k);
 
 /// One occurrence of a name. `scope` is the protocol for an agent, empty for a global name.
 // `name` and `scope` view the syntax trees' names, which the index keeps alive: a wide spec has several

@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include "calculus/signature.hpp"
-#include "index/symbol_index.hpp"
 #include "lint/lint.hpp"
 #include "lint/root_file.hpp"
 
@@ -24,17 +23,17 @@ std::set<calc::ResourceId> covered(const calc::AgentSignature& a) {
 }
 
 // Where each agent is declared, by protocol and name (an agent that came from a re-binding has none).
-std::map<std::pair<std::string_view, std::string_view>, diag::Span> agent_spans(const index::SymbolIndex& names) {
+std::map<std::pair<std::string_view, std::string_view>, diag::Span> agent_spans(const index::NameUses& names) {
   std::map<std::pair<std::string_view, std::string_view>, diag::Span> spans;
-  for (const index::Occurrence& o : names.occurrences()) {
-    if (o.definition && o.kind == index::SymbolKind::agent) spans.emplace(std::make_pair(o.scope, o.name), o.span);
+  for (const auto& [name, uses] : names.names()) {
+    if (!name.first.empty() && uses.declared_at) spans.emplace(name, *uses.declared_at);
   }
   return spans;
 }
 
 }  // namespace
 
-void idle_resources(const index::SymbolIndex& names, const elab::LoadedProgram& loaded, const elab::Model& model,
+void idle_resources(const index::NameUses& names, const elab::LoadedProgram& loaded, const elab::Model& model,
                     diag::Diagnostics& diags) {
   if (loaded.files.empty()) return;
   const diag::FileId root = root_file(loaded);

@@ -6,17 +6,17 @@
 #include "diag/diagnostics.hpp"
 #include "elab/loader.hpp"
 #include "elab/model.hpp"
-#include "index/symbol_index.hpp"
+#include "index/name_uses.hpp"
 
 namespace iinv::lint {
 
 /// W0611: names the root file declares and nothing uses, in a file that states claims or designs (a file
 /// without them is a library, whose every name is for its importers).
-void unused_declarations(const index::SymbolIndex& names, const elab::LoadedProgram& loaded, const elab::Model& model,
+void unused_declarations(const index::NameUses& names, const elab::LoadedProgram& loaded, const elab::Model& model,
                          diag::Diagnostics& diags);
 
 /// W0612: an agent of the root file whose robot carries resources that no least cover of its demand uses.
-void idle_resources(const index::SymbolIndex& names, const elab::LoadedProgram& loaded, const elab::Model& model,
+void idle_resources(const index::NameUses& names, const elab::LoadedProgram& loaded, const elab::Model& model,
                     diag::Diagnostics& diags);
 
 /// W0613: a claim of the root file that holds whatever the calculus says: both sides the same.
@@ -28,9 +28,9 @@ struct LintOptions {
   bool pedantic = false;
 };
 
-/// Every lint the options ask for. `names` is the index of `loaded`'s files, built once for all of them.
-void lint_program(const index::SymbolIndex& names, const elab::LoadedProgram& loaded, const elab::Model& model,
-                  diag::Diagnostics& diags, const LintOptions& options = {});
+/// Every lint the options ask for (the names of `loaded`'s files are counted once for all of them).
+void lint_program(const elab::LoadedProgram& loaded, const elab::Model& model, diag::Diagnostics& diags,
+                  const LintOptions& options = {});
 
 /// Drops the warnings that an `# iinv: allow(CODE[, CODE...])` comment on their line, or the line above,
 /// names. Errors are never silenced.

@@ -19,8 +19,9 @@ void trivial_claims(const elab::LoadedProgram& loaded, const elab::Model& model,
   }
 }
 
-void lint_program(const index::SymbolIndex& names, const elab::LoadedProgram& loaded, const elab::Model& model,
-                  diag::Diagnostics& diags, const LintOptions& options) {
+void lint_program(const elab::LoadedProgram& loaded, const elab::Model& model, diag::Diagnostics& diags,
+                  const LintOptions& options) {
+  const index::NameUses names(loaded.files);
   unused_declarations(names, loaded, model, diags);
   if (options.pedantic) idle_resources(names, loaded, model, diags);
   trivial_claims(loaded, model, diags);

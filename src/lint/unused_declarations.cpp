@@ -1,10 +1,5 @@
-#include <map>
-#include <string_view>
-#include <utility>
-
 #include <fmt/format.h>
 
-#include "index/symbol_index.hpp"
 #include "lint/lint.hpp"
 #include "lint/root_file.hpp"
 
@@ -28,20 +23,19 @@ bool used_in_specs(index::SymbolKind k) {
 
 }  // namespace
 
-void unused_declarations(const index::SymbolIndex& names, const elab::LoadedProgram& loaded, const elab::Model& model,
+void unused_declarations(const index::NameUses& names, const elab::LoadedProgram& loaded, const elab::Model& model,
                          diag::Diagnostics& diags) {
   if (loaded.files.empty()) return;
   const diag::FileId root = root_file(loaded);
   if (!states_goals(model, root)) return;
-  // Occurrences per scope and name in one pass (references_of per name would be quadratic on large specs).
-  std::map<std::pair<std::string_view, std::string_view>, std::size_t> occurrences;
-  for (const index::Occurrence& o : names.occurrences()) ++occurrences[{o.scope, o.name}];
-  for (const index::Occurrence& o : names.occurrences()) {
-    if (!o.definition || o.span.file != root || !o.kind || !used_in_specs(*o.kind)) continue;
-    if (occurrences[{o.scope, o.name}] > 1) continue;
+  for (const auto& [name, uses] : names.names()) {
+    // Used nowhere: its declaration is its only occurrence (a name declared twice is an error already).
+    if (uses.occurrences > 1 || !uses.first_is_definition || uses.first.file != root || !used_in_specs(uses.first_kind))
+      continue;
     diags
-        .warning(o.span, "W0611",
-                 fmt::format("{} '{}' is declared but never used", index::symbol_kind_name(*o.kind), o.name))
+        .warning(
+            uses.first, "W0611",
+            fmt::format("{} '{}' is declared but never used", index::symbol_kind_name(uses.first_kind), name.second))
         .help = "remove it, use it in a claim, or move it to a library file (a file without claims)";
   }
 }
