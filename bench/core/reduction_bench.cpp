@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <set>
 
@@ -39,13 +41,27 @@ const ReductionShape shapes[] = {
     {90, 18, 30000, 34, 10, 5, 6, 2, 3, 22, 0.5},  {45, 9, 6000, 20, 14, 3, 5, 2, 4, 14, 0.6},
 };
 
+// IINV_REDUCTION_BENCH_ONLY=N runs only instance N, and IINV_BENCH_SPECS=DIR saves each instance's spec there
+// as reduction-N.iinv: for profiling one instance, or racing another solver on the same files.
+bool skipped(std::size_t instance) {
+  const char* only = std::getenv("IINV_REDUCTION_BENCH_ONLY");
+  return only && *only && std::to_string(instance) != only;
+}
+void save_spec(std::size_t instance, const std::string& text) {
+  const char* dir = std::getenv("IINV_BENCH_SPECS");
+  if (dir && *dir) std::ofstream(fmt::format("{}/reduction-{}.iinv", dir, instance)) << text;
+}
+
 void reductions(benchmark::State& state) {
   double worst_ratio = 0, worst_all_ratio = 0, prover_total = 0, cbc_total = 0;
   int instances = 0;
   for (auto _ : state) {
     for (std::size_t i = 0; i < std::size(shapes); ++i) {
+      if (skipped(i)) continue;
       const ReductionShape& s = shapes[i];
-      driver::CheckedProgram p = driver::load_text("reduction.iinv", reduction_spec(2000 + i, s));
+      const std::string text = reduction_spec(2000 + i, s);
+      save_spec(i, text);
+      driver::CheckedProgram p = driver::load_text("reduction.iinv", text);
       if (p.input_errors()) disagree(fmt::format("instance {}: the generated spec has input errors", i));
       const calc::ResourceTable& r = p.model.resources;
       const calc::Protocol mission = *p.model.side("mission");

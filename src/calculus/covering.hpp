@@ -80,6 +80,23 @@ class DenseCovering {
   /// The price bound alone (at most lower_bound): for a search whose prices nearly always beat counting,
   /// where counting costs more than finding the prices.
   std::uint64_t price_bound(const PartialAssignment& partial, const ResourceCounts& prices) const;
+  /// What the price bound computes from the prices alone: every cover's price, and the free supply's. A
+  /// search prices most nodes with their parent's prices, so it builds this once for many nodes.
+  class PriceTable {
+   public:
+    const ResourceCounts& prices() const { return prices_; }
+
+   private:
+    friend class DenseCovering;
+    __extension__ using Sum = __int128;  // as the bound adds up prices times counts
+    ResourceCounts prices_;
+    bool usable_ = false;  // prices the bound accepts (price_error is empty)
+    Sum supply_ = 0;
+    std::vector<std::vector<Sum>> cover_;  // group -> cover -> price
+  };
+  PriceTable price_table(const ResourceCounts& prices) const;
+  /// price_bound(partial, table.prices()), the same number.
+  std::uint64_t price_bound(const PartialAssignment& partial, const PriceTable& table) const;
   /// Prices for the price bound found by `iterations` steps of a subgradient ascent from `start`: cheap,
   /// near the LP's duals but not always at them. The prover's choice; nothing is proved with the method.
   ResourceCounts ascent_prices(const PartialAssignment& partial, const ResourceCounts& start, int iterations) const;
@@ -114,6 +131,9 @@ class DenseCovering {
   std::int64_t counting_bound(const PartialAssignment& partial) const;
   std::int64_t priced_bound(const PartialAssignment& partial, const ResourceCounts& prices) const;
   std::int64_t priced_dense(const PartialAssignment& partial, const std::vector<std::int64_t>& price,
+                            std::vector<std::array<std::int64_t, 2>>* units) const;
+  void fill_table(const std::vector<std::int64_t>& price, PriceTable& table) const;
+  std::int64_t priced_dense(const PartialAssignment& partial, const PriceTable& table,
                             std::vector<std::array<std::int64_t, 2>>* units) const;
   std::int64_t class_increment(const std::vector<std::array<std::int64_t, 2>>& used, int pool,
                                const std::vector<std::vector<Entry>>& group_covers,

@@ -12,6 +12,12 @@ namespace {
 // Sums of prices times counts: prices and counts may come from an untrusted certificate, so they are
 // added up in 128 bits, where no product of two 64-bit numbers overflows.
 __extension__ using Wide = __int128;
+
+// The price bound is price_scale times a measure, which is a whole number.
+std::int64_t rounded_up(std::int64_t total) {
+  if (total <= 0) return 0;
+  return total / price_scale + (total % price_scale != 0);
+}
 }  // namespace
 
 std::string DenseCovering::price_error(const ResourceCounts& prices) const {
@@ -41,9 +47,29 @@ std::string DenseCovering::price_error(const ResourceCounts& prices) const {
 // `units`, when asked, receives the usage (per pool) of the greedy's assignment, which completes `partial`.
 std::int64_t DenseCovering::priced_dense(const PartialAssignment& partial, const std::vector<std::int64_t>& price,
                                          std::vector<std::array<std::int64_t, 2>>* units) const {
-  Wide total = 0;
-  for (std::size_t t = 0; t < price.size(); ++t) total -= static_cast<Wide>(price[t]) * free_supply(t);
-  if (units) units->assign(price.size(), {0, 0});
+  PriceTable table;
+  fill_table(price, table);
+  return priced_dense(partial, table, units);
+}
+
+void DenseCovering::fill_table(const std::vector<std::int64_t>& price, PriceTable& table) const {
+  table.supply_ = 0;
+  for (std::size_t t = 0; t < price.size(); ++t) table.supply_ += static_cast<Wide>(price[t]) * free_supply(t);
+  table.cover_.assign(covers_.size(), {});
+  for (std::size_t g = 0; g < covers_.size(); ++g) {
+    table.cover_[g].reserve(covers_[g].size());
+    for (const auto& cover : covers_[g]) {
+      Wide sum = 0;
+      for (const Entry& e : cover) sum += static_cast<Wide>(price[e.type]) * e.count;
+      table.cover_[g].push_back(sum);
+    }
+  }
+}
+
+std::int64_t DenseCovering::priced_dense(const PartialAssignment& partial, const PriceTable& table,
+                                         std::vector<std::array<std::int64_t, 2>>* units) const {
+  Wide total = -table.supply_;
+  if (units) units->assign(types_.size(), {0, 0});
   struct Open {
     Wide price;
     std::int64_t room;
@@ -56,11 +82,7 @@ std::int64_t DenseCovering::priced_dense(const PartialAssignment& partial, const
     const std::vector<CountInterval> none;
     const auto& decided = g < partial.size() ? partial[g] : none;
     const std::size_t first_undecided = std::min(decided.size(), group_covers.size());
-    auto cover_price = [&](std::size_t c) {
-      Wide sum = 0;
-      for (const Entry& e : group_covers[c]) sum += static_cast<Wide>(price[e.type]) * e.count;
-      return sum;
-    };
+    const std::vector<Wide>& cover_price = table.cover_[g];
     auto take = [&](std::size_t c, std::int64_t agents) {
       if (!units || agents == 0) return;
       for (const Entry& e : group_covers[c]) (*units)[e.type][problem_.groups[g].pool] += e.count * agents;
@@ -70,7 +92,7 @@ std::int64_t DenseCovering::priced_dense(const PartialAssignment& partial, const
     for (std::size_t c = 0; c < first_undecided; ++c) {
       const auto lo = static_cast<std::int64_t>(decided[c].lo);
       const auto hi = static_cast<std::int64_t>(decided[c].hi);
-      const Wide p = cover_price(c);
+      const Wide p = cover_price[c];
       total += p * lo;
       take(c, lo);
       left -= lo;
@@ -79,7 +101,7 @@ std::int64_t DenseCovering::priced_dense(const PartialAssignment& partial, const
     std::size_t cheapest = group_covers.size();
     Wide cheapest_price = 0;
     for (std::size_t c = first_undecided; c < group_covers.size(); ++c) {
-      const Wide p = cover_price(c);
+      const Wide p = cover_price[c];
       if (cheapest == group_covers.size() || p < cheapest_price) cheapest_price = p, cheapest = c;
     }
     if (left <= 0) continue;
@@ -107,9 +129,23 @@ std::int64_t DenseCovering::priced_bound(const PartialAssignment& partial, const
   if (prices.empty() || !price_error(prices).empty()) return 0;
   std::vector<std::int64_t> price(types_.size(), 0);
   for (const auto& [id, numerator] : prices) price[*type_of(id)] = static_cast<std::int64_t>(numerator);
-  const std::int64_t total = priced_dense(partial, price, nullptr);
-  if (total <= 0) return 0;
-  return total / price_scale + (total % price_scale != 0);  // the measure is a whole number
+  return rounded_up(priced_dense(partial, price, nullptr));
+}
+
+DenseCovering::PriceTable DenseCovering::price_table(const ResourceCounts& prices) const {
+  PriceTable table;
+  table.prices_ = prices;
+  table.usable_ = !prices.empty() && price_error(prices).empty();
+  if (!table.usable_) return table;
+  std::vector<std::int64_t> price(types_.size(), 0);
+  for (const auto& [id, numerator] : prices) price[*type_of(id)] = static_cast<std::int64_t>(numerator);
+  fill_table(price, table);
+  return table;
+}
+
+std::uint64_t DenseCovering::price_bound(const PartialAssignment& partial, const PriceTable& table) const {
+  if (!table.usable_) return 0;
+  return static_cast<std::uint64_t>(rounded_up(priced_dense(partial, table, nullptr)));
 }
 
 // The larger of two true bounds: the counting bound (exact when every count is fixed) and the price bound.

@@ -76,7 +76,7 @@ class Bounder {
     if (counting) out.bound = dense_.lower_bound(partial);
     if (out.bound >= enough || (dense_.unit_weights() && !use_lp_)) return out;
     auto consider = [&](calc::ResourceCounts prices) {
-      const std::uint64_t b = counting ? dense_.lower_bound(partial, prices) : dense_.price_bound(partial, prices);
+      const std::uint64_t b = counting ? dense_.lower_bound(partial, prices) : dense_.price_bound(partial, table(prices));
       if (b > out.bound) {
         out.bound = b;
         out.prices = std::move(prices);
@@ -132,9 +132,17 @@ class Bounder {
   bool uses_lp() const { return use_lp_; }
 
  private:
+  // The cover prices of the prices last used: a child is priced with its parent's prices nearly always,
+  // and pricing every cover again was most of a large search's time.
+  const DenseCovering::PriceTable& table(const calc::ResourceCounts& prices) {
+    if (!table_ || table_->prices() != prices) table_ = dense_.price_table(prices);
+    return *table_;
+  }
+
   static constexpr int root_iterations = 500;
   static constexpr int node_iterations = 40;
   const DenseCovering& dense_;
+  std::optional<DenseCovering::PriceTable> table_;
   bool use_lp_ = false;
   std::optional<LpRelaxation> lp_;
   std::optional<calc::ResourceCounts> root_prices_;
