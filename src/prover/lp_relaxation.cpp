@@ -82,7 +82,7 @@ LpSolution LpRelaxation::solve(const calc::PartialAssignment& partial) {
       }
     }
   }
-  model_->dual();
+  model_->dual(0, 1);  // keep the work areas between solves: a search solves thousands of nearby LPs
   LpSolution out;
   if (!model_->isProvenOptimal()) {
     out.infeasible = model_->isProvenPrimalInfeasible();
