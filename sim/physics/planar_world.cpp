@@ -103,9 +103,13 @@ RobotId PlanarWorld::add_robot(const RobotSpec& spec, Pose2 pose) {
     throw std::invalid_argument("add_robot: mass and radius must be positive");
   Robot robot;
   robot.spec = spec;
-  auto cylinder = std::make_unique<btCylinderShapeZ>(btVector3(spec.radius, spec.radius, spec.height / 2.0));
-  btCollisionShape* shape = cylinder.get();
-  robot.shapes.push_back(std::move(cylinder));
+  // The round base as a sphere at mid-height (z = height / 2, where boxes of the same height have theirs and
+  // walls span it): with z locked, its contacts with vertical faces, edges and other robots lie where the
+  // upright cylinder's would, in the plane, but Bullet finds them analytically (sphere-box, sphere-sphere)
+  // rather than by GJK, one point per planar contact (tests/sim/physics_test.cpp, Contacts).
+  auto base = std::make_unique<btSphereShape>(spec.radius);
+  btCollisionShape* shape = base.get();
+  robot.shapes.push_back(std::move(base));
   if (spec.bumper == BumperShape::flat) {
     // A plate across the full diameter whose front face is a line at x = radius + thickness/2.
     auto plate =

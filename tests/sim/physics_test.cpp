@@ -95,6 +95,31 @@ TEST(FloorFriction, RobotPushThroughCentreTranslates) {
   EXPECT_NEAR(pose.theta, 0.0, radians(0.5));
 }
 
+// The round base meets a flat face at one point: the tangent point of a circle of radius r on a line, at
+// the robot's heading from its centre, r = 0.15 m in front of it, at the shared mid-height z = 0.15 m (both
+// bodies stand on the floor with height 0.30 m), and the manifold holds that one point.
+TEST(Contacts, RoundRobotTouchesFaceAtOnePointAtMidHeight) {
+  PlanarWorld world(0.002);
+  const BoxSpec box = test_box();
+  world.add_box(box, {0, 0, 0});
+  RobotSpec robot;
+  const RobotId pusher = world.add_robot(robot, {0, -box.length / 2 - robot.radius - 0.01, std::numbers::pi / 2});
+  world.wheels(pusher).drive(0.2);
+  world.wheels(pusher).hold_heading();
+  for (int i = 0; i < 500; ++i) world.step();
+  const btDispatcher& dispatcher = *world.bullet().getDispatcher();
+  ASSERT_EQ(dispatcher.getNumManifolds(), 1);
+  const btPersistentManifold* manifold = const_cast<btDispatcher&>(dispatcher).getManifoldByIndexInternal(0);
+  ASSERT_EQ(manifold->getNumContacts(), 1);
+  const btManifoldPoint& point = manifold->getContactPoint(0);
+  const Pose2 pose = world.robot_pose(pusher);
+  const btVector3 on_robot =
+      manifold->getBody0() == &world.robot_body(pusher) ? point.getPositionWorldOnA() : point.getPositionWorldOnB();
+  EXPECT_NEAR(on_robot.x(), pose.x + robot.radius * std::cos(pose.theta), 2e-3);
+  EXPECT_NEAR(on_robot.y(), pose.y + robot.radius * std::sin(pose.theta), 2e-3);
+  EXPECT_NEAR(on_robot.z(), robot.height / 2.0, 1e-9);
+}
+
 // An offset push: a frictionless point pusher at (d, -l/2) moving along +y at speed v. Quasi-statically the
 // box rotates counter-clockwise (the push's moment d F > 0) about the centre of rotation (-c, 0) at which the
 // limit surface's wrench has moment arm d; the pusher's point then moves at omega (d + c) along y, so
