@@ -9,9 +9,11 @@
 namespace iinv::sim {
 namespace {
 
-// The 51x58 cm 3 kg box on R = 1 m. Turning it needs a lateral push at its front of about
-// M / (w/2) with M = mu_floor m g (w^2 + l^2) / (12 R) = 0.35 * 29.4 * 0.59 / 12 = 0.51 N m, so
-// about 2 N; the Steerer's bumper friction can give at most mu_contact * F.
+// The 51x58 cm 3 kg box on R = 1 m (docs/simulator.md, "What the pair's kinematics decide"). The pair turns
+// like a car whose rear axle is the Pusher, so the box crabs and the Steerer must pull its front inward
+// with f = mu_floor m g (d/2 + w/12) / R, d = w/2 + r = 0.405 m: 2.16-2.88 N for mu_floor 0.30-0.40. The
+// round bumper, turned phi ~ 41 deg from the face (asin(L/R) = 54 deg for a rigid car), gives at most
+// mu_c F / (cos phi - mu_c sin phi) for mu_c 0.6-0.8.
 ArcResult arc(double steerer_backdrive, double cap) {
   PusherSteererSettings settings;
   settings.steerer_backdrive_force = steerer_backdrive;
@@ -20,13 +22,14 @@ ArcResult arc(double steerer_backdrive, double cap) {
 }
 
 TEST(PusherSteererArc, SteererWithGearedBackdriveCarriesBoxHalfACircle) {
-  // F = 3 N: mu F = 1.8-2.4 N covers the ~2 N; the paper carries this box for hundreds of degrees.
+  // F = 3 N: at least 0.6 * 3 / (0.755 - 0.6 * 0.656) = 5.0 N, above the 2.88 N at most needed.
   const ArcResult result = arc(3.0, 180.0);
   EXPECT_TRUE(result.capped) << result.degrees;
 }
 
 TEST(PusherSteererArc, SteererThatBarelyResistsLosesTheBoxBeforeHalfACircle) {
-  // F = 0.5 N: mu F <= 0.4 N, a fifth of what turning the box needs, so the contact slides off the face.
+  // F = 0.5 N: at most 0.8 * 0.5 / (0.755 - 0.8 * 0.656) = 1.7 N, below the 2.16 N at least needed, so the
+  // contact slides off the face.
   const ArcResult result = arc(0.5, 180.0);
   EXPECT_FALSE(result.capped) << result.degrees;
 }
