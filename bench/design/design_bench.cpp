@@ -87,10 +87,23 @@ std::string text(const std::vector<bench::Point>& ps) {
   return s;
 }
 
-design::DesignResult our_front(const Lab& lab) {
+// IINV_DESIGN_BENCH_REPEAT=N runs our query N times more before the timed run (for profiling one lab: the
+// profile is then mostly ours; the reported time is still one run's).
+int repeats() {
+  const char* n = std::getenv("IINV_DESIGN_BENCH_REPEAT");
+  return n && *n ? std::atoi(n) : 0;
+}
+
+design::DesignResult our_front_once(const Lab& lab) {
   prover::ProverOptions options;
   options.budget = our_budget;
   return design::run_design(lab.program.model, design::DesignQuery{"task from lab", {"task"}, "lab", {}, {}}, options);
+}
+
+design::DesignResult our_front(const Lab& lab) { return our_front_once(lab); }
+
+void profile_repeats(const Lab& lab) {
+  for (int i = 0; i < repeats(); ++i) benchmark::DoNotOptimize(our_front_once(lab).nodes);
 }
 
 // Per shape: the baseline's time and ours, summed over its instances.
@@ -127,6 +140,7 @@ void front_vs_brute_force(benchmark::State& state) {
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
         if (skipped(shape, seed)) continue;
         const Lab lab = load_lab(shape, seed, size);
+        profile_repeats(lab);
         auto start = Clock::now();
         const design::DesignResult r = our_front(lab);
         const double ours = since(start);
@@ -219,6 +233,7 @@ void front_vs_cbc(benchmark::State& state) {
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
         if (skipped(shape, seed)) continue;
         const Lab lab = load_lab(shape, seed, size);
+        profile_repeats(lab);
         auto start = Clock::now();
         const design::DesignResult r = our_front(lab);
         const double ours = since(start);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <vector>
 
 namespace iinv::design {
 
@@ -9,11 +10,20 @@ namespace {
 
 __extension__ using Wide = __int128;  // prices times counts exceed 64 bits
 
-Wide priced(const calc::ResourceCounts& prices, const calc::ResourceCounts& counts) {
+// Prices by resource id, zero where none is given: the bound prices every cover of A and every robot type,
+// and looking each entry up in the sparse prices was most of its time on labs with many covers.
+std::vector<Wide> dense_prices(const TeamProblem& p, const calc::ResourceCounts& prices) {
+  std::vector<Wide> out(p.weighted.size(), 0);
+  for (const auto& [id, numerator] : prices) {
+    if (id < out.size()) out[id] = static_cast<Wide>(numerator);
+  }
+  return out;
+}
+
+Wide priced(const std::vector<Wide>& prices, const calc::ResourceCounts& counts) {
   Wide sum = 0;
   for (const auto& [id, n] : counts) {
-    auto it = prices.find(id);
-    if (it != prices.end()) sum += static_cast<Wide>(it->second) * static_cast<Wide>(n);
+    if (id < prices.size()) sum += prices[id] * static_cast<Wide>(n);
   }
   return sum;
 }
@@ -39,12 +49,13 @@ std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRe
 std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRegion& region, std::uint64_t min_bodies,
                                               std::uint64_t max_bodies,
                                               const std::array<calc::ResourceCounts, 2>& prices) {
+  const std::array<std::vector<Wide>, 2> price = {dense_prices(p, prices[0]), dense_prices(p, prices[1])};
   // A's side: each group's agents at their cheapest cover.
   Wide value = 0;
   for (const calc::DemandGroup& g : p.base.groups) {
     Wide cheapest = -1;
     for (const calc::Cover& c : g.covers) {
-      const Wide v = priced(prices[static_cast<std::size_t>(g.pool)], c);
+      const Wide v = priced(price[static_cast<std::size_t>(g.pool)], c);
       if (cheapest < 0 || v < cheapest) cheapest = v;
     }
     if (cheapest > 0) value += cheapest * static_cast<Wide>(g.count);
@@ -56,7 +67,7 @@ std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRe
   std::vector<std::pair<Wide, std::size_t>> reduced;
   for (std::size_t r = 0; r < p.types.size(); ++r) {
     const Wide rc =
-        static_cast<Wide>(p.types[r].cost) * calc::price_scale - priced(prices[calc::on_body], p.types[r].supply);
+        static_cast<Wide>(p.types[r].cost) * calc::price_scale - priced(price[calc::on_body], p.types[r].supply);
     value += rc * static_cast<Wide>(region[r].lo);
     low_total += region[r].lo;
     high_total += region[r].hi;

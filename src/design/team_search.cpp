@@ -5,6 +5,7 @@
 
 #include "design/team_bound.hpp"
 #include "design/team_lp.hpp"
+#include "design/team_pricer.hpp"
 #include "prover/lp_relaxation.hpp"
 
 namespace iinv::design {
@@ -27,7 +28,7 @@ constexpr double integral_tolerance = 1e-6;
 class Search {
  public:
   Search(const TeamProblem& p, std::uint64_t max_bodies, prover::Budget& budget, TeamLp& lp)
-      : p_(p), max_bodies_(max_bodies), budget_(budget), lp_(lp) {
+      : p_(p), max_bodies_(max_bodies), budget_(budget), lp_(lp), pricer_(p) {
     best_.cost = p.no_team_cost;
   }
 
@@ -39,7 +40,9 @@ class Search {
       if (previous.team[r] == 0) continue;
       Team t = previous.team;
       --t[r];
-      if (!admissible(t)) continue;
+      if (!admissible(t) || !calc::assignment_shape_ok(p_.base, previous.installation) ||
+          !improves(t, p_.robot_cost(t) + pricer_.additions_cost(t, previous.installation)))
+        continue;
       const calc::CoveringProblem problem = problem_with_team(p_, t);
       const calc::DenseCovering dense(p_.weighted, problem, calc::Measure{});
       offer(t, problem, dense, previous.installation);
@@ -71,13 +74,16 @@ class Search {
              const calc::Assignment& x) {
     if (!admissible(t) || !calc::assignment_shape_ok(problem, x)) return;
     const std::uint64_t cost = p_.robot_cost(t) + dense.value(x);
-    const bool better = cost < best_.cost || (cost == best_.cost && best_.cost < p_.no_team_cost &&
-                                              TeamProblem::bodies(t) < TeamProblem::bodies(best_.team));
-    if (!better) return;
+    if (!improves(t, cost)) return;
     best_.cost = cost;
     best_.team = t;
     best_.additions = calc::additions_needed(problem, x);
     best_.installation = x;
+  }
+
+  bool improves(const Team& t, std::uint64_t cost) const {
+    return cost < best_.cost || (cost == best_.cost && best_.cost < p_.no_team_cost &&
+                                 TeamProblem::bodies(t) < TeamProblem::bodies(best_.team));
   }
 
   // The LP's body counts rounded up (more supply, the likelier to serve), put within the region and the
@@ -101,10 +107,14 @@ class Search {
       while (total > max_bodies_ && t[*it] > region[*it].lo) --t[*it], --total;
     }
     if (!admissible(t)) return;
+    // The team's covering problem has A's groups (only what is available differs): the rounding and a
+    // first price need only the base problem; the team's own problem prices a candidate that improves.
+    const calc::PartialAssignment nothing_decided(p_.base.groups.size());
+    const calc::Assignment x = prover::round_to_assignment(p_.base, nothing_decided, lp.covers);
+    if (!calc::assignment_shape_ok(p_.base, x) || !improves(t, p_.robot_cost(t) + pricer_.additions_cost(t, x))) return;
     const calc::CoveringProblem problem = problem_with_team(p_, t);
     const calc::DenseCovering dense(p_.weighted, problem, calc::Measure{});
-    const calc::PartialAssignment nothing_decided(problem.groups.size());
-    offer(t, problem, dense, prover::round_to_assignment(problem, nothing_decided, lp.covers));
+    offer(t, problem, dense, x);
   }
 
   TeamNode leaf(TeamNode::Kind kind, std::uint64_t bound, const std::array<calc::ResourceCounts, 2>& prices = {}) {
@@ -214,6 +224,7 @@ class Search {
   std::uint64_t max_bodies_;
   prover::Budget& budget_;
   TeamLp& lp_;
+  TeamPricer pricer_;
   LeastTeam best_;
   std::uint64_t nodes_ = 0;
 };

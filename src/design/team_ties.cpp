@@ -5,10 +5,13 @@
 
 #include "design/team_bound.hpp"
 #include "design/team_lp.hpp"
+#include "prover/lp_relaxation.hpp"
 
 namespace iinv::design {
 
 namespace {
+
+constexpr double integral_tolerance = 1e-6;
 
 class TieSearch {
  public:
@@ -42,7 +45,11 @@ class TieSearch {
     region[n.type] = whole;
   }
 
-  void node(TeamRegion& region, const std::array<calc::ResourceCounts, 2>& parent_prices = {}) {
+  // `parent`: the parent's LP solution when it lies within this region. It is then this region's LP
+  // optimum too (a restriction that keeps the optimum), so solving again could neither prune (its bound is
+  // the parent's, at most the cost) nor guide the split differently: it is reused.
+  void node(TeamRegion& region, const std::array<calc::ResourceCounts, 2>& parent_prices = {},
+            const TeamLpSolution* parent = nullptr) {
     if (!budget_.spend()) return;
     // The parent's prices bound a child too (any prices do): many regions close without an LP.
     if (!parent_prices[0].empty() || !parent_prices[1].empty()) {
@@ -50,30 +57,38 @@ class TieSearch {
       if (!inherited || *inherited > cost_) return;
     }
     // The body count pinned: the LP and the bound see only teams of exactly the point's size.
-    const TeamLpSolution lp = lp_.solve(region, bodies_, bodies_);
+    TeamLpSolution fresh;
+    if (!parent) fresh = lp_.solve(region, bodies_, bodies_);
+    const TeamLpSolution& lp = parent ? *parent : fresh;
     std::array<calc::ResourceCounts, 2> prices;
     if (lp.solved) prices = lp.prices;
-    const auto bound = team_price_bound(p_, region, bodies_, bodies_, prices);
-    if (!bound || *bound > cost_) return;  // nothing here, or everything here is dearer
+    if (!parent) {
+      const auto bound = team_price_bound(p_, region, bodies_, bodies_, prices);
+      if (!bound || *bound > cost_) return;  // nothing here, or everything here is dearer
+    }
     std::size_t type = region.size();
     for (std::size_t r = 0; r < region.size(); ++r) {
       const bool open = region[r].lo < region[r].hi;
       if (open && (type == region.size() || region[r].hi - region[r].lo > region[type].hi - region[type].lo)) type = r;
     }
-    if (type == region.size()) return single(region);
+    if (type == region.size()) return single(region, lp);
     const calc::CountInterval whole = region[type];
     const double at = lp.solved ? std::floor(lp.bodies[type]) : static_cast<double>(whole.lo);
     const std::uint64_t v = std::clamp(static_cast<std::uint64_t>(std::max(0.0, at)), whole.lo, whole.hi - 1);
     for (const calc::CountInterval c : {calc::CountInterval{whole.lo, v}, calc::CountInterval{v + 1, whole.hi}}) {
       region[type] = c;
-      node(region, prices);
+      const bool keeps_optimum = lp.solved && lp.bodies[type] >= static_cast<double>(c.lo) - integral_tolerance &&
+                                 lp.bodies[type] <= static_cast<double>(c.hi) + integral_tolerance;
+      node(region, prices, keeps_optimum ? &lp : nullptr);
       if (budget_.exhausted) break;
     }
     region[type] = whole;
   }
 
   // One team: it ties when some assignment's additions cost at most what the point leaves after its robots.
-  void single(const TeamRegion& region) {
+  // The region's LP covers, rounded, are tried first: an assignment within the cost is a tie without a
+  // search (the point is proved, so it costs exactly the point's cost).
+  void single(const TeamRegion& region, const TeamLpSolution& lp) {
     Team t;
     for (const calc::CountInterval& c : region) t.push_back(c.lo);
     if (TeamProblem::bodies(t) != bodies_) return;
@@ -85,12 +100,20 @@ class TieSearch {
     if (robots > cost_) return;
     const calc::CoveringProblem problem = problem_with_team(p_, t);
     const calc::DenseCovering dense(p_.weighted, problem, calc::Measure{});
+    if (lp.solved) {
+      const calc::PartialAssignment nothing_decided(problem.groups.size());
+      calc::Assignment x = prover::round_to_assignment(problem, nothing_decided, lp.covers);
+      if (calc::assignment_shape_ok(problem, x) && robots + dense.value(x) <= cost_)
+        return tie(t, problem, std::move(x));
+    }
     const prover::LowerBoundProof proof = prover::prove_lower_bound(dense, cost_ - robots + 1, budget_);
     if (proof.status != prover::LowerBoundProof::Status::counterexample) return;
+    tie(t, problem, proof.counterexample);
+  }
+
+  void tie(const Team& t, const calc::CoveringProblem& problem, calc::Assignment x) {
     ++out_.count;
-    if (out_.teams.size() < list_cap_) {
-      out_.teams.push_back({t, calc::additions_needed(problem, proof.counterexample), proof.counterexample});
-    }
+    if (out_.teams.size() < list_cap_) out_.teams.push_back({t, calc::additions_needed(problem, x), std::move(x)});
   }
 
   const TeamProblem& p_;
