@@ -28,7 +28,8 @@ const auto catalogue_part_def = annotated[kw("resource") > resource_name[assign(
 const auto set_broadcast = [](auto& ctx) { x3::_val(ctx).broadcast = true; };
 const auto catalogue_channel_attribute =
     (kw("bits") > prim::count[append_number(&ast::CatalogueChannelItem::bits)]) |
-    (kw("cost") > prim::count[append_number(&ast::CatalogueChannelItem::cost)]);
+    (kw("cost") > prim::count[append_number(&ast::CatalogueChannelItem::cost)]) |
+    (prim::kw_name("limit") > prim::count[append_number(&ast::CatalogueChannelItem::limit)]);
 const auto catalogue_channel_def =
     annotated[(kw("link") | kw("broadcast")[set_broadcast]) > *catalogue_channel_attribute > ';'];
 const auto catalogue_entry = catalogue_robot[append(&ast::CatalogueDecl::robots)] |
@@ -37,8 +38,8 @@ const auto catalogue_entry = catalogue_robot[append(&ast::CatalogueDecl::robots)
 const auto catalogue_decl_def = annotated[kw("catalogue") > catalogue_name[assign(&ast::CatalogueDecl::name)] > '{' >
     *recovering[catalogue_entry] >
     named(lit('}'),
-          "a catalogue entry (`robot NAME cost N [limit M];`, `resource NAME cost N;`, `link bits N cost C;` or "
-          "`broadcast bits N cost C;`) or '}'")];
+          "a catalogue entry (`robot NAME cost N [limit M];`, `resource NAME cost N;`, `link bits N cost C [limit M];` "
+          "or `broadcast bits N cost C [limit M];`) or '}'")];
 
 const auto set_spanned = [](auto& ctx) { return std::make_pair(x3::_attr(ctx).value, x3::_attr(ctx).span); };
 const auto set_point_cost = [](auto& ctx) { x3::_val(ctx).cost = set_spanned(ctx); };

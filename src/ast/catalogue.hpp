@@ -31,6 +31,7 @@ struct CatalogueChannelItem {
   bool broadcast = false;
   std::vector<SpannedCount> bits;
   std::vector<SpannedCount> cost;
+  std::vector<SpannedCount> limit;
   Span span;
 };
 

@@ -20,8 +20,10 @@ struct ChannelPlan {
 };
 
 /// Plans by increasing cost and strictly decreasing bits; the first buys nothing (the task's own k*).
-/// Exact: a bounded knapsack over the task's channels grouped by kind and size, each carried by the
-/// cheapest offer of its kind with enough bits. nullopt (with `error`) past `plan_cap` plans.
+/// Exact: without limits, a bounded knapsack over the task's channels grouped by kind and size, each carried
+/// by the cheapest offer of its kind with enough bits; with a `limit` on some offer, every purchase within
+/// the limits, each matched largest task channel first (team_channels.cpp). An `error` past `plan_cap`
+/// plans (or too many purchases to enumerate).
 struct ChannelPlans {
   std::vector<ChannelPlan> plans;
   std::string error;

@@ -244,7 +244,7 @@ constexpr std::array<CodeInfo, 78> codes = {{
     {"E0805", "a robot or resource listed twice in one catalogue", "keep one entry per robot or resource",
      "resource motor : effector;\nrobot Lily has motor;\nskill push uses motor;\nprotocol t { agent a : Lily runs push; }\ncatalogue lab { robot Lily cost 5; robot Lily cost 6; }\n", "",
      "Each type has one price and one limit in a catalogue.", lang},
-    {"E0806", "a catalogue robot with a limit of 0", "drop the entry, or give a limit of at least 1",
+    {"E0806", "a catalogue robot or channel with a limit of 0", "drop the entry, or give a limit of at least 1",
      "resource motor : effector;\nrobot Lily has motor;\nskill push uses motor;\nprotocol t { agent a : Lily runs push; }\ncatalogue lab { robot Lily cost 5 limit 0; }\n", "",
      "A type that may be used 0 times offers nothing: leave it out.", lang},
     {"E0807", "a design names something that is not a catalogue", "name a declared catalogue after `from`",

@@ -26,13 +26,15 @@ struct CataloguePart {
   diag::Span span;
 };
 
-/// A channel a team may buy, any number of times: a link or a broadcast of `bits` bits per message, at a
-/// price per channel. A task's channel is carried by one of the same kind with at least its bits (§5.4).
+/// A channel a team may buy, any number of times (at most `limit` when given): a link or a broadcast of
+/// `bits` bits per message, at a price per channel. A task's channel is carried by one of the same kind
+/// with at least its bits (§5.4).
 struct CatalogueChannel {
   calc::Channel::Kind kind = calc::Channel::Kind::link;
   std::uint64_t bits = 0;
   std::uint64_t cost = 0;
   diag::Span span;
+  std::optional<std::uint64_t> limit;
 };
 
 struct Catalogue {

@@ -24,6 +24,7 @@ void elaborate_channel(Context& ctx, const ast::CatalogueDecl& c, const ast::Cat
   const char* kind = ch.broadcast ? "broadcast" : "link";
   const auto bits = single(ctx, ch.bits, "bits");
   const auto cost = single(ctx, ch.cost, "cost");
+  const auto limit = single(ctx, ch.limit, "limit");
   if (!bits) {
     diag::Diagnostic& d = ctx.diags.error(ch.span, "E0811", fmt::format("a catalogue {} without `bits`", kind));
     d.help = fmt::format("give the bits of one message it carries: `{} bits N cost C;`", kind);
@@ -40,10 +41,15 @@ void elaborate_channel(Context& ctx, const ast::CatalogueDecl& c, const ast::Cat
     diag::Diagnostic& d = ctx.diags.error(
         ch.span, "E0805", fmt::format("'{} bits {}' is listed twice in catalogue '{}'", kind, *bits, c.name.text));
     d.notes.push_back({other.span, "first listed here"});
-    d.help = "offer each kind and size of channel once; a team may buy any number of them";
+    d.help = "offer each kind and size of channel once; a team may buy any number of them, up to its limit";
     return;
   }
-  out.channels.push_back({k, *bits, *cost, ch.span});
+  if (limit && *limit == 0) {
+    diag::Diagnostic& d = ctx.diags.error(ch.limit[0].second, "E0806", "a limit of 0 channels offers nothing");
+    d.help = "remove the entry, or give a limit of at least 1";
+    return;
+  }
+  out.channels.push_back({k, *bits, *cost, ch.span, limit});
 }
 
 void elaborate_catalogue(Context& ctx, const ast::CatalogueDecl& c) {

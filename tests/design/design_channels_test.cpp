@@ -41,6 +41,29 @@ TEST(DesignChannels, TheStaircaseIsTheLeastCostOfEachK) {
   EXPECT_EQ(design::cheapest_plan_within(plans.plans, 13), std::optional<std::size_t>(0));
 }
 
+TEST(DesignChannels, ALimitSendsTheRestToADearerOffer) {
+  // The task: two 1-bit links and one 3-bit link (5 bits). Offers: one 1-bit link at 1 (limit 1), 4-bit
+  // links at 3. By hand, over every purchase (a 1-bit links, b 4-bit links; the 3-bit link needs a 4-bit
+  // one, the 1-bit links take the 1-bit one first): (a, b) = (0, 0) costs 0 and carries 0; (1, 0) 1 and 1;
+  // (0, 1) 3 and 3; (1, 1) 4 and 4; (0, 2) 6 and 4 (beaten); (1, 2) 7 and 5; (0, 3) 9 and 5 (beaten).
+  // So k* = 5 - carried: (0, 5), (1, 4), (3, 2), (4, 1), (7, 0).
+  elab::CatalogueChannel one{link, 1, 1, {}, 1};
+  const auto plans = design::channel_plans({channel(link, 1, 2), channel(link, 3, 1)}, {one, {link, 4, 3, {}}});
+  ASSERT_EQ(plans.error, "");
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> steps;
+  for (const design::ChannelPlan& p : plans.plans) steps.emplace_back(p.cost, p.bits);
+  EXPECT_EQ(steps, (std::vector<std::pair<std::uint64_t, std::uint64_t>>{{0, 5}, {1, 4}, {3, 2}, {4, 1}, {7, 0}}));
+  EXPECT_EQ(design::channels_text(plans.plans.back().bought), "1 link of 1 bit, 2 links of 4 bits");
+  // Without the limit (the knapsack): the 1-bit links at 1 each, the 3-bit one on a 4-bit link at 3; the
+  // most carried for each cost is 0:0 1:1 2:1+1 3:3 4:3+1 5:3+1+1, so k* = 5 - carried.
+  const auto free =
+      design::channel_plans({channel(link, 1, 2), channel(link, 3, 1)}, {{link, 1, 1, {}}, {link, 4, 3, {}}});
+  steps.clear();
+  for (const design::ChannelPlan& p : free.plans) steps.emplace_back(p.cost, p.bits);
+  EXPECT_EQ(steps,
+            (std::vector<std::pair<std::uint64_t, std::uint64_t>>{{0, 5}, {1, 4}, {2, 3}, {3, 2}, {4, 1}, {5, 0}}));
+}
+
 TEST(DesignChannels, AChannelNoOfferCarriesStaysUnmatched) {
   // A 2-bit broadcast and only links for sale: nothing to buy, k* stays 2.
   const auto plans = design::channel_plans({channel(broadcast, 2, 1)}, {{link, 8, 1, {}}});
@@ -81,6 +104,11 @@ TEST(DesignChannels, CatalogueChannelsAreKeptAndMisusesReported) {
   EXPECT_TRUE(has_code(load("link bits 1 bits 2 cost 1;"), "E0803"));
   EXPECT_TRUE(has_code(load("link bits 1 cost 1; link bits 1 cost 2;"), "E0805"));
   EXPECT_FALSE(has_code(load("link bits 1 cost 1; broadcast bits 1 cost 2;"), "E0805"));
+  EXPECT_TRUE(has_code(load("link bits 1 cost 1 limit 0;"), "E0806"));
+  EXPECT_TRUE(has_code(load("link bits 1 cost 1 limit 1 limit 2;"), "E0803"));
+  const auto limited = load("link bits 1 cost 1 limit 2;");
+  ASSERT_FALSE(limited.input_errors());
+  EXPECT_EQ(limited.model.catalogues.at("shop").channels[0].limit, std::optional<std::uint64_t>(2));
 }
 
 struct Ring {
@@ -120,6 +148,25 @@ TEST(DesignChannels, AFrontTradesBoughtLinksAgainstBits) {
   }
   // max-bits 1 drops the point that buys nothing.
   EXPECT_EQ(points(design_ring(1).result), (std::vector<elab::FrontPoint>{{8, 1, 2}, {10, 0, 2}}));
+}
+
+TEST(DesignChannels, ALimitedLinkMakesTheLastBitDearer) {
+  // One 1-bit link at 2 for sale (limit 1), 4-bit links at 3: two bots (6) leave the ring's 2 bits; the
+  // cheap link carries one (8, 1, 2); the second bit needs a 4-bit link, 2 + 3 = 5 (11, 0, 2), against
+  // (10, 0, 2) without the limit. One 4-bit link alone (9, 1, 2) is beaten by (8, 1, 2).
+  const driver::CheckedProgram program = driver::load_text(
+      "ring.iinv",
+      std::string(ring) + "catalogue shop { robot bot cost 3; link bits 1 cost 2 limit 1; link bits 4 cost 3; }\n");
+  ASSERT_FALSE(program.input_errors());
+  const design::DesignResult r =
+      design::run_design(program.model, design::DesignQuery{"ring from shop", {"ring"}, "shop", {}, {}}, {});
+  ASSERT_FALSE(r.input_error) << r.error;
+  EXPECT_TRUE(r.certificates_ok);
+  EXPECT_EQ(points(r), (std::vector<elab::FrontPoint>{{6, 2, 2}, {8, 1, 2}, {11, 0, 2}}));
+  for (const design::FrontPoint& p : r.front) {
+    EXPECT_TRUE(p.proved);
+    EXPECT_TRUE(p.serving.kernel.accepted());
+  }
 }
 
 TEST(DesignChannels, EditedChannelEvidenceIsRejected) {
