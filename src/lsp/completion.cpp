@@ -1,5 +1,6 @@
 #include "lsp/completion.hpp"
 
+#include <algorithm>
 #include <set>
 
 #include "calculus/resources.hpp"
@@ -39,7 +40,33 @@ struct Place {
   bool keywords = true;
   bool program = false;  // in a skill expression: only its keywords apply
   std::string scope;     // the protocol around the cursor, for its agents
+  /// The words of a catalogue entry or a design declaration that fit here (offered instead of keywords).
+  std::vector<std::string> words;
 };
+
+// A catalogue's entries and a design's words (docs/language.md §11): entry keywords at an entry's start,
+// the named robot or resource after `robot` / `resource`, then the entry's attributes.
+void catalogue_place(const std::vector<std::string>& w, Place& p) {
+  using K = SymbolKind;
+  p.keywords = false;
+  const std::string first = w.empty() ? "" : w.front();
+  if (w.empty()) p.words = {"robot", "resource", "link", "broadcast"};
+  else if (first == "robot" && w.size() == 1) p.names = {K::robot};
+  else if (first == "robot") p.words = {"cost", "limit"};
+  else if (first == "resource" && w.size() == 1) p.names = {K::resource};
+  else if (first == "resource") p.words = {"cost"};
+  else if (first == "link" || first == "broadcast") p.words = {"bits", "cost", "limit"};
+}
+
+void design_place(const std::vector<std::string>& w, Place& p) {
+  using K = SymbolKind;
+  p.keywords = false;
+  auto seen = [&](const std::string& word) { return std::find(w.begin(), w.end(), word) != w.end(); };
+  if (seen(":")) p.words = {"cost", "front", "none"};
+  else if (w.back() == "from") p.names = {K::catalogue};
+  else if (seen("from")) p.words = {"max-bodies", "max-bits"};
+  else p.names = {K::protocol, K::skill}, p.words = {"from"};
+}
 
 /// The words of the statement around the cursor, from its start (after `;`, `{` or `}`) to `end`.
 std::vector<std::string> words_before(const std::string& text, std::uint32_t end, char& opener) {
@@ -88,7 +115,8 @@ std::pair<std::string, std::string> enclosing_block(const std::string& text, std
       char opener = 0;
       const auto words = words_before(text, i - 1, opener);
       for (std::size_t w = 0; w + 1 < words.size(); ++w) {
-        if (words[w] == "protocol" || words[w] == "scenario") return {words[w], words[w + 1]};
+        if (words[w] == "protocol" || words[w] == "scenario" || words[w] == "catalogue")
+          return {words[w], words[w + 1]};
         if (words[w] == "claim") return {"claim", ""};
       }
       return {};
@@ -111,6 +139,14 @@ Place place_at(const std::string& text, std::uint32_t prefix_begin) {
   if ((block == "scenario" || block == "claim") && w.empty()) {
     p.scenario_key = true;
     p.keywords = false;
+    return p;
+  }
+  if (block == "catalogue") {
+    catalogue_place(w, p);
+    return p;
+  }
+  if (!w.empty() && w.front() == "design") {
+    design_place(w, p);
     return p;
   }
   const std::string first = w.empty() ? "" : w.front();
@@ -210,7 +246,10 @@ json complete(const Analysis& a, std::uint32_t offset, const std::vector<Scenari
     return items;
   }
   std::set<std::string> offered;
+  // A place of words alone (a catalogue entry's attributes, a design's options) takes no names.
+  const bool names_here = !place.names.empty() || place.words.empty();
   for (const Occurrence& o : a.index->occurrences()) {
+    if (!names_here) break;
     if (!o.definition || !o.kind || !offer(o.name)) continue;
     if (*o.kind == SymbolKind::agent && o.scope != place.scope) continue;
     if (!place.names.empty() && !place.names.count(*o.kind)) continue;
@@ -219,6 +258,9 @@ json complete(const Analysis& a, std::uint32_t offset, const std::vector<Scenari
     // Enough to choose from; more typed letters narrow it (the reply is marked incomplete).
     if (items.size() >= max_completion_items) break;
     items.push_back(item(o.name, item_kind(*o.kind), symbol_kind_name(*o.kind), "0"));
+  }
+  for (const std::string& k : place.words) {
+    if (offer(k)) items.push_back(item(k, item_keyword, "keyword", "1"));
   }
   if (place.keywords) {
     static const std::set<std::string> program_keywords = {"repeat", "if",  "then", "else", "until",

@@ -101,6 +101,26 @@ std::string agent_hover(const elab::Model& m, const std::string& protocol, const
   return "**agent " + agent + "** of protocol " + protocol;
 }
 
+// `**catalogue lab**: ...` then one line per kind of entry, with prices and limits as declared.
+std::string catalogue_hover(const elab::Model& m, const elab::Catalogue& c) {
+  auto limit = [](const std::optional<std::uint64_t>& l) { return l ? fmt::format(" (limit {})", *l) : ""; };
+  std::string robots, parts, channels;
+  for (const elab::CatalogueRobot& r : c.robots)
+    robots += fmt::format("{}{} at {}{}", robots.empty() ? "" : ", ", r.robot, r.cost, limit(r.limit));
+  for (const elab::CataloguePart& p : c.parts)
+    parts += fmt::format("{}{} at {}", parts.empty() ? "" : ", ", m.resources[p.resource].name, p.cost);
+  for (const elab::CatalogueChannel& ch : c.channels) {
+    channels += fmt::format("{}{} of {} bit{} at {}{}", channels.empty() ? "" : ", ",
+                            ch.kind == calc::Channel::Kind::link ? "link" : "broadcast", ch.bits,
+                            ch.bits == 1 ? "" : "s", ch.cost, limit(ch.limit));
+  }
+  std::string out = fmt::format("**catalogue {}**: robot types and parts for `iinv design`", c.name);
+  if (!robots.empty()) out += "\n\nrobots: " + robots;
+  if (!parts.empty()) out += "\n\nparts: " + parts;
+  if (!channels.empty()) out += "\n\nchannels: " + channels;
+  return out;
+}
+
 }  // namespace
 
 std::optional<std::string> hover_name(const Analysis& a, const Occurrence& def) {
@@ -134,7 +154,9 @@ std::optional<std::string> hover_name(const Analysis& a, const Occurrence& def) 
       if (const elab::Scenario* s = m.scenario(name))
         return fmt::format("**scenario {}**: {} entries", name, s->settings.size());
       break;
-    case SymbolKind::catalogue: return fmt::format("**catalogue {}**: robot types and parts for `iinv design`", name);
+    case SymbolKind::catalogue:
+      if (auto it = m.catalogues.find(name); it != m.catalogues.end()) return catalogue_hover(m, it->second);
+      break;
   }
   // Declared but not elaborated (a syntax or meaning error of its own, reported there).
   return fmt::format("**{} {}** (not elaborated: see its diagnostics)", symbol_kind_name(*def.kind), name);

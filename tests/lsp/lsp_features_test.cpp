@@ -54,6 +54,17 @@ class LspFeatures : public LspTest {
     const json r = c.request("textDocument/hover", at(file, pos));
     return r["result"].is_null() ? "" : r["result"]["contents"]["value"].get<std::string>();
   }
+  // The labels completion offers in `text` (opened as `name`) at `needle`'s first occurrence plus `shift`.
+  std::set<std::string> completion_labels(LspClient& c, const std::string& name, const std::string& text,
+                                          const std::string& needle, int shift) {
+    const auto file = write(name, text);
+    c.open(file, text);
+    c.diagnostics(file);
+    const json r = c.request("textDocument/completion", at(file, position(text, needle, 0, shift)));
+    std::set<std::string> out;
+    for (const json& i : r["result"]["items"]) out.insert(i["label"]);
+    return out;
+  }
   std::filesystem::path lib_, main_;
 };
 
@@ -273,13 +284,7 @@ TEST_F(LspFeatures, DocumentAndWorkspaceSymbols) {
 TEST_F(LspFeatures, CompletionOffersWhatThePlaceExpects) {
   LspClient& c = start();
   auto labels = [&](const std::string& text, const std::string& needle, int shift) {
-    const auto file = write("c.iinv", text);
-    c.open(file, text);
-    c.diagnostics(file);
-    const json r = c.request("textDocument/completion", at(file, position(text, needle, 0, shift)));
-    std::set<std::string> out;
-    for (const json& i : r["result"]["items"]) out.insert(i["label"]);
-    return out;
+    return completion_labels(c, "c.iinv", text, needle, shift);
   };
   const auto kinds = labels("resource x : \n", ": ", 2);
   EXPECT_EQ(kinds, (std::set<std::string>{"sensor", "effector", "state", "computation", "communication", "clock",
@@ -294,6 +299,43 @@ TEST_F(LspFeatures, CompletionOffersWhatThePlaceExpects) {
                                             "until", "skip", "not", "and", "or"}));
   EXPECT_EQ(labels("import \"main.iinv\";\nprotocol q { agent a : Lily runs p", "runs p", 6),
             (std::set<std::string>{"prim-push"}));
+}
+
+TEST_F(LspFeatures, CatalogueEntriesAndDesignsAreCompletedAndCataloguesHovered) {
+  LspClient& c = start();
+  auto labels = [&](const std::string& text, const std::string& needle, int shift) {
+    return completion_labels(c, "d.iinv", text, needle, shift);
+  };
+  const std::string head = "import \"main.iinv\";\n";
+  // An entry's start: the four entry keywords (docs/language.md §11), nothing else.
+  EXPECT_EQ(labels(head + "catalogue lab { ", "{ ", 2),
+            (std::set<std::string>{"robot", "resource", "link", "broadcast"}));
+  // After `robot`: the robots (lib.iinv's Lily and Tommy); after its name: its attributes.
+  EXPECT_EQ(labels(head + "catalogue lab { robot ", "robot ", 6), (std::set<std::string>{"Lily", "Tommy"}));
+  EXPECT_EQ(labels(head + "catalogue lab { robot Lily cost 5 l", "5 l", 3), (std::set<std::string>{"limit"}));
+  EXPECT_EQ(labels(head + "catalogue lab { resource so", "resource so", 11), (std::set<std::string>{"sonar"}));
+  EXPECT_EQ(labels(head + "catalogue lab { link bits 1 ", "bits 1 ", 7),
+            (std::set<std::string>{"bits", "cost", "limit"}));
+  // A design: tasks, then `from` and the catalogues, then the options and the expectations.
+  const std::string cat = head + "catalogue lab { robot Lily cost 5; }\n";
+  EXPECT_EQ(labels(cat + "design single-robot from ", "from ", 5), (std::set<std::string>{"lab"}));
+  EXPECT_EQ(labels(cat + "design single-robot from lab max", "lab max", 7),
+            (std::set<std::string>{"max-bodies", "max-bits"}));
+  EXPECT_EQ(labels(cat + "design single-robot from lab : ", "lab : ", 6),
+            (std::set<std::string>{"cost", "front", "none"}));
+  EXPECT_EQ(labels(cat + "design single-r", "design single-r", 15), (std::set<std::string>{"single-robot"}));
+  // Hover on the catalogue's name: its entries with prices and limits, as declared.
+  const std::string text = head +
+                           "catalogue lab { robot Lily cost 5 limit 2; robot Tommy cost 4; resource sonar cost 2; "
+                           "link bits 1 cost 3 limit 1; }\n";
+  const auto file = write("h.iinv", text);
+  c.open(file, text);
+  EXPECT_EQ(c.diagnostics(file), json::array());
+  const std::string h = hover(c, file, position(text, "lab"));
+  EXPECT_NE(h.find("**catalogue lab**"), std::string::npos) << h;
+  EXPECT_NE(h.find("robots: Lily at 5 (limit 2), Tommy at 4"), std::string::npos) << h;
+  EXPECT_NE(h.find("parts: sonar at 2"), std::string::npos) << h;
+  EXPECT_NE(h.find("channels: link of 1 bit at 3 (limit 1)"), std::string::npos) << h;
 }
 
 TEST_F(LspFeatures, ClaimVerdictsArriveAsCodeLensesAndAChangeReplacesThem) {
