@@ -76,7 +76,8 @@ class Bounder {
     if (counting) out.bound = dense_.lower_bound(partial);
     if (out.bound >= enough || (dense_.unit_weights() && !use_lp_)) return out;
     auto consider = [&](calc::ResourceCounts prices) {
-      const std::uint64_t b = counting ? dense_.lower_bound(partial, prices) : dense_.price_bound(partial, table(prices));
+      const std::uint64_t b =
+          counting ? dense_.lower_bound(partial, prices) : dense_.price_bound(partial, table(prices));
       if (b > out.bound) {
         out.bound = b;
         out.prices = std::move(prices);
