@@ -69,17 +69,19 @@ TEST(ExpandInputs, DirectoriesGiveTheirSpecFilesSortedAndFilesStayAsGiven) {
   EXPECT_EQ(found[3], fs::path("given.iinv"));  // not looked at: loading reports a missing file
 }
 
+// The eye costs 1: `seeing <= blind` fails without it and holds with it (worked by hand: blind's robot has
+// the motor that both skills need, but no eye).
+const char* const eye_spec =
+    "resource motor : effector;\n"
+    "resource eye : sensor;\n"
+    "skill seeing uses motor, eye;\n"
+    "skill blind uses motor;\n"
+    "claim not seeing <=0 blind;\n"
+    "claim seeing <=0 blind + eye;\n"
+    "claim seeing <=0 blind;\n";
+
 TEST(DecideAll, ChecksEveryClaimWithTheKernelAndBindsItsSources) {
-  // The eye costs 1: `seeing <= blind` fails without it and holds with it (worked by hand: blind's robot
-  // has the motor that both skills need, but no eye).
-  CheckedProgram p = load_text("t.iinv",
-                               "resource motor : effector;\n"
-                               "resource eye : sensor;\n"
-                               "skill seeing uses motor, eye;\n"
-                               "skill blind uses motor;\n"
-                               "claim not seeing <=0 blind;\n"
-                               "claim seeing <=0 blind + eye;\n"
-                               "claim seeing <=0 blind;\n");
+  CheckedProgram p = load_text("t.iinv", eye_spec);
   ASSERT_FALSE(p.input_errors());
   decide_all(p, prover::ProverOptions{});
   ASSERT_EQ(p.claims.size(), 3u);
@@ -97,6 +99,34 @@ TEST(DecideAll, ChecksEveryClaimWithTheKernelAndBindsItsSources) {
   std::vector<CheckedProgram> one;
   one.push_back(std::move(p));
   EXPECT_EQ(exit_code(one), 1);  // the third claim is not as written
+}
+
+TEST(DecideAll, ReleasingAClaimsEvidenceKeepsWhatTheExitCodeReads) {
+  // The same three claims as above, each released as soon as it is decided (as `iinv check` does for its text
+  // report): the verdicts, the kernel's word and the exit code (1, the third is not as written) are those of
+  // the kept run; the sides, the directions and the certificate are gone.
+  CheckedProgram p = load_text("t.iinv", eye_spec);
+  ASSERT_FALSE(p.input_errors());
+  decide_all(p, prover::ProverOptions{}, [](const CheckedProgram&, CheckedClaim& c) {
+    EXPECT_FALSE(c.result.directions.empty());  // still there when the callback renders the claim
+    release_evidence(c);
+  });
+  ASSERT_EQ(p.claims.size(), 3u);
+  const Verdict verdicts[] = {Verdict::refuted, Verdict::holds, Verdict::refuted};
+  const bool as_written[] = {true, true, false};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const prover::ClaimResult& r = p.claims[i].result;
+    EXPECT_EQ(r.verdict, verdicts[i]);
+    EXPECT_EQ(r.as_written, as_written[i]);
+    EXPECT_TRUE(r.kernel.accepted());
+    EXPECT_TRUE(r.directions.empty());
+    EXPECT_FALSE(r.certificate.has_value());
+    EXPECT_EQ(r.lhs, nullptr);
+    EXPECT_EQ(r.rhs, nullptr);
+  }
+  std::vector<CheckedProgram> one;
+  one.push_back(std::move(p));
+  EXPECT_EQ(exit_code(one), 1);
 }
 
 TEST(DecideAll, DecidesNothingInAProgramWithInputErrors) {

@@ -25,6 +25,14 @@ TEST(Lint, ANameNothingUsesInASpecWithClaims) {
   EXPECT_EQ(found(base + "resource sonar : sensor;\nclaim push <=0 pull;\n"), std::vector<std::string>{"W0611 4:10"});
 }
 
+TEST(Lint, ANameUsedOnlyByAReBindingIsUsed) {
+  // Robot r2 (line 6) appears only in the re-binding of line 8, so it is used; robot r (line 5) in p's agent.
+  // Unused: the base's skill pull (line 3; only push runs) and sonar (line 4), each named once, where declared.
+  EXPECT_EQ(found(base + "resource sonar : sensor;\nrobot r has motor;\nrobot r2 has motor;\n"
+                         "protocol p { agent a : r runs push; }\nprotocol q = p with a : r2;\nclaim q <=0 p;\n"),
+            (std::vector<std::string>{"W0611 3:7", "W0611 4:10"}));
+}
+
 TEST(Lint, ALibraryWithoutClaimsIsNotLinted) { EXPECT_TRUE(found(base + "resource sonar : sensor;\n").empty()); }
 
 TEST(Lint, AnAllowCommentOnTheLineOrTheLineAboveSilencesItsCodeOnly) {
