@@ -27,8 +27,9 @@ TEST(DesignChannels, TheStaircaseIsTheLeastCostOfEachK) {
   // 4-bit links at 2, 16-bit broadcasts at 5. So a 1-bit link is carried for 1, the 2-bit one for 2 (only
   // the 4-bit offer carries it), the broadcast for 5. By hand, the most bits carried for each cost:
   // 0:0 1:1 2:2 3:1+1+1 4:1+1+2 5:8 6:8+1 7:8+2 8:8+1+2 9:8+1+1+2 10:8+1+1+1+2, so k* = 13 - carried.
-  const auto plans = design::channel_plans({channel(link, 1, 3), channel(link, 2, 1), channel(broadcast, 8, 1)},
-                                           {{link, 1, 1, {}}, {link, 4, 2, {}}, {broadcast, 16, 5, {}}});
+  const auto plans = design::channel_plans(
+      {channel(link, 1, 3), channel(link, 2, 1), channel(broadcast, 8, 1)},
+      {{link, 1, 1, {}, std::nullopt}, {link, 4, 2, {}, std::nullopt}, {broadcast, 16, 5, {}, std::nullopt}});
   ASSERT_EQ(plans.error, "");
   std::vector<std::pair<std::uint64_t, std::uint64_t>> steps;
   for (const design::ChannelPlan& p : plans.plans) steps.emplace_back(p.cost, p.bits);
@@ -48,7 +49,8 @@ TEST(DesignChannels, ALimitSendsTheRestToADearerOffer) {
   // (0, 1) 3 and 3; (1, 1) 4 and 4; (0, 2) 6 and 4 (beaten); (1, 2) 7 and 5; (0, 3) 9 and 5 (beaten).
   // So k* = 5 - carried: (0, 5), (1, 4), (3, 2), (4, 1), (7, 0).
   elab::CatalogueChannel one{link, 1, 1, {}, 1};
-  const auto plans = design::channel_plans({channel(link, 1, 2), channel(link, 3, 1)}, {one, {link, 4, 3, {}}});
+  const auto plans =
+      design::channel_plans({channel(link, 1, 2), channel(link, 3, 1)}, {one, {link, 4, 3, {}, std::nullopt}});
   ASSERT_EQ(plans.error, "");
   std::vector<std::pair<std::uint64_t, std::uint64_t>> steps;
   for (const design::ChannelPlan& p : plans.plans) steps.emplace_back(p.cost, p.bits);
@@ -56,8 +58,8 @@ TEST(DesignChannels, ALimitSendsTheRestToADearerOffer) {
   EXPECT_EQ(design::channels_text(plans.plans.back().bought), "1 link of 1 bit, 2 links of 4 bits");
   // Without the limit (the knapsack): the 1-bit links at 1 each, the 3-bit one on a 4-bit link at 3; the
   // most carried for each cost is 0:0 1:1 2:1+1 3:3 4:3+1 5:3+1+1, so k* = 5 - carried.
-  const auto free =
-      design::channel_plans({channel(link, 1, 2), channel(link, 3, 1)}, {{link, 1, 1, {}}, {link, 4, 3, {}}});
+  const auto free = design::channel_plans({channel(link, 1, 2), channel(link, 3, 1)},
+                                          {{link, 1, 1, {}, std::nullopt}, {link, 4, 3, {}, std::nullopt}});
   steps.clear();
   for (const design::ChannelPlan& p : free.plans) steps.emplace_back(p.cost, p.bits);
   EXPECT_EQ(steps,
@@ -66,7 +68,7 @@ TEST(DesignChannels, ALimitSendsTheRestToADearerOffer) {
 
 TEST(DesignChannels, AChannelNoOfferCarriesStaysUnmatched) {
   // A 2-bit broadcast and only links for sale: nothing to buy, k* stays 2.
-  const auto plans = design::channel_plans({channel(broadcast, 2, 1)}, {{link, 8, 1, {}}});
+  const auto plans = design::channel_plans({channel(broadcast, 2, 1)}, {{link, 8, 1, {}, std::nullopt}});
   ASSERT_EQ(plans.plans.size(), 1u);
   EXPECT_EQ(plans.plans[0].bits, 2u);
   EXPECT_EQ(design::cheapest_plan_within(plans.plans, 1), std::nullopt);
