@@ -18,6 +18,21 @@ const char* symbol_kind_name(SymbolKind k) {
 
 namespace {
 
+// A switch, not a table indexed by the enum: a kind added to one enum is then a compiler warning, not a
+// read past the table (as a broken catalogue once was).
+SymbolKind kind_of(ast::BrokenDecl::Kind k) {
+  switch (k) {
+    case ast::BrokenDecl::Kind::resource: return SymbolKind::resource;
+    case ast::BrokenDecl::Kind::robot: return SymbolKind::robot;
+    case ast::BrokenDecl::Kind::skill: return SymbolKind::skill;
+    case ast::BrokenDecl::Kind::protocol: return SymbolKind::protocol;
+    case ast::BrokenDecl::Kind::part: return SymbolKind::part;
+    case ast::BrokenDecl::Kind::scenario: return SymbolKind::scenario;
+    case ast::BrokenDecl::Kind::catalogue: return SymbolKind::catalogue;
+  }
+  return SymbolKind::resource;
+}
+
 class Walker {
  public:
   explicit Walker(NameVisitor& v) : v_(v) {}
@@ -103,11 +118,7 @@ class Walker {
     v_.claim(d);
   }
 
-  void broken(const ast::BrokenDecl& b) {
-    static constexpr SymbolKind kinds[] = {SymbolKind::resource, SymbolKind::robot, SymbolKind::skill,
-                                           SymbolKind::protocol, SymbolKind::part,  SymbolKind::scenario};
-    def(b.name, kinds[static_cast<int>(b.kind)], b.span);
-  }
+  void broken(const ast::BrokenDecl& b) { def(b.name, kind_of(b.kind), b.span); }
 
  private:
   static bool named(const ast::Name& n) { return !n.text.empty() && n.span.end > n.span.begin; }

@@ -33,6 +33,22 @@ TEST(FrontendProgram, NameAtAndDeclarationAtFollowTheIndex) {
   EXPECT_EQ(p.name_at(p.root_file, 20), nullptr);
 }
 
+TEST(FrontendProgram, ADeclarationBrokenAfterItsNameIsIndexedWithItsKind) {
+  // The catalogue's body does not parse (`cost` needs a number), so it is kept as a broken declaration of
+  // kind catalogue named lab: "catalogue " is 10 bytes, so lab is at bytes 10..13.
+  LoadOptions options;
+  options.keep_syntax = true;
+  const Program p = load_text("t.iinv", "catalogue lab { robot r cost ; }\n", ".", options);
+  ASSERT_TRUE(p.input_errors());
+  const index::Occurrence* lab = p.name_at(p.root_file, 11);
+  ASSERT_NE(lab, nullptr);
+  EXPECT_EQ(lab->name, "lab");
+  EXPECT_TRUE(lab->definition);
+  ASSERT_TRUE(lab->kind.has_value());
+  EXPECT_EQ(*lab->kind, index::SymbolKind::catalogue);
+  EXPECT_EQ(lab->span.begin, 10U);
+}
+
 TEST(FrontendProgram, WithoutItsSyntaxAProgramAnswersNoLookups) {
   const Program p = load_text("t.iinv", spec, ".");
   ASSERT_FALSE(p.input_errors());
