@@ -38,12 +38,13 @@ struct RobotDecl {
 };
 
 /// `skill NAME[(PARAM)] uses ...;` (primitive) or `skill NAME = EXPR;` (composite).
+/// The parameter and the body are boxed: a spec's skills are mostly primitive (see Boxed).
 struct SkillDecl {
   Name name;
-  std::optional<Name> parameter;
+  Boxed<Name> parameter;
   bool composite = false;
   std::vector<CountedName> uses;
-  Expr body;
+  Boxed<Expr> body;  // set when composite
   Span span;
 };
 
@@ -146,21 +147,23 @@ struct ScenarioDecl {
 };
 
 /// `claim [not] LHS REL[K] RHS [+ additions] [minimal];` or `claim A ~ B by simulation S { ... };`
+/// The members are ordered by size, so that no padding makes the claim, and with it every entry of a
+/// file's declaration list, larger; the scenario is boxed, as most claims are not simulation claims.
 struct ClaimDecl {
-  bool negated = false;
   Name lhs;
   Name rhs;
-  calc::Relation relation = calc::Relation::reduces;
-  std::optional<std::uint64_t> bits;
-  Span relation_span;
   std::vector<CountedName> additions;
-  Span additions_span;  // from `+` to the last addition; empty when none
-  bool minimal = false;
-  Span minimal_span;
-  bool by_simulation = false;
-  Name scenario;
   std::vector<ScenarioEntry> overrides;
+  std::optional<std::uint64_t> bits;
+  Boxed<Name> scenario;  // set when by_simulation
+  Span relation_span;
+  Span additions_span;  // from `+` to the last addition; empty when none
+  Span minimal_span;
   Span span;
+  calc::Relation relation = calc::Relation::reduces;
+  bool negated = false;
+  bool minimal = false;
+  bool by_simulation = false;
 };
 
 using Declaration = std::variant<Import, ResourceDecl, RobotDecl, SkillDecl, ProtocolDecl, ProtocolAlias, PartDecl,

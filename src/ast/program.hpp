@@ -2,6 +2,7 @@
 /// Skill expressions (docs/language.md §4) as a tree with spans.
 #include <vector>
 
+#include "ast/boxed.hpp"
 #include "ast/names.hpp"
 
 namespace iinv::ast {
@@ -24,13 +25,14 @@ enum class ExprKind { skill, skip, sequence, parallel, until, repeat, if_then_el
 /// skill: `name` and optional `label`; sequence/parallel: `children` (two or more);
 /// until: children = {body}, `condition`; repeat: children = {body};
 /// if_then_else: children = {then} or {then, else}, `condition`.
+/// The label and the condition are boxed: few nodes have them (see Boxed).
 struct Expr {
   ExprKind kind = ExprKind::skip;
   Span span;
   Name name;
-  std::optional<Name> label;
+  Boxed<Name> label;
   std::vector<Expr> children;
-  Condition condition;
+  Boxed<Condition> condition;
 };
 
 }  // namespace iinv::ast

@@ -34,6 +34,7 @@ struct Resource {
 class ResourceTable {
  public:
   ResourceId add(Resource r);
+  void reserve(std::size_t n) { resources_.reserve(n); }
   /// Must be called after the last add and before serves().
   void close();
 

@@ -41,6 +41,7 @@ struct Skill {
 class SkillTable {
  public:
   SkillId add(Skill s);
+  void reserve(std::size_t n) { skills_.reserve(n); }
   std::size_t size() const { return skills_.size(); }
   const Skill& operator[](SkillId id) const { return skills_.at(id); }
   Skill& at(SkillId id) { return skills_.at(id); }

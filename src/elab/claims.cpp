@@ -48,26 +48,28 @@ std::string claim_text(const ast::ClaimDecl& c) {
 }  // namespace
 
 void elaborate_claims(Context& ctx) {
+  ctx.model.claims.reserve(count_decls<ast::ClaimDecl>(ctx));
   for_each_decl<ast::ClaimDecl>(ctx, [&](const ast::ClaimDecl& c) {
     bool ok = side_exists(ctx, c.lhs);
     ok = side_exists(ctx, c.rhs) && ok;
     if (c.by_simulation) {
-      if (!ctx.model.scenario(c.scenario.text) && ctx.names.count(c.scenario.text) == 0) {
+      const ast::Name& scenario_name = *c.scenario;
+      if (!ctx.model.scenario(scenario_name.text) && ctx.names.count(scenario_name.text) == 0) {
         bool declared = false;
         for_each_decl<ast::ScenarioDecl>(
-            ctx, [&](const ast::ScenarioDecl& s) { declared = declared || s.name.text == c.scenario.text; });
-        if (!declared) unknown_name(ctx, c.scenario, DeclKind::scenario, "E0603");
+            ctx, [&](const ast::ScenarioDecl& s) { declared = declared || s.name.text == scenario_name.text; });
+        if (!declared) unknown_name(ctx, scenario_name, DeclKind::scenario, "E0603");
       }
       // The overrides are read on top of the scenario's entries, as the simulator will apply them.
-      const Scenario* scenario = ctx.model.scenario(c.scenario.text);
+      const Scenario* scenario = ctx.model.scenario(scenario_name.text);
       sim::ScenarioOverrides overrides;
       ok = sim::lower_scenario_entries(c.overrides, ctx.diags, overrides, scenario ? &scenario->settings : nullptr) &&
            ok;
       if (ok)
         ctx.model.simulation_claims.push_back({fmt::format("{}{} ~ {} by simulation {}", c.negated ? "not " : "",
-                                                           c.lhs.text, c.rhs.text, c.scenario.text),
-                                               c.negated, c.lhs.text, c.rhs.text, c.scenario.text, std::move(overrides),
-                                               c.span});
+                                                           c.lhs.text, c.rhs.text, scenario_name.text),
+                                               c.negated, c.lhs.text, c.rhs.text, scenario_name.text,
+                                               std::move(overrides), c.span});
       return;
     }
     if (c.relation != calc::Relation::reduces && !c.additions.empty()) {

@@ -67,8 +67,8 @@ calc::Program lower(Context& ctx, const ast::Expr& e, int depth) {
   }
   for (const ast::Expr& c : e.children) p.children.push_back(lower(ctx, c, depth + 1));
   if (p.op == Op::until || p.op == Op::if_then_else) {
-    bool ok = true;
-    p.condition = lower_condition(ctx, e.condition, ok);
+    bool ok = static_cast<bool>(e.condition);  // always set by the grammar for these kinds
+    if (e.condition) p.condition = lower_condition(ctx, *e.condition, ok);
     if (!ok && p.condition.any_of_all.empty()) {
       // An unresolved condition: keep the body so demands of the rest still make sense.
       return p.children.empty() ? calc::Program{} : p.children.front();

@@ -91,4 +91,14 @@ void for_each_decl(const Context& ctx, F&& f) {
   }
 }
 
+/// How many declarations of a type the program has. The model's lists are reserved with it: a list grown
+/// one element at a time holds up to twice what it needs, and a large spec's claims and skills were the
+/// largest part of its peak memory but for the syntax trees.
+template <typename T>
+std::size_t count_decls(const Context& ctx) {
+  std::size_t n = 0;
+  for_each_decl<T>(ctx, [&](const T&) { ++n; });
+  return n;
+}
+
 }  // namespace iinv::elab

@@ -29,6 +29,11 @@ class ProtocolBuilder {
     const PassedOverWatch watch(ctx_);
     std::set<std::string>& broken = ctx_.broken_agents[decl_.name.text];
     for (const ast::Name& n : decl_.broken_agents) broken.insert(n.text);
+    std::size_t agent_names = 0;
+    for (const ast::ProtocolItem& item : decl_.items) {
+      if (const auto* a = std::get_if<ast::AgentItem>(&item)) agent_names += a->names.size();
+    }
+    protocol_.agents.reserve(agent_names);
     for (const ast::ProtocolItem& item : decl_.items) {
       if (const auto* a = std::get_if<ast::AgentItem>(&item)) add_agents(*a);
     }
@@ -291,6 +296,7 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
 }  // namespace
 
 void elaborate_protocols(Context& ctx) {
+  ctx.model.protocols.reserve(count_decls<ast::ProtocolDecl>(ctx) + count_decls<ast::ProtocolAlias>(ctx));
   for_each_decl<ast::ProtocolDecl>(ctx, [&](const ast::ProtocolDecl& d) {
     if (!owns_its_name(ctx, d)) return;
     add_protocol(ctx, ProtocolBuilder(ctx, d).build(), d.name.span);

@@ -31,6 +31,7 @@ const std::vector<std::string> kind_names = {"sensor",        "effector", "state
 void elaborate_resources(Context& ctx) {
   calc::ResourceTable& table = ctx.model.resources;
   std::vector<const ast::ResourceDecl*> decls;
+  table.reserve(count_decls<ast::ResourceDecl>(ctx));
   for_each_decl<ast::ResourceDecl>(ctx, [&](const ast::ResourceDecl& r) {
     if (!owns_its_name(ctx, r)) return;  // a duplicate, already reported
     decls.push_back(&r);
@@ -66,6 +67,7 @@ void elaborate_resources(Context& ctx) {
 
   // `provides` and `realizes` refer to names declared anywhere, so they resolve once all exist.
   calc::ResourceTable resolved;
+  resolved.reserve(decls.size());
   for (std::size_t i = 0; i < decls.size(); ++i) {
     const ast::ResourceDecl& r = *decls[i];
     calc::Resource res = table[static_cast<calc::ResourceId>(i)];

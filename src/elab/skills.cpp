@@ -105,6 +105,7 @@ void propagate_incomplete(Context& ctx) {
 
 void elaborate_skills(Context& ctx) {
   std::vector<const ast::SkillDecl*> decls;
+  ctx.model.skills.reserve(count_decls<ast::SkillDecl>(ctx));
   for_each_decl<ast::SkillDecl>(ctx, [&](const ast::SkillDecl& s) {
     if (!owns_its_name(ctx, s)) return;
     decls.push_back(&s);
@@ -121,8 +122,8 @@ void elaborate_skills(Context& ctx) {
     calc::Skill& skill = ctx.model.skills.at(static_cast<calc::SkillId>(i));
     // A skill that names a broken resource or skill has a demand elab only partly knows.
     const PassedOverWatch watch(ctx);
-    if (s.composite) {
-      skill.body = lower_program(ctx, s.body);
+    if (s.body) {
+      skill.body = lower_program(ctx, *s.body);
     } else {
       resolve_uses(ctx, s, skill);
     }

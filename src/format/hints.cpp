@@ -15,7 +15,7 @@ struct Collector {
   Hints& hints;
 
   void operator()(const ast::SkillDecl& s) const {
-    if (s.composite) hints.expressions.push_back(s.body.span);
+    if (s.body) hints.expressions.push_back(s.body->span);
     if (s.parameter) hints.parameterised_names.push_back(s.name.span.begin);
   }
   void operator()(const ast::ProtocolDecl& p) const {

@@ -55,7 +55,7 @@ class Walker {
   void operator()(const ast::SkillDecl& d) {
     def(d.name, SymbolKind::skill, d.span);
     for (const ast::CountedName& n : d.uses) use(n.name, SymbolKind::resource);
-    if (d.composite) expression(d.body);
+    if (d.body) expression(*d.body);
   }
 
   void operator()(const ast::ProtocolDecl& d) {
@@ -114,7 +114,7 @@ class Walker {
     use(d.lhs, SymbolKind::protocol);
     use(d.rhs, SymbolKind::protocol);
     for (const ast::CountedName& n : d.additions) use(n.name, SymbolKind::resource);
-    if (d.by_simulation) use(d.scenario, SymbolKind::scenario);
+    if (d.scenario) use(*d.scenario, SymbolKind::scenario);
     v_.claim(d);
   }
 
@@ -137,8 +137,10 @@ class Walker {
 
   void expression(const ast::Expr& e) {
     if (e.kind == ast::ExprKind::skill) use(e.name, SymbolKind::skill);
-    for (const auto& all : e.condition.any_of_all) {
-      for (const ast::ConditionTerm& t : all) use(t.predicate, SymbolKind::skill);
+    if (e.condition) {
+      for (const auto& all : e.condition->any_of_all) {
+        for (const ast::ConditionTerm& t : all) use(t.predicate, SymbolKind::skill);
+      }
     }
     for (const ast::Expr& c : e.children) expression(c);
   }

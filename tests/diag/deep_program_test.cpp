@@ -25,8 +25,8 @@ TEST(Codes, ProgramsTooDeepForLoweringAreE0412) {
     for (int i = 0; i < 600; ++i) {
       ast::Expr wrap;
       wrap.kind = ast::ExprKind::repeat;
-      wrap.span = skill->body.span;
-      wrap.children.push_back(std::move(skill->body));
+      wrap.span = skill->body->span;
+      wrap.children.push_back(std::move(*skill->body));
       skill->body = std::move(wrap);
     }
   }

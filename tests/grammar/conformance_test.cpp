@@ -76,10 +76,10 @@ TEST(Conformance, MisspeltSkillSpanForDidYouMean) {
   // errors/expected.txt: misspelt_skill.iinv 3:16 — the skill name inside the program.
   auto p = parse_text(read(conformance_suite::dir() / "errors" / "misspelt_skill.iinv"));
   const auto& pusher = p->get<ast::SkillDecl>(2);
-  const auto lc = p->sources.file(p->id).line_column(pusher.body.children[0].name.span.begin);
+  const auto lc = p->sources.file(p->id).line_column(pusher.body->children[0].name.span.begin);
   EXPECT_EQ(lc.line, 3u);
   EXPECT_EQ(lc.column, 16u);
-  EXPECT_EQ(p->text(pusher.body.children[0].name.span), "prim-psuh");
+  EXPECT_EQ(p->text(pusher.body->children[0].name.span), "prim-psuh");
 }
 
 }  // namespace

@@ -84,8 +84,8 @@ TEST(Declarations, CornellExampleParsesCompletely) {
   EXPECT_EQ(align.uses[1].name.text, "orientation");
   const auto& push_track = p->get<ast::SkillDecl>(16);
   EXPECT_TRUE(push_track.composite);
-  EXPECT_EQ(show(push_track.body), "seq(prim-push, align)");
-  EXPECT_EQ(show(p->get<ast::SkillDecl>(17).body), "par(prim-push, align)");
+  EXPECT_EQ(show(*push_track.body), "seq(prim-push, align)");
+  EXPECT_EQ(show(*p->get<ast::SkillDecl>(17).body), "par(prim-push, align)");
 
   const auto& single = p->get<ast::ProtocolDecl>(18);
   EXPECT_EQ(single.name.text, "single-robot");
@@ -183,9 +183,9 @@ TEST(Declarations, SkillWithLabelParameter) {
   auto p = parse_text("skill goto(position) uses odometry, translate-motor;\nskill s = goto(corner) ; goto(home);");
   ASSERT_EQ(p->messages(), "");
   const auto& g = p->get<ast::SkillDecl>(0);
-  ASSERT_TRUE(g.parameter.has_value());
+  ASSERT_TRUE(g.parameter);
   EXPECT_EQ(g.parameter->text, "position");
-  EXPECT_EQ(show(p->get<ast::SkillDecl>(1).body), "seq(goto(corner), goto(home))");
+  EXPECT_EQ(show(*p->get<ast::SkillDecl>(1).body), "seq(goto(corner), goto(home))");
 }
 
 TEST(Declarations, LinksWithSegmentsAndFanOut) {
@@ -326,7 +326,7 @@ TEST(Declarations, PartImportAndSimulationClaim) {
   EXPECT_TRUE(sim.by_simulation);
   EXPECT_EQ(sim.lhs.text, "A");
   EXPECT_EQ(sim.rhs.text, "B");
-  EXPECT_EQ(sim.scenario.text, "push");
+  EXPECT_EQ(sim.scenario->text, "push");
   ASSERT_EQ(sim.overrides.size(), 2u);
   EXPECT_EQ(sim.overrides[1].key.text, "noise");
   EXPECT_EQ(p->text(sim.relation_span), "~");

@@ -204,7 +204,7 @@ TEST(Errors, LongFlatProgramsAreFine) {
   text += ";";
   auto p = parse_text(text);
   EXPECT_EQ(p->messages(), "");
-  EXPECT_EQ(p->get<ast::SkillDecl>(0).body.children.size(), 20001u);
+  EXPECT_EQ(p->get<ast::SkillDecl>(0).body->children.size(), 20001u);
 }
 
 TEST(Errors, BinaryGarbageGivesErrorsButNoCrash) {

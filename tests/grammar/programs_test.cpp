@@ -77,8 +77,8 @@ TEST(Programs, SemicolonBeforeAStatementKeywordEndsTheStatement) {
   auto p = parse_text("skill a = b ; c;\nskill d = e;\nresource r : sensor;");
   ASSERT_EQ(p->messages(), "");
   ASSERT_EQ(p->file.declarations.size(), 3u);
-  EXPECT_EQ(show(p->get<ast::SkillDecl>(0).body), "seq(b, c)");
-  EXPECT_EQ(show(p->get<ast::SkillDecl>(1).body), "e");
+  EXPECT_EQ(show(*p->get<ast::SkillDecl>(0).body), "seq(b, c)");
+  EXPECT_EQ(show(*p->get<ast::SkillDecl>(1).body), "e");
 }
 
 TEST(Programs, SemicolonInsideAProtocolBlock) {
@@ -99,13 +99,14 @@ TEST(Programs, SemicolonInsideAProtocolBlock) {
 TEST(Programs, ExpressionSpans) {
   auto p = parse_text("skill x = a ; (b | c) until p;");
   ASSERT_EQ(p->messages(), "");
-  const auto& body = p->get<ast::SkillDecl>(0).body;
+  const ast::Expr& body = *p->get<ast::SkillDecl>(0).body;
   EXPECT_EQ(p->text(body.span), "a ; (b | c) until p");
   ASSERT_EQ(body.children.size(), 2u);
   EXPECT_EQ(p->text(body.children[0].span), "a");
   EXPECT_EQ(p->text(body.children[1].span), "(b | c) until p");
   EXPECT_EQ(p->text(body.children[1].children[0].span), "(b | c)");
-  EXPECT_EQ(p->text(body.children[1].condition.span), "p");
+  ASSERT_TRUE(body.children[1].condition);
+  EXPECT_EQ(p->text(body.children[1].condition->span), "p");
 }
 
 TEST(Programs, DeepButAllowedNestingParses) {

@@ -53,10 +53,11 @@ std::string show(const ast::Expr& e) {
     case ast::ExprKind::skip: return "skip";
     case ast::ExprKind::sequence: return "seq(" + show_children(e) + ")";
     case ast::ExprKind::parallel: return "par(" + show_children(e) + ")";
-    case ast::ExprKind::until: return "until(" + show_children(e) + "; " + show_condition(e.condition) + ")";
+    case ast::ExprKind::until:
+      return "until(" + show_children(e) + "; " + (e.condition ? show_condition(*e.condition) : "?") + ")";
     case ast::ExprKind::repeat: return "repeat(" + show_children(e) + ")";
     case ast::ExprKind::if_then_else: {
-      std::string out = "if(" + show_condition(e.condition);
+      std::string out = "if(" + (e.condition ? show_condition(*e.condition) : "?");
       for (const auto& c : e.children) out += "; " + show(c);
       return out + ")";
     }
@@ -70,7 +71,7 @@ std::string program(const std::string& text) {
       !std::holds_alternative<ast::SkillDecl>(p->file.declarations[0])) {
     return "error: " + p->messages();
   }
-  return show(std::get<ast::SkillDecl>(p->file.declarations[0]).body);
+  return show(*std::get<ast::SkillDecl>(p->file.declarations[0]).body);
 }
 
 }  // namespace iinv::grammar::testing
