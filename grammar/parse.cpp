@@ -2,7 +2,10 @@
 // declaration at a time so a syntax error costs one statement, then recover and go on.
 #include "grammar/parse.hpp"
 
+#include <array>
 #include <cstddef>
+#include <optional>
+#include <string_view>
 
 #include "grammar/broken.hpp"
 #include "grammar/lexical.hpp"
@@ -24,23 +27,56 @@ void keep_broken(ast::File& result, const parse_state& state, const char* statem
   if (auto import = broken_import(state, statement, error, end)) result.broken_imports.push_back(std::move(*import));
 }
 
-// How many declarations a text holds, for reserving the list: a ';' or a '}' at the top level ends one.
-// Counting every ';' instead over-reserved several times over (a protocol's items end in ';' too), and the
-// list of variants was the largest allocation of a wide spec. Comments and strings are skipped by the
-// lexer; an unbalanced text only makes the estimate wrong, which costs a re-growth, not an error.
-std::size_t top_level_statements(const char* p, const char* end) {
-  std::size_t statements = 0;
+using Declarations = ast::KindLists<ast::Declaration>;
+using KindCounts = std::array<std::size_t, Declarations::kinds>;
+
+// The kind of a statement from its first word, and its third for `protocol NAME {` against
+// `protocol NAME = BASE with ...`.
+std::optional<std::size_t> statement_kind(std::string_view keyword, std::string_view third) {
+  if (keyword == "import") return Declarations::index_of<ast::Import>();
+  if (keyword == "resource") return Declarations::index_of<ast::ResourceDecl>();
+  if (keyword == "robot") return Declarations::index_of<ast::RobotDecl>();
+  if (keyword == "skill") return Declarations::index_of<ast::SkillDecl>();
+  if (keyword == "protocol") {
+    return third == "=" ? Declarations::index_of<ast::ProtocolAlias>() : Declarations::index_of<ast::ProtocolDecl>();
+  }
+  if (keyword == "part") return Declarations::index_of<ast::PartDecl>();
+  if (keyword == "scenario") return Declarations::index_of<ast::ScenarioDecl>();
+  if (keyword == "claim") return Declarations::index_of<ast::ClaimDecl>();
+  if (keyword == "catalogue") return Declarations::index_of<ast::CatalogueDecl>();
+  if (keyword == "design") return Declarations::index_of<ast::DesignDecl>();
+  return std::nullopt;
+}
+
+// How many declarations of each kind a text holds, for reserving their lists: a ';' or a '}' at the top
+// level ends one, and its first word says its kind. Comments and strings are skipped by the lexer; an
+// unbalanced or misspelt text only makes the counts wrong, which costs a re-growth, not an error.
+KindCounts count_statements(const char* p, const char* end) {
+  KindCounts counts{};
   int depth = 0;
+  int words = 0;  // of the current statement, at the top level
+  std::string_view keyword, third;
   while ((p = lex::skip_trivia(p, end)) != end) {
     const char* const next = lex::token_end(p, end);
-    if (next == p + 1) {
+    const std::string_view token(p, static_cast<std::size_t>(next - p));
+    if (depth == 0) {
+      if (words == 0) keyword = token;
+      if (words == 2) third = token;
+      ++words;
+    }
+    bool ended = false;
+    if (token.size() == 1) {
       if (*p == '{') ++depth;
-      if (*p == '}' && depth > 0 && --depth == 0) ++statements;
-      if (*p == ';' && depth == 0) ++statements;
+      if (*p == '}' && depth > 0 && --depth == 0) ended = true;
+      if (*p == ';' && depth == 0) ended = true;
+    }
+    if (ended) {
+      if (auto kind = statement_kind(keyword, words > 2 ? third : std::string_view{})) ++counts[*kind];
+      words = 0;
     }
     p = next;
   }
-  return statements;
+  return counts;
 }
 
 }  // namespace
@@ -52,7 +88,7 @@ ast::File parse(const diag::SourceManager& sources, diag::FileId file, diag::Dia
 
   ast::File result;
   result.file = file;
-  result.declarations.reserve(top_level_statements(begin, end));
+  result.declarations.reserve(count_statements(begin, end));
   parse_state state;
   state.base_ = begin;
   state.file_ = file;

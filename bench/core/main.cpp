@@ -1,4 +1,27 @@
-// The core benchmarks: one binary, each benchmark in its own file.
+// The core benchmarks: one binary, each benchmark in its own file. Run as `core_bench --check-once FILE` it
+// checks one spec file and exits instead, for the peak memory of a fresh process (fresh_process_peak.hpp).
 #include <benchmark/benchmark.h>
 
-BENCHMARK_MAIN();
+#include <cstdio>
+#include <string_view>
+
+#include "check_spec.hpp"
+#include "fresh_process_peak.hpp"
+
+int main(int argc, char** argv) {
+  if (argc == 3 && argv[1] == iinv::bench::check_once_flag) {
+    std::size_t claims = 0;
+    const std::string error = iinv::bench::check_spec_file(argv[2], claims);
+    if (!error.empty()) {
+      std::fprintf(stderr, "%s\n", error.c_str());
+      return 1;
+    }
+    std::printf("%.0f\n", iinv::bench::own_peak_bytes());
+    return 0;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -7,6 +7,7 @@
 
 #include "ast/broken.hpp"
 #include "ast/catalogue.hpp"
+#include "ast/kind_lists.hpp"
 #include "ast/names.hpp"
 #include "ast/program.hpp"
 #include "calculus/relation.hpp"
@@ -172,9 +173,9 @@ using Declaration = std::variant<Import, ResourceDecl, RobotDecl, SkillDecl, Pro
 /// One parsed file.
 struct File {
   diag::FileId file = 0;
-  std::vector<Declaration> declarations;
-  std::vector<BrokenDecl> broken;      // declarations dropped after their name was read
-  std::vector<Import> broken_imports;  // imports dropped after their path was read: still followed
+  KindLists<Declaration> declarations;  // each kind in a list of its own, and the order they were written in
+  std::vector<BrokenDecl> broken;       // declarations dropped after their name was read
+  std::vector<Import> broken_imports;   // imports dropped after their path was read: still followed
 };
 
 }  // namespace iinv::ast

@@ -17,12 +17,12 @@ struct Name {
   Span span;
 };
 
-/// `[N] NAME`; `count` is 1 when not written.
+/// `[N] NAME`; `count` is 1 when not written. Ordered by size, so that the flag takes no padding of its own.
 struct CountedName {
-  std::uint64_t count = 1;
-  bool count_written = false;
   Name name;
+  std::uint64_t count = 1;
   Span span;
+  bool count_written = false;
 };
 
 /// A decimal with an optional unit, already converted to SI (`value`); `written` keeps the source number.

@@ -60,9 +60,7 @@ class Loader {
     // names it brings in are declared and their uses raise no follow-on "unknown name" errors. In source
     // order with the others, so "first declared" stays the first in reading order.
     std::vector<const ast::Import*> imports;
-    for (const ast::Declaration& d : file.declarations) {
-      if (const auto* imp = std::get_if<ast::Import>(&d)) imports.push_back(imp);
-    }
+    for (const ast::Import& imp : file.declarations.of<ast::Import>()) imports.push_back(&imp);
     for (const ast::Import& imp : file.broken_imports) imports.push_back(&imp);
     std::stable_sort(imports.begin(), imports.end(),
                      [](const ast::Import* a, const ast::Import* b) { return a->span.begin < b->span.begin; });
@@ -135,11 +133,15 @@ LoadedProgram load_text(const std::string& name, std::string text, const fs::pat
 bool read_source_file(const fs::path& path, std::string& text) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return false;
+  // Read at its size: a stream buffer grows by doubling and is then copied, which held up to three times a
+  // large spec's text at once.
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return false;
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  text = buffer.str();
+  text.resize(static_cast<std::size_t>(size));
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  text.resize(static_cast<std::size_t>(in.gcount()));  // a file that shrank while being read
   return true;
 }
 

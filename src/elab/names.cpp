@@ -98,16 +98,12 @@ struct Entry {
 // A file's declarations and broken declarations, merged in reading order.
 std::vector<Entry> entries_of(const ast::File& file) {
   std::vector<Entry> out;
-  for (const ast::Declaration& d : file.declarations) {
-    std::visit(
-        [&](const auto& decl) {
-          using T = std::decay_t<decltype(decl)>;
-          if constexpr (kind_of<T>().has_value()) {
-            out.push_back({&decl.name, Declared{*kind_of<T>(), decl.name.span, &decl, false}});
-          }
-        },
-        d);
-  }
+  file.declarations.visit([&](const auto& decl) {
+    using T = std::decay_t<decltype(decl)>;
+    if constexpr (kind_of<T>().has_value()) {
+      out.push_back({&decl.name, Declared{*kind_of<T>(), decl.name.span, &decl, false}});
+    }
+  });
   for (const ast::BrokenDecl& b : file.broken) {
     out.push_back({&b.name, Declared{kind_of(b.kind), b.name.span, nullptr, true}});
   }

@@ -85,9 +85,7 @@ calc::Program lower_program(Context& ctx, const ast::Expr& e);
 template <typename T, typename F>
 void for_each_decl(const Context& ctx, F&& f) {
   for (const auto& file : ctx.program.files) {
-    for (const ast::Declaration& d : file->declarations) {
-      if (const T* t = std::get_if<T>(&d)) f(*t);
-    }
+    for (const T& t : file->declarations.template of<T>()) f(t);
   }
 }
 

@@ -15,6 +15,14 @@ namespace {
 // The Context::incomplete key of an agent whose program is incomplete: `/` cannot occur in a name.
 std::string agent_key(const std::string& protocol, const std::string& agent) { return protocol + "/" + agent; }
 
+// The agents of a protocol (or re-binding) whose items the parser dropped. Looked up without inserting:
+// most protocols have none, and an empty set per protocol is a wide spec's megabytes.
+const std::set<std::string>& broken_agents_of(const Context& ctx, const std::string& protocol) {
+  static const std::set<std::string> none;
+  const auto it = ctx.broken_agents.find(protocol);
+  return it == ctx.broken_agents.end() ? none : it->second;
+}
+
 struct AgentInfo {
   std::size_t index;
   diag::Span span;
@@ -27,8 +35,10 @@ class ProtocolBuilder {
   calc::Protocol build() {
     protocol_.name = decl_.name.text;
     const PassedOverWatch watch(ctx_);
-    std::set<std::string>& broken = ctx_.broken_agents[decl_.name.text];
-    for (const ast::Name& n : decl_.broken_agents) broken.insert(n.text);
+    if (!decl_.broken_agents.empty()) {
+      std::set<std::string>& broken = ctx_.broken_agents[decl_.name.text];
+      for (const ast::Name& n : decl_.broken_agents) broken.insert(n.text);
+    }
     std::size_t agent_names = 0;
     for (const ast::ProtocolItem& item : decl_.items) {
       if (const auto* a = std::get_if<ast::AgentItem>(&item)) agent_names += a->names.size();
@@ -41,7 +51,7 @@ class ProtocolBuilder {
     for (const ast::ProtocolItem& item : decl_.items) {
       std::visit([&](const auto& i) { add_item(i); }, item);
     }
-    if (watch.saw_passed_over() || !broken.empty()) ctx_.incomplete.insert(decl_.name.text);
+    if (watch.saw_passed_over() || !decl_.broken_agents.empty()) ctx_.incomplete.insert(decl_.name.text);
     return std::move(protocol_);
   }
 
@@ -123,7 +133,7 @@ class ProtocolBuilder {
   const AgentInfo* endpoint(const ast::Name& n) {
     auto it = agents_.find(n.text);
     if (it != agents_.end()) return &it->second;
-    if (ctx_.broken_agents[decl_.name.text].count(n.text) > 0) {
+    if (broken_agents_of(ctx_, decl_.name.text).count(n.text) > 0) {
       note_passed_over(ctx_);  // its agent item had a syntax error, reported there
       return nullptr;
     }
@@ -131,7 +141,7 @@ class ProtocolBuilder {
         ctx_.diags.error(n.span, "E0521", fmt::format("unknown agent '{}' in protocol '{}'", n.text, decl_.name.text));
     std::vector<std::string> names;
     for (const auto& [name, info] : agents_) names.push_back(name);
-    for (const std::string& name : ctx_.broken_agents[decl_.name.text]) names.push_back(name);
+    for (const std::string& name : broken_agents_of(ctx_, decl_.name.text)) names.push_back(name);
     if (auto s = diag::closest_name(n.text, names)) d.message += fmt::format("; did you mean '{}'?", *s);
     d.help = "channels and couplings connect agents declared in the same protocol";
     return nullptr;
@@ -247,8 +257,8 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
   calc::Protocol p = *base;
   p.name = alias.name.text;
   const PassedOverWatch watch(ctx);
-  const std::set<std::string> broken = ctx.broken_agents[alias.base.text];
-  ctx.broken_agents[alias.name.text] = broken;
+  const std::set<std::string> broken = broken_agents_of(ctx, alias.base.text);
+  if (!broken.empty()) ctx.broken_agents[alias.name.text] = broken;
   for (const calc::Agent& a : p.agents) {  // an agent's program stays as incomplete as in the base
     if (is_incomplete(ctx, agent_key(alias.base.text, a.name))) {
       ctx.incomplete.insert(agent_key(p.name, a.name));

@@ -40,7 +40,7 @@ bool Hints::takes_parameter(std::uint32_t name_begin) const {
 
 Hints hints_of(const ast::File& file) {
   Hints hints;
-  for (const ast::Declaration& d : file.declarations) std::visit(Collector{hints}, d);
+  file.declarations.visit(Collector{hints});
   return hints;
 }
 

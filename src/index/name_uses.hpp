@@ -17,12 +17,13 @@ class NameUses {
  public:
   explicit NameUses(const std::vector<std::shared_ptr<const ast::File>>& files);
 
+  /// Ordered by size: a wide spec has tens of thousands of names, each a map node.
   struct Uses {
-    std::size_t occurrences = 0;  // declarations included
-    diag::Span first;             // the first occurrence in reading order
-    bool first_is_definition = false;
-    SymbolKind first_kind{};                // declared, or expected there
+    diag::Span first;                       // the first occurrence in reading order
     std::optional<diag::Span> declared_at;  // the first declaration's name, if any
+    std::uint32_t occurrences = 0;          // declarations included
+    SymbolKind first_kind{};                // declared, or expected there
+    bool first_is_definition = false;
   };
   using ScopedName = std::pair<std::string_view, std::string_view>;  // (scope, name): scope is an agent's protocol
 

@@ -152,7 +152,7 @@ class Walker {
 
 void walk_names(const ast::File& file, NameVisitor& visitor) {
   Walker w(visitor);
-  for (const ast::Declaration& d : file.declarations) std::visit(w, d);
+  file.declarations.visit(w);
   for (const ast::Import& imp : file.broken_imports) w(imp);
   for (const ast::BrokenDecl& d : file.broken) w.broken(d);
 }

@@ -1,13 +1,14 @@
 #pragma once
 /// One walk over a file's syntax tree that reports every name it declares or uses. The symbol index keeps
 /// every place; the lints only count (NameUses). Both read the tree the same way because both use this walk.
+#include <cstdint>
 #include <string_view>
 
 #include "ast/declarations.hpp"
 
 namespace iinv::index {
 
-enum class SymbolKind { resource, robot, skill, protocol, part, scenario, agent, catalogue };
+enum class SymbolKind : std::uint8_t { resource, robot, skill, protocol, part, scenario, agent, catalogue };
 const char* symbol_kind_name(SymbolKind k);
 
 /// What the walk reports. Only `occurrence` must be handled; the rest is what an outline or a lens shows.

@@ -82,13 +82,11 @@ std::optional<diag::Span> import_leading_to(const Analysis& a, diag::FileId file
   std::optional<diag::Span> first;
   for (const auto& f : a.program.syntax.files) {
     if (f->file != a.root_file) continue;
-    for (const ast::Declaration& d : f->declarations) {
-      const auto* imp = std::get_if<ast::Import>(&d);
-      if (!imp) continue;
-      if (!first) first = imp->span;
+    for (const ast::Import& imp : f->declarations.of<ast::Import>()) {
+      if (!first) first = imp.span;
       std::error_code ec;
-      const fs::path target = fs::weakly_canonical(a.paths.at(a.root_file).parent_path() / imp->path, ec);
-      if (target == a.paths.at(file)) return imp->span;
+      const fs::path target = fs::weakly_canonical(a.paths.at(a.root_file).parent_path() / imp.path, ec);
+      if (target == a.paths.at(file)) return imp.span;
     }
   }
   return first;

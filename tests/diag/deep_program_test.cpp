@@ -19,15 +19,14 @@ TEST(Codes, ProgramsTooDeepForLoweringAreE0412) {
   ASSERT_FALSE(diags.has_errors());
   auto root = std::make_shared<ast::File>(*loaded.files.front());
   loaded.files.front() = root;
-  for (ast::Declaration& d : root->declarations) {
-    auto* skill = std::get_if<ast::SkillDecl>(&d);
-    if (!skill || skill->name.text != "b") continue;
+  for (ast::SkillDecl& skill : root->declarations.of<ast::SkillDecl>()) {
+    if (skill.name.text != "b") continue;
     for (int i = 0; i < 600; ++i) {
       ast::Expr wrap;
       wrap.kind = ast::ExprKind::repeat;
-      wrap.span = skill->body->span;
-      wrap.children.push_back(std::move(*skill->body));
-      skill->body = std::move(wrap);
+      wrap.span = skill.body->span;
+      wrap.children.push_back(std::move(*skill.body));
+      skill.body = std::move(wrap);
     }
   }
   (void)elab::elaborate(loaded, diags);

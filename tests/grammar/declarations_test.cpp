@@ -353,5 +353,29 @@ TEST(Declarations, EmptyInputs) {
   EXPECT_EQ(empty_block->file.declarations.size(), 2u);
 }
 
+// Each kind's list is reserved from a count of the statements that start with its word, so a large spec's
+// lists hold no room to spare (the counts below are read off the text).
+TEST(Declarations, EachKindsListIsReservedForItsStatements) {
+  auto p = parse_text(
+      "resource m : effector;\nresource s : sensor;  # a ';' in a comment: ; ;\nrobot R has m, s;\n"
+      "skill a uses m;\nprotocol one { agent x : R runs a; agent y : R runs a; }\n"
+      "protocol two = one with x : R;\nclaim one <= two;\nclaim one ~ two by simulation w { seed 1; };\n");
+  ASSERT_EQ(p->messages(), "");
+  const auto& d = p->file.declarations;
+  ASSERT_EQ(d.size(), 8u);
+  EXPECT_EQ(d.of<ast::ResourceDecl>().size(), 2u);
+  EXPECT_EQ(d.of<ast::ResourceDecl>().capacity(), 2u);
+  EXPECT_EQ(d.of<ast::RobotDecl>().capacity(), 1u);
+  EXPECT_EQ(d.of<ast::SkillDecl>().capacity(), 1u);
+  EXPECT_EQ(d.of<ast::ProtocolDecl>().capacity(), 1u);   // `protocol NAME {`
+  EXPECT_EQ(d.of<ast::ProtocolAlias>().capacity(), 1u);  // `protocol NAME = ...`
+  EXPECT_EQ(d.of<ast::ClaimDecl>().size(), 2u);
+  EXPECT_EQ(d.of<ast::ClaimDecl>().capacity(), 2u);
+  // The order written, across the kinds.
+  EXPECT_NE(d.get_if<ast::RobotDecl>(2), nullptr);
+  EXPECT_NE(d.get_if<ast::ProtocolAlias>(5), nullptr);
+  EXPECT_EQ(d.get_if<ast::ClaimDecl>(5), nullptr);
+}
+
 }  // namespace
 }  // namespace iinv::grammar::testing

@@ -67,11 +67,10 @@ std::string show(const ast::Expr& e) {
 
 std::string program(const std::string& text) {
   auto p = parse_text("skill x = " + text + ";");
-  if (p->diags.has_errors() || p->file.declarations.size() != 1 ||
-      !std::holds_alternative<ast::SkillDecl>(p->file.declarations[0])) {
+  if (p->diags.has_errors() || p->file.declarations.size() != 1 || !p->file.declarations.get_if<ast::SkillDecl>(0)) {
     return "error: " + p->messages();
   }
-  return show(*std::get<ast::SkillDecl>(p->file.declarations[0]).body);
+  return show(*p->file.declarations.get_if<ast::SkillDecl>(0)->body);
 }
 
 }  // namespace iinv::grammar::testing

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <variant>
 
@@ -25,8 +26,9 @@ struct parsed {
   template <typename T>
   const T& get(std::size_t index) const {
     EXPECT_LT(index, file.declarations.size());
-    EXPECT_TRUE(std::holds_alternative<T>(file.declarations.at(index))) << "declaration " << index;
-    return std::get<T>(file.declarations.at(index));
+    const T* d = file.declarations.get_if<T>(index);
+    if (!d) throw std::logic_error("declaration " + std::to_string(index) + " is of another kind");
+    return *d;
   }
 };
 

@@ -1,0 +1,29 @@
+#include "check_spec.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include "driver/check.hpp"
+
+namespace iinv::bench {
+
+std::string check_spec_file(const std::filesystem::path& file, std::size_t& claims) {
+  driver::CheckedProgram p = driver::load(file);
+  if (p.input_errors()) {
+    for (const diag::Diagnostic& d : p.diags.items()) {
+      if (d.severity == diag::Severity::error) return "the spec has input errors: " + d.message;
+    }
+  }
+  driver::decide_all(p, prover::ProverOptions{},
+                     [](const driver::CheckedProgram&, driver::CheckedClaim& c) { driver::release_evidence(c); });
+  claims = p.claims.size();
+  // Every claim of the generator comes out as written (large_spec.cpp), and every certificate passes
+  // the kernel: anything else means the check did other work than `iinv check` would.
+  for (const driver::CheckedClaim& c : p.claims) {
+    if (!c.result.kernel.accepted()) return "kernel rejected: " + c.source->text;
+    if (!c.result.as_written) return "not as written: " + c.source->text;
+  }
+  benchmark::DoNotOptimize(p);
+  return {};
+}
+
+}  // namespace iinv::bench
