@@ -8,7 +8,7 @@ namespace iinv::design {
 
 namespace {
 
-__extension__ using Wide = __int128;  // prices times counts exceed 64 bits
+using Wide = PricedTeams::Wide;
 
 // Prices by resource id, zero where none is given: the bound prices every cover of A and every robot type,
 // and looking each entry up in the sparse prices was most of its time on labs with many covers.
@@ -49,35 +49,44 @@ std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRe
 std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRegion& region, std::uint64_t min_bodies,
                                               std::uint64_t max_bodies,
                                               const std::array<calc::ResourceCounts, 2>& prices) {
+  return PricedTeams(p, prices).bound(region, min_bodies, max_bodies);
+}
+
+PricedTeams::PricedTeams(const TeamProblem& p, const std::array<calc::ResourceCounts, 2>& prices) : prices_(prices) {
   const std::array<std::vector<Wide>, 2> price = {dense_prices(p, prices[0]), dense_prices(p, prices[1])};
   // A's side: each group's agents at their cheapest cover.
-  Wide value = 0;
   for (const calc::DemandGroup& g : p.base.groups) {
     Wide cheapest = -1;
     for (const calc::Cover& c : g.covers) {
       const Wide v = priced(price[static_cast<std::size_t>(g.pool)], c);
       if (cheapest < 0 || v < cheapest) cheapest = v;
     }
-    if (cheapest > 0) value += cheapest * static_cast<Wide>(g.count);
+    if (cheapest > 0) demand_ += cheapest * static_cast<Wide>(g.count);
   }
-  // The team's side: a linear program over a box and one cardinality row, solved exactly by taking bodies
-  // in order of reduced cost (the row is totally unimodular).
-  std::uint64_t low_total = 0;
-  std::uint64_t high_total = 0;
-  std::vector<std::pair<Wide, std::size_t>> reduced;
   for (std::size_t r = 0; r < p.types.size(); ++r) {
     const Wide rc =
         static_cast<Wide>(p.types[r].cost) * calc::price_scale - priced(price[calc::on_body], p.types[r].supply);
+    reduced_.emplace_back(rc, r);
+  }
+  std::sort(reduced_.begin(), reduced_.end());
+}
+
+std::optional<std::uint64_t> PricedTeams::bound(const TeamRegion& region, std::uint64_t min_bodies,
+                                                std::uint64_t max_bodies) const {
+  // The team's side: a linear program over a box and one cardinality row, solved exactly by taking bodies
+  // in order of reduced cost (the row is totally unimodular).
+  Wide value = demand_;
+  std::uint64_t low_total = 0;
+  std::uint64_t high_total = 0;
+  for (const auto& [rc, r] : reduced_) {
     value += rc * static_cast<Wide>(region[r].lo);
     low_total += region[r].lo;
     high_total += region[r].hi;
-    reduced.emplace_back(rc, r);
   }
   const std::uint64_t lowest = min_bodies;
   if (low_total > max_bodies || high_total < lowest || lowest > max_bodies) return std::nullopt;
-  std::sort(reduced.begin(), reduced.end());
   std::uint64_t total = low_total;
-  for (const auto& [rc, r] : reduced) {
+  for (const auto& [rc, r] : reduced_) {
     const std::uint64_t room = region[r].hi - region[r].lo;
     // Bodies of negative reduced cost pay for themselves up to the body bound; the rest only up to the
     // one-body-per-agent minimum. Sorted by reduced cost, so the cheapest fill the minimum.

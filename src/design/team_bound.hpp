@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "calculus/covering.hpp"
 #include "design/team_tree.hpp"
@@ -22,6 +24,23 @@ std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRe
 std::optional<std::uint64_t> team_price_bound(const TeamProblem& p, const TeamRegion& region, std::uint64_t min_bodies,
                                               std::uint64_t max_bodies,
                                               const std::array<calc::ResourceCounts, 2>& prices);
+
+/// The same bound at one price vector, its region-free parts computed once: A's side and every type's
+/// reduced cost depend on the prices alone, and a search prices many regions (a node's children) at the
+/// same prices. bound() is team_price_bound's number, from the same sums.
+class PricedTeams {
+ public:
+  __extension__ using Wide = __int128;  // prices times counts exceed 64 bits
+  PricedTeams(const TeamProblem& p, const std::array<calc::ResourceCounts, 2>& prices);
+  std::optional<std::uint64_t> bound(const TeamRegion& region, std::uint64_t min_bodies,
+                                     std::uint64_t max_bodies) const;
+  const std::array<calc::ResourceCounts, 2>& prices() const { return prices_; }
+
+ private:
+  std::array<calc::ResourceCounts, 2> prices_;
+  Wide demand_ = 0;                                    // A's groups at their cheapest covers
+  std::vector<std::pair<Wide, std::size_t>> reduced_;  // (reduced cost, type), ascending
+};
 
 /// Why `prices` may not be used (a price above its resource's weight), or "".
 std::string team_price_error(const TeamProblem& p, const std::array<calc::ResourceCounts, 2>& prices);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "design/team_bound.hpp"
 #include "design/team_lp.hpp"
@@ -117,6 +118,26 @@ class Search {
     offer(t, problem, dense, x);
   }
 
+  // The LP's team when its body counts are whole and its rounded covers missed: the splits over the
+  // widest ranges at the LP's values would lead to exactly this team, one type at a time, and ask there
+  // what a fixed leaf asks. Asked here, and only "does it reach the node's bound?" (nothing here costs
+  // less), a team that does closes the node at once.
+  void probe_whole(const TeamRegion& region, const TeamLpSolution& lp, std::uint64_t bound) {
+    Team t(region.size());
+    for (std::size_t r = 0; r < region.size(); ++r) {
+      const double v = std::round(lp.bodies[r]);
+      if (std::abs(lp.bodies[r] - v) > integral_tolerance) return;
+      t[r] = std::clamp(static_cast<std::uint64_t>(std::max(0.0, v)), region[r].lo, region[r].hi);
+    }
+    if (!admissible(t) || !probed_.insert(t).second) return;  // a child keeping the LP's team: asked already
+    const std::uint64_t robots = p_.robot_cost(t);
+    if (robots > bound) return;
+    const calc::CoveringProblem problem = problem_with_team(p_, t);
+    const calc::DenseCovering dense(p_.weighted, problem, calc::Measure{});
+    const prover::LowerBoundProof proof = prover::prove_lower_bound(dense, bound - robots + 1, budget_);
+    if (proof.status == prover::LowerBoundProof::Status::counterexample) offer(t, problem, dense, proof.counterexample);
+  }
+
   TeamNode leaf(TeamNode::Kind kind, std::uint64_t bound, const std::array<calc::ResourceCounts, 2>& prices = {}) {
     TeamNode n;
     n.kind = kind;
@@ -125,23 +146,25 @@ class Search {
     return n;
   }
 
-  TeamNode node(TeamRegion& region, std::uint64_t parent_bound,
-                const std::array<calc::ResourceCounts, 2>& parent_prices = {}) {
+  // `parent`: the parent's prices, with the parts of the bound that depend on them alone.
+  TeamNode node(TeamRegion& region, std::uint64_t parent_bound, const PricedTeams* parent = nullptr) {
     if (!budget_.spend()) return leaf(TeamNode::Kind::open, parent_bound);
     ++nodes_;
     // Any prices give a true bound: the parent's often close a child without solving its LP.
-    if (!parent_prices[0].empty() || !parent_prices[1].empty()) {
-      const auto inherited = team_price_bound(p_, region, max_bodies_, parent_prices);
+    if (parent && (!parent->prices()[0].empty() || !parent->prices()[1].empty())) {
+      const auto inherited = parent->bound(region, p_.min_bodies, max_bodies_);
       if (!inherited) return leaf(TeamNode::Kind::priced, 0);
-      if (*inherited >= best_.cost) return leaf(TeamNode::Kind::priced, *inherited, parent_prices);
+      if (*inherited >= best_.cost) return leaf(TeamNode::Kind::priced, *inherited, parent->prices());
     }
     const TeamLpSolution lp = lp_.solve(region, p_.min_bodies, max_bodies_);
     std::array<calc::ResourceCounts, 2> prices;
     if (lp.solved) prices = lp.prices;
-    const auto bound = team_price_bound(p_, region, max_bodies_, prices);
+    const PricedTeams priced(p_, prices);
+    const auto bound = priced.bound(region, p_.min_bodies, max_bodies_);
     if (!bound) return leaf(TeamNode::Kind::priced, 0);  // no admissible team here
     if (*bound >= best_.cost) return leaf(TeamNode::Kind::priced, *bound, prices);
     if (lp.solved) round_incumbent(region, lp);
+    if (lp.solved && *bound < best_.cost) probe_whole(region, lp, *bound);
     if (*bound >= best_.cost) return leaf(TeamNode::Kind::priced, *bound, prices);
 
     // The split: the most fractional LP count, else the widest undecided range at the LP's value.
@@ -179,7 +202,7 @@ class Search {
     split.bound = *bound;
     for (const calc::CountInterval& c : ranges) {
       region[type] = c;
-      split.children.push_back({c, node(region, *bound, prices)});
+      split.children.push_back({c, node(region, *bound, &priced)});
     }
     region[type] = whole;
     std::sort(split.children.begin(), split.children.end(),
@@ -226,6 +249,7 @@ class Search {
   TeamLp& lp_;
   TeamPricer pricer_;
   LeastTeam best_;
+  std::set<Team> probed_;
   std::uint64_t nodes_ = 0;
 };
 

@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "design/team_bound.hpp"
 #include "design/team_lp.hpp"
+#include "design/team_pricer.hpp"
 #include "prover/lp_relaxation.hpp"
 
 namespace iinv::design {
@@ -12,12 +16,23 @@ namespace iinv::design {
 namespace {
 
 constexpr double integral_tolerance = 1e-6;
+// A node's LP team is peeled (below) only when at most this many of the boxes around it stay open at the
+// node's prices: measured on the design bench, peeling pays on correlated labs, where the prices close
+// nearly every box, and costs on random and specialists labs, where the open boxes each need an LP.
+constexpr std::size_t peel_max_open = 2;
 
 class TieSearch {
  public:
   TieSearch(const TeamProblem& p, TeamLp& lp, std::uint64_t bodies, std::uint64_t cost, const Team& known,
             std::size_t list_cap, std::uint64_t budget_nodes)
-      : p_(p), bodies_(bodies), cost_(cost), known_(known), list_cap_(list_cap), budget_(budget_nodes), lp_(lp) {}
+      : p_(p),
+        bodies_(bodies),
+        cost_(cost),
+        known_(known),
+        list_cap_(list_cap),
+        budget_(budget_nodes),
+        lp_(lp),
+        pricer_(p) {}
 
   Ties run(const TeamNode* proof) {
     TeamRegion region = full_region(p_);
@@ -48,24 +63,26 @@ class TieSearch {
   // `parent`: the parent's LP solution when it lies within this region. It is then this region's LP
   // optimum too (a restriction that keeps the optimum), so solving again could neither prune (its bound is
   // the parent's, at most the cost) nor guide the split differently: it is reused.
-  void node(TeamRegion& region, const std::array<calc::ResourceCounts, 2>& parent_prices = {},
-            const TeamLpSolution* parent = nullptr) {
+  void node(TeamRegion& region, const PricedTeams* parent_prices = nullptr, const TeamLpSolution* parent = nullptr) {
     if (!budget_.spend()) return;
     // The parent's prices bound a child too (any prices do): many regions close without an LP.
-    if (!parent_prices[0].empty() || !parent_prices[1].empty()) {
-      const auto inherited = team_price_bound(p_, region, bodies_, bodies_, parent_prices);
+    if (parent_prices && (!parent_prices->prices()[0].empty() || !parent_prices->prices()[1].empty())) {
+      const auto inherited = parent_prices->bound(region, bodies_, bodies_);
       if (!inherited || *inherited > cost_) return;
     }
     // The body count pinned: the LP and the bound see only teams of exactly the point's size.
     TeamLpSolution fresh;
     if (!parent) fresh = lp_.solve(region, bodies_, bodies_);
     const TeamLpSolution& lp = parent ? *parent : fresh;
-    std::array<calc::ResourceCounts, 2> prices;
-    if (lp.solved) prices = lp.prices;
+    // A reused LP's prices are the parent's: its bound is already computed.
+    std::optional<PricedTeams> own;
     if (!parent) {
-      const auto bound = team_price_bound(p_, region, bodies_, bodies_, prices);
+      own.emplace(p_, lp.solved ? lp.prices : std::array<calc::ResourceCounts, 2>{});
+      const auto bound = own->bound(region, bodies_, bodies_);
       if (!bound || *bound > cost_) return;  // nothing here, or everything here is dearer
     }
+    const PricedTeams* priced = own ? &*own : parent_prices;
+    if (!parent && lp.solved && peel(region, lp, priced)) return;
     std::size_t type = region.size();
     for (std::size_t r = 0; r < region.size(); ++r) {
       const bool open = region[r].lo < region[r].hi;
@@ -79,10 +96,59 @@ class TieSearch {
       region[type] = c;
       const bool keeps_optimum = lp.solved && lp.bodies[type] >= static_cast<double>(c.lo) - integral_tolerance &&
                                  lp.bodies[type] <= static_cast<double>(c.hi) + integral_tolerance;
-      node(region, prices, keeps_optimum ? &lp : nullptr);
+      node(region, priced, keeps_optimum ? &lp : nullptr);
       if (budget_.exhausted) break;
     }
     region[type] = whole;
+  }
+
+  // The LP's team, when its body counts are whole: it is tried at once, and the rest of the region is cut
+  // into the boxes that first differ from it at one type (the types before at the team's counts), each
+  // priced at this node's prices before any LP. Splitting one range at a time reached the same team
+  // through a chain of one or two nodes per type, whose siblings kept the earlier types' whole ranges:
+  // larger boxes, which the prices closed less often. The team and the boxes tile the region.
+  bool peel(TeamRegion& region, const TeamLpSolution& lp, const PricedTeams* priced) {
+    Team t(region.size());
+    bool open = false;
+    for (std::size_t r = 0; r < region.size(); ++r) {
+      const double v = std::round(lp.bodies[r]);
+      if (std::abs(lp.bodies[r] - v) > integral_tolerance) return false;
+      t[r] = std::clamp(static_cast<std::uint64_t>(std::max(0.0, v)), region[r].lo, region[r].hi);
+      open = open || region[r].lo < region[r].hi;
+    }
+    if (!open) return false;
+    const TeamRegion whole = region;
+    // The boxes, in order: type r's counts below and above the team's, the types before r at the team's.
+    std::vector<std::pair<std::size_t, calc::CountInterval>> boxes;
+    for (std::size_t r = 0; r < region.size(); ++r) {
+      if (whole[r].lo < t[r]) boxes.push_back({r, {whole[r].lo, t[r] - 1}});
+      if (t[r] < whole[r].hi) boxes.push_back({r, {t[r] + 1, whole[r].hi}});
+    }
+    auto enter = [&](std::size_t i) {
+      region = whole;
+      for (std::size_t r = 0; r < boxes[i].first; ++r) region[r] = {t[r], t[r]};
+      region[boxes[i].first] = boxes[i].second;
+    };
+    // Only where this node's prices close nearly every box: elsewhere the boxes' own LPs cost more than
+    // the chain of splits, whose nodes mostly reuse this node's LP.
+    std::size_t open_boxes = 0;
+    for (std::size_t i = 0; i < boxes.size() && open_boxes <= peel_max_open; ++i) {
+      enter(i);
+      const auto bound = priced ? priced->bound(region, bodies_, bodies_) : std::optional<std::uint64_t>(0);
+      if (bound && *bound <= cost_) ++open_boxes;
+    }
+    region = whole;
+    if (open_boxes > peel_max_open) return false;
+    if (budget_.spend()) {
+      for (std::size_t r = 0; r < region.size(); ++r) region[r] = {t[r], t[r]};
+      single(region, lp);
+    }
+    for (std::size_t i = 0; i < boxes.size() && !budget_.exhausted; ++i) {
+      enter(i);
+      node(region, priced, nullptr);
+    }
+    region = whole;
+    return true;
   }
 
   // One team: it ties when some assignment's additions cost at most what the point leaves after its robots.
@@ -98,14 +164,23 @@ class TieSearch {
     }
     const std::uint64_t robots = p_.robot_cost(t);
     if (robots > cost_) return;
+    // The team's covering problem has A's groups: the rounding and its price need only the base problem
+    // (TeamPricer: DenseCovering::value's sums). Only a listed tie needs the team's own problem, for its
+    // additions.
+    if (lp.solved) {
+      const calc::PartialAssignment nothing_decided(p_.base.groups.size());
+      calc::Assignment x = prover::round_to_assignment(p_.base, nothing_decided, lp.covers);
+      if (calc::assignment_shape_ok(p_.base, x) && robots + pricer_.additions_cost(t, x) <= cost_) {
+        ++out_.count;
+        if (out_.teams.size() < list_cap_) {
+          const calc::CoveringProblem problem = problem_with_team(p_, t);
+          out_.teams.push_back({t, calc::additions_needed(problem, x), std::move(x)});
+        }
+        return;
+      }
+    }
     const calc::CoveringProblem problem = problem_with_team(p_, t);
     const calc::DenseCovering dense(p_.weighted, problem, calc::Measure{});
-    if (lp.solved) {
-      const calc::PartialAssignment nothing_decided(problem.groups.size());
-      calc::Assignment x = prover::round_to_assignment(problem, nothing_decided, lp.covers);
-      if (calc::assignment_shape_ok(problem, x) && robots + dense.value(x) <= cost_)
-        return tie(t, problem, std::move(x));
-    }
     const prover::LowerBoundProof proof = prover::prove_lower_bound(dense, cost_ - robots + 1, budget_);
     if (proof.status != prover::LowerBoundProof::Status::counterexample) return;
     tie(t, problem, proof.counterexample);
@@ -123,6 +198,7 @@ class TieSearch {
   std::size_t list_cap_;
   prover::Budget budget_;
   TeamLp& lp_;
+  TeamPricer pricer_;
   Ties out_;
 };
 

@@ -1,7 +1,9 @@
 #include "prover/certificate_trim.hpp"
 
-#include <map>
+#include <algorithm>
 #include <set>
+#include <stdexcept>
+#include <vector>
 
 namespace iinv::prover {
 
@@ -65,19 +67,27 @@ class Reach {
   std::vector<calc::ResourceId> pending_;
 };
 
-// Old id -> new id, keeping the original order.
-std::map<std::uint32_t, std::uint32_t> numbering(const std::set<std::uint32_t>& kept) {
-  std::map<std::uint32_t, std::uint32_t> out;
-  std::uint32_t next = 0;
-  for (std::uint32_t id : kept) out.emplace(id, next++);
-  return out;
-}
+// Old id -> new id, keeping the original order: the kept ids, sorted, each renumbered to its position.
+// A sorted array searched by halves, not a tree: a serving certificate renumbers every count it holds,
+// and the design query builds one per front point and listed tie.
+class Numbering {
+ public:
+  explicit Numbering(const std::set<std::uint32_t>& kept) : kept_(kept.begin(), kept.end()) {}
+  std::uint32_t at(std::uint32_t id) const {
+    const auto it = std::lower_bound(kept_.begin(), kept_.end(), id);
+    if (it == kept_.end() || *it != id) throw std::out_of_range("an id the reach did not keep");
+    return static_cast<std::uint32_t>(it - kept_.begin());
+  }
 
-using Numbering = std::map<std::uint32_t, std::uint32_t>;
+ private:
+  std::vector<std::uint32_t> kept_;
+};
 
+// The numbering keeps the order, so the renumbered entries come out sorted: each goes at the end.
 calc::ResourceCounts renumber(const calc::ResourceCounts& c, const Numbering& map) {
   calc::ResourceCounts out;
-  for (const auto& [id, n] : c) out[map.at(id)] = n;
+  out.reserve(c.size());
+  for (const auto& [id, n] : c) out.emplace_hint(out.end(), map.at(id), n);
   return out;
 }
 
@@ -107,8 +117,8 @@ void trim_to_reach(kernel::Certificate& cert, const calc::ResourceTable& full_re
                    const calc::SkillTable& full_skills) {
   Reach reach(cert, full_resources, full_skills);
   reach.run();
-  const Numbering rmap = numbering(reach.resources_kept);
-  const Numbering smap = numbering(reach.skills_kept);
+  const Numbering rmap(reach.resources_kept);
+  const Numbering smap(reach.skills_kept);
 
   calc::ResourceTable resources;
   for (calc::ResourceId r : reach.resources_kept) {
