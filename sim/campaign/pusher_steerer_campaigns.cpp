@@ -47,6 +47,8 @@ nlohmann::json arc_campaign(const ProtocolBinding& binding, const PusherSteererS
                               {"ending", arc_ending_name(result.ending)},
                               {"steerer_radius_error_m", result.steerer_radius_error},
                               {"steerer_side_slip_m", result.steerer_side_slip},
+                              {"steerer_drift_m", result.steerer_drift},
+                              {"steerer_mean_slip_angle_deg", degrees(result.steerer_mean_slip_angle)},
                               {"pusher_spin_s", result.pusher_spin_time},
                               {"simulated_s", result.simulated_time}});
   }

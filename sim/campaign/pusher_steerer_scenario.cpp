@@ -22,6 +22,8 @@ ScenarioSettings pusher_steerer_scenario_defaults() {
   s.robot_mass = d.robot_mass;
   s.drive_force = d.drive_force;
   s.drive_free_speed = d.drive_free_speed;
+  s.cornering_stiffness = d.cornering_stiffness;
+  s.relaxation_length = d.relaxation_length;
   s.stray_tolerance = d.stray_tolerance;
   s.slip_limit = d.slip_limit;
   return s;
@@ -42,6 +44,8 @@ PusherSteererSettings pusher_steerer_settings(const ScenarioSettings& s) {
   p.robot_mass = s.robot_mass;
   p.drive_force = s.drive_force;
   p.drive_free_speed = s.drive_free_speed > 0.0 ? s.drive_free_speed : 1e30;
+  p.cornering_stiffness = s.cornering_stiffness;
+  p.relaxation_length = s.relaxation_length;
   p.stray_tolerance = s.stray_tolerance;
   p.slip_limit = s.slip_limit;
   return p;

@@ -49,6 +49,8 @@ void build_scene(Scene& scene, const PusherSteererSettings& settings, const ArcB
   wheels.mass = settings.robot_mass;
   wheels.drive_force_limit = settings.drive_force;
   wheels.drive_free_speed = settings.drive_free_speed;
+  wheels.cornering_stiffness = settings.cornering_stiffness;
+  wheels.relaxation_length = settings.relaxation_length;
   RobotSpec pusher = wheels;
   pusher.name = binding.protocol->agents[0].robot;
   pusher.bumper = flat_pusher ? BumperShape::flat : BumperShape::semicircular;
@@ -100,16 +102,21 @@ void step_scene(Scene& scene) {
   scene.steerer_io->after_world_step();
 }
 
-// The run's eye on the robots' wheels: the Steerer's total side-slip and how long the Pusher's drive has
-// been stalled (wheel speed under 20 % of its command) or spinning (traction saturated).
+// The run's eye on the robots' wheels: the Steerer's total side-slip (sliding beyond its tyres' slip-angle
+// drift) and how long the Pusher's drive has been stalled (wheel speed under 20 % of its command) or
+// spinning (traction saturated).
 struct WheelWatch {
-  double side_slip = 0.0, stalled_for = 0.0, spin_time = 0.0;
+  double side_slip = 0.0, drift = 0.0, slip_angle_time = 0.0, stalled_for = 0.0, spin_time = 0.0;
   void update(Scene& scene) {
     PlanarWorld& world = *scene.world;
     const double dt = world.time_step();
     const Pose2 steerer = world.robot_pose(scene.steerer);
     const Twist2 twist = planar_twist(world.robot_body(scene.steerer));
-    side_slip += std::abs(-twist.vx * std::sin(steerer.theta) + twist.vy * std::cos(steerer.theta)) * dt;
+    const double across = -twist.vx * std::sin(steerer.theta) + twist.vy * std::cos(steerer.theta);
+    const SynchroDriveConstraint& steerer_wheels = world.wheels(scene.steerer);
+    side_slip += std::abs(across - steerer_wheels.elastic_side_speed()) * dt;
+    drift += std::abs(across) * dt;
+    slip_angle_time += std::abs(steerer_wheels.slip_angle()) * dt;
     SynchroDriveConstraint& drive = world.wheels(scene.pusher);
     const bool stalled = drive.drive_on() && drive.commanded_speed() > 0.0 &&
                          world.robot_wheel_speed(scene.pusher) < 0.2 * drive.commanded_speed();
@@ -185,6 +192,8 @@ ArcResult run_arc_trial(const ProtocolBinding& binding, const PusherSteererSetti
     }
   }
   result.steerer_side_slip = wheels.side_slip;
+  result.steerer_drift = wheels.drift;
+  result.steerer_mean_slip_angle = scene.world->time() > 0.0 ? wheels.slip_angle_time / scene.world->time() : 0.0;
   result.pusher_spin_time = wheels.spin_time;
   result.degrees = std::min(std::max(0.0, degrees(swept)), settings.cap_degrees);
   result.simulated_time = scene.world->time();
@@ -208,7 +217,11 @@ SCurveResult run_scurve_trial(const ProtocolBinding& binding, const PusherSteere
   SCurveResult result;
   const double goal_distance = std::min(4.0 * semicircle, 9.0);
   Pose2 previous = scene.world->object_pose(scene.box);
-  double turned = 0.0, previous_direction = 0.0;
+  // The turn is summed with its sign within each semicircle of the box's path and only then made positive:
+  // the box wiggles about its path with the Pusher's push/align period (0.4 s, 8 cm), and summing the
+  // chords' absolute turns counted that wiggle as turning (0.9-1.0 m "achieved" on a 1.5 m S-curve).
+  double turned = 0.0, segment_turn = 0.0, previous_direction = 0.0;
+  long segment = 0;
   bool have_direction = false;
   const double time_limit = 2.0 * goal_distance / settings.push_speed;
   double contact_steps = 0.0, outside_steps = 0.0;
@@ -228,11 +241,16 @@ SCurveResult run_scurve_trial(const ProtocolBinding& binding, const PusherSteere
     // changes made a 1.5 m S-curve look like 0.1-0.2 m turns.
     if (step > 0.05) {
       const double direction = std::atan2(pose.y - previous.y, pose.x - previous.x);
-      if (have_direction) turned += std::abs(wrap_angle(direction - previous_direction));
+      if (have_direction) segment_turn += wrap_angle(direction - previous_direction);
       previous_direction = direction;
       have_direction = true;
       result.distance += step;
       previous = pose;
+      if (static_cast<long>(result.distance / semicircle) != segment) {
+        turned += std::abs(segment_turn);
+        segment_turn = 0.0;
+        segment = static_cast<long>(result.distance / semicircle);
+      }
     }
     if (result.distance >= goal_distance) {
       result.completed = true;
@@ -240,6 +258,7 @@ SCurveResult run_scurve_trial(const ProtocolBinding& binding, const PusherSteere
     }
     if (referee.lost(*scene.world)) break;
   }
+  turned += std::abs(segment_turn);
   result.achieved_radius = turned > 0.0 ? result.distance / turned : 0.0;
   result.outside_band = contact_steps > 0.0 ? outside_steps / contact_steps : 0.0;
   return result;

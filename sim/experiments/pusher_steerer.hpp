@@ -48,7 +48,12 @@ struct PusherSteererSettings {
   double robot_mass = 4.0;        ///< [kg] its grip 0.6 m g = 23.5 N matches the drive's 25 N stall force
   double drive_force = 25.0;      ///< [N] the drive's stall force at the wheels
   double drive_free_speed = 0.6;  ///< [m/s] the drive's no-load speed
-  /// [m] the Steerer's wheels slid sideways this far in total: it no longer steers the box.
+  /// [1/rad] the tyres' cornering stiffness per unit normal load: 1:10-scale RC cars' rubber tyres (the
+  /// F1TENTH vehicle model: 4.7 front, 5.5 rear); the Steerer drifts at slip angle F / (C m g).
+  double cornering_stiffness = 5.0;
+  double relaxation_length = 0.03;  ///< [m] the tyres' relaxation length, about a small wheel's contact length
+  /// [m] the Steerer's wheels slid sideways this far in total (beyond the drift of their slip angle, which
+  /// is how a tyre corners): it no longer steers the box.
   double slip_limit = 0.05;
   /// [s] the Pusher's wheels below 20 % of the commanded speed this long: stalled (blocked? plus margin).
   double stall_time = 1.0;
@@ -78,9 +83,11 @@ struct ArcResult {
   bool capped = false;   ///< reached cap_degrees
   ArcEnding ending = ArcEnding::time_limit;
   double simulated_time = 0.0;
-  double steerer_radius_error = 0.0;  ///< max |distance of the Steerer from the circle centre - R| [m]
-  double steerer_side_slip = 0.0;     ///< [m] the Steerer's wheels slid sideways this far in total
-  double pusher_spin_time = 0.0;      ///< [s] the Pusher's wheels spun (traction saturated) this long
+  double steerer_radius_error = 0.0;     ///< max |distance of the Steerer from the circle centre - R| [m]
+  double steerer_side_slip = 0.0;        ///< [m] the Steerer's wheels slid sideways this far in total
+  double steerer_drift = 0.0;            ///< [m] the Steerer's sideways motion in total, slip-angle drift included
+  double steerer_mean_slip_angle = 0.0;  ///< [rad] the Steerer's tyres' mean |slip angle| over the run
+  double pusher_spin_time = 0.0;         ///< [s] the Pusher's wheels spun (traction saturated) this long
   std::vector<TrajectorySample> trajectory;
 };
 
@@ -91,7 +98,7 @@ ArcResult run_arc_trial(const ProtocolBinding& binding, const PusherSteererSetti
 struct SCurveResult {
   bool completed = false;        ///< four semicircles or 9 m before control was lost
   double distance = 0.0;         ///< [m] travelled by the box centre
-  double achieved_radius = 0.0;  ///< [m] mean turning radius of the box centre's path (arc length / turn)
+  double achieved_radius = 0.0;  ///< [m] the box centre's path length / its turn (signed within each semicircle)
   double outside_band = 0.0;     ///< fraction of the Steerer's contact time in modes outside [low, high]
   int widest_mode_offset = 0;    ///< the largest |mode - 8| the Steerer's bumper read
   std::vector<TrajectorySample> trajectory;

@@ -161,6 +161,8 @@ class ReorientationTrial::Impl {
         robot.mass = settings.robot_mass;
         robot.drive_force_limit = settings.drive_force;
         if (settings.drive_free_speed > 0.0) robot.drive_free_speed = settings.drive_free_speed;
+        robot.cornering_stiffness = settings.cornering_stiffness;
+        robot.relaxation_length = settings.relaxation_length;
         const Site& site = sites[body_index % sites.size()];
         const Vec2 back = rotate({-std::cos(site.push_direction), -std::sin(site.push_direction)}, 0.0);
         const Vec2 centre_local = site.contact + (robot.radius + standoff) * back;

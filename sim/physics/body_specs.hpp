@@ -38,6 +38,13 @@ struct RobotSpec {
   double wheel_kinetic_ratio = 0.8;  ///< sliding / static coefficient of the tyres
   double wheel_base_radius = 0.1;    ///< [m] wheels' distance from the centre: the yaw torque the
                                      ///< floor can hold is mu_w m g times this
+  /// [1/rad] the tyres' cornering stiffness per unit normal load, C_alpha / (m g) (coulomb traction): a
+  /// rolling robot carrying a side force F drifts sideways at slip angle F / (C_alpha), |v| F / C_alpha
+  /// [m/s]. 0: rigid tyres (no slip angle below the grip), the model before.
+  double cornering_stiffness = 0.0;
+  /// [m] the tyres' relaxation length: the slip angle follows the side force averaged over this much
+  /// rolling (a tyre's lateral response builds up over about its contact length).
+  double relaxation_length = 0.03;
   BumperShape bumper = BumperShape::semicircular;
   double flat_bumper_thickness = 0.02;  ///< [m] the plate of a flat bumper, across the full diameter
 };

@@ -39,6 +39,24 @@ void SynchroDriveConstraint::read_last_forces(double c, double s) {
   last_side_force_ = -force.x() * s + force.y() * c;
 }
 
+void SynchroDriveConstraint::update_slip_angle(double along, double step) {
+  if (!(spec_.cornering_stiffness > 0.0)) return;
+  // A linear tyre: side force F = C_alpha alpha, with alpha = side speed / |v| (small angles). The force
+  // is the solver's, so the drift is set from the last steps' side force, averaged over the relaxation
+  // length sigma. That loop is explicit: a change dF of the drift target costs the robot's inertia
+  // m |v| / (C_alpha dt) dF in the next step, so the average's weight per step, dt |v| / sigma, must stay
+  // below the inverse of that gain (docs/simulator.md); it is capped at half of it.
+  const double stiffness = spec_.cornering_stiffness * spec_.mass * standard_gravity;  // C_alpha [N/rad]
+  const double speed = std::abs(along);
+  const double gain = spec_.mass * speed / (stiffness * step);
+  double weight = std::min(1.0, step * speed / spec_.relaxation_length);
+  if (gain * weight > 0.5) weight = 0.5 / gain;
+  filtered_side_force_ += weight * (last_side_force_ - filtered_side_force_);
+  slip_angle_ = filtered_side_force_ / stiffness;
+  // The floor's force on the robot opposes its drift: a side force +F comes with a drift toward -F.
+  elastic_side_speed_ = -speed * slip_angle_;
+}
+
 void SynchroDriveConstraint::buildJacobian() {
   const btMatrix3x3& basis = body_.getWorldTransform().getBasis();
   const double heading = std::atan2(basis[1][0], basis[0][0]);
@@ -64,9 +82,10 @@ void SynchroDriveConstraint::getInfo2(btConstraintInfo2* info) {
   // The floor's traction disc, shared by the side and drive rows (split as in the last step).
   double side_limit = SIMD_INFINITY, drive_traction = SIMD_INFINITY, yaw_limit = SIMD_INFINITY;
   if (spec_.traction == Traction::coulomb) {
+    update_slip_angle(along, step);
     const bool wheels_spin = drive_on_ && std::abs(drive_speed_ - along) > sliding_speed &&
                              std::abs(last_drive_force_) >= 0.98 * traction_limit_;
-    const bool sliding = std::abs(across) > sliding_speed || wheels_spin;
+    const bool sliding = std::abs(across - elastic_side_speed_) > sliding_speed || wheels_spin;
     traction_limit_ =
         spec_.wheel_friction * (sliding ? spec_.wheel_kinetic_ratio : 1.0) * spec_.mass * standard_gravity;
     side_limit = disc_remainder(traction_limit_, last_drive_force_);
@@ -76,10 +95,11 @@ void SynchroDriveConstraint::getInfo2(btConstraintInfo2* info) {
     traction_limit_ = SIMD_INFINITY;
   }
 
-  // Row 0: the side row, target lateral velocity zero, bounded by the traction left by the drive.
+  // Row 0: the side row, target lateral velocity the tyres' slip-angle drift (zero for rigid tyres), bounded
+  // by the traction left by the drive.
   info->m_J1linearAxis[0] = -s;
   info->m_J1linearAxis[1] = c;
-  info->m_constraintError[0] = 0.0;
+  info->m_constraintError[0] = elastic_side_speed_;
   info->m_lowerLimit[0] = side_limit == SIMD_INFINITY ? -SIMD_INFINITY : -side_limit * step;
   info->m_upperLimit[0] = side_limit == SIMD_INFINITY ? SIMD_INFINITY : side_limit * step;
 

@@ -12,7 +12,8 @@
 /// mu_w once sliding): the side and drive forces share that disc (the split comes from the previous
 /// step's forces), so a side load beyond it slips sideways and a drive demand beyond it spins the wheels
 /// (the robot gets only the sliding force); the yaw torque the floor can hold is the disc times the
-/// wheels' distance from the centre.
+/// wheels' distance from the centre. With a cornering stiffness (RobotSpec::cornering_stiffness) the tyres
+/// also drift sideways below the grip, at the slip angle their side force needs.
 #include <btBulletDynamicsCommon.h>
 
 #include "sim/physics/body_specs.hpp"
@@ -54,6 +55,11 @@ class SynchroDriveConstraint : public btTypedConstraint {
   double traction_limit() const { return traction_limit_; }
   /// The last step's wheel forces used at least 98 % of the traction disc (the wheels slip or spin).
   bool traction_saturated() const;
+  /// The side speed [m/s] the tyres' slip angle gives in this step (0 for rigid tyres): side motion
+  /// beyond it is sliding.
+  double elastic_side_speed() const { return elastic_side_speed_; }
+  /// The tyres' slip angle [rad] for the side force they carry (0 for rigid tyres).
+  double slip_angle() const { return slip_angle_; }
 
   void buildJacobian() override;
   void getInfo1(btConstraintInfo1* info) override;
@@ -63,6 +69,7 @@ class SynchroDriveConstraint : public btTypedConstraint {
 
  private:
   void read_last_forces(double c, double s);
+  void update_slip_angle(double along, double step);
 
   btRigidBody& body_;
   RobotSpec spec_;
@@ -73,6 +80,8 @@ class SynchroDriveConstraint : public btTypedConstraint {
   double steer_rate_ = 0.0;
   double last_drive_force_ = 0.0, last_side_force_ = 0.0;
   double traction_limit_ = SIMD_INFINITY;
+  double filtered_side_force_ = 0.0;  // the side force averaged over the relaxation length [N]
+  double elastic_side_speed_ = 0.0, slip_angle_ = 0.0;
 };
 
 }  // namespace iinv::sim

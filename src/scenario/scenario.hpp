@@ -40,10 +40,12 @@ struct ScenarioSettings {
   double backdrive_force = 15.0;     ///< [N] an unpowered drive train's resistance
   // The robots' wheels and motors.
   WheelTraction traction = WheelTraction::ideal;
-  double wheel_friction = 0.6;    ///< tyre-floor Coulomb coefficient (coulomb traction)
-  double robot_mass = 2.0;        ///< [kg]
-  double drive_force = 25.0;      ///< [N] the drive's stall force at the wheels
-  double drive_free_speed = 0.0;  ///< [m/s] the drive's no-load speed; 0: no speed limit
+  double wheel_friction = 0.6;       ///< tyre-floor Coulomb coefficient (coulomb traction)
+  double robot_mass = 2.0;           ///< [kg]
+  double drive_force = 25.0;         ///< [N] the drive's stall force at the wheels
+  double drive_free_speed = 0.0;     ///< [m/s] the drive's no-load speed; 0: no speed limit
+  double cornering_stiffness = 0.0;  ///< [1/rad] C_alpha per unit normal load (coulomb traction); 0: rigid
+  double relaxation_length = 0.03;   ///< [m] the tyres' relaxation length
   // Pusher/Steerer's control-lost rules.
   double stray_tolerance = 0.25;  ///< [m] off the commanded circle
   double slip_limit = 0.05;       ///< [m] the Steerer's total side-slip

@@ -335,6 +335,9 @@ class Reader {
       h["robot-mass"] = number(&ScenarioSettings::robot_mass, {Dimension::mass, 0.5, 100.0, false});
       h["drive-force"] = number(&ScenarioSettings::drive_force, {Dimension::force, 1.0, 500.0, false});
       h["drive-free-speed"] = number(&ScenarioSettings::drive_free_speed, {Dimension::plain, 0.0, 10.0, false});
+      h["cornering-stiffness"] = number(&ScenarioSettings::cornering_stiffness, {Dimension::plain, 0.0, 50.0, false});
+      h["tyre-relaxation-length"] =
+          number(&ScenarioSettings::relaxation_length, {Dimension::length, 0.005, 0.5, false});
       h["stray-tolerance"] = number(&ScenarioSettings::stray_tolerance, {Dimension::length, 0.01, 2.0, false});
       h["slip-limit"] = number(&ScenarioSettings::slip_limit, {Dimension::length, 0.001, 1.0, false});
       h["goal"] = number(&ScenarioSettings::goal, {Dimension::angle, -6.2832, 6.2832, false});

@@ -72,12 +72,12 @@ TEST(Scenario, EpsilonTakesTheUnitOfTheComparedCoordinates) {
   EXPECT_EQ(p->diags.items().back().code, "E0903");
 }
 
-// The wheel keys (docs/simulator.md, "Wheel traction"): 4000 g -> 4 kg, 5 cm -> 0.05 m; a misspelt
-// traction model names the nearest one; 200 kg is above robot-mass's 100 kg.
+// The wheel keys (docs/simulator.md, "Wheel traction"): 4000 g -> 4 kg, 5 cm -> 0.05 m, 3 cm -> 0.03 m; a
+// misspelt traction model names the nearest one; 200 kg is above robot-mass's 100 kg.
 TEST(Scenario, WheelKeys) {
   auto p = parse(
       "traction coulomb; wheel-friction 0.7; robot-mass 4000 g; drive-force 30 N; drive-free-speed 0.6; "
-      "slip-limit 5 cm;");
+      "slip-limit 5 cm; cornering-stiffness 5; tyre-relaxation-length 3 cm;");
   ASSERT_TRUE(p->ok);
   EXPECT_EQ(p->settings.traction, WheelTraction::coulomb);
   EXPECT_DOUBLE_EQ(p->settings.wheel_friction, 0.7);
@@ -85,6 +85,8 @@ TEST(Scenario, WheelKeys) {
   EXPECT_DOUBLE_EQ(p->settings.drive_force, 30.0);
   EXPECT_DOUBLE_EQ(p->settings.drive_free_speed, 0.6);
   EXPECT_DOUBLE_EQ(p->settings.slip_limit, 0.05);
+  EXPECT_DOUBLE_EQ(p->settings.cornering_stiffness, 5.0);
+  EXPECT_DOUBLE_EQ(p->settings.relaxation_length, 0.03);
   auto bad = parse("traction colomb; robot-mass 200 kg;");
   EXPECT_FALSE(bad->ok);
   ASSERT_EQ(bad->diags.error_count(), 2U);

@@ -117,5 +117,32 @@ TEST(Traction, YawGripBoundsTheSteeringHold) {
   }
 }
 
+// Cornering stiffness: a linear tyre carries a side force F at slip angle F / C_alpha, C_alpha = c m g. A
+// 2 kg robot with c = 5 /rad (C_alpha = 98.1 N/rad) driving at 0.2 m/s under a side push of half its
+// grip, F = 5.886 N, drifts at slip angle 5.886 / 98.1 = 0.06 rad, i.e. 0.2 * 0.06 = 0.012 m/s sideways,
+// toward the push. After 2 s (0.4 m, 13 relaxation lengths of 3 cm) the lag has died out: e^-13. At
+// rest the same tyres hold the push (no rolling, no slip angle); with rigid tyres (c = 0) it never drifts.
+TEST(Traction, CorneringStiffnessDriftsAtTheSlipAngleOfTheSideForce) {
+  for (const double stiffness : {5.0, 0.0})
+    for (const double speed : {0.2, 0.0}) {
+      PlanarWorld world(0.002);
+      RobotSpec robot = coulomb_robot();
+      robot.cornering_stiffness = stiffness;
+      const RobotId id = world.add_robot(robot, {0, 0, 0});
+      world.wheels(id).drive(speed);
+      world.wheels(id).hold_heading();
+      const double push = 0.5 * robot.wheel_friction * robot.mass * standard_gravity;
+      for (int i = 0; i < 1000; ++i) {
+        world.robot_body(id).applyCentralForce(btVector3(0, push, 0));
+        world.step();
+      }
+      const double expected = stiffness > 0.0 ? speed * 0.06 : 0.0;
+      EXPECT_NEAR(side_speed(world, id), expected, 1e-4) << stiffness << " " << speed;
+      if (stiffness > 0.0 && speed > 0.0) {
+        EXPECT_NEAR(world.wheels(id).slip_angle(), -0.06, 1e-3);
+      }
+    }
+}
+
 }  // namespace
 }  // namespace iinv::sim
