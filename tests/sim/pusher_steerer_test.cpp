@@ -64,3 +64,27 @@ TEST(PusherSteererArc, LightPusherStallsUnderCoulombTractionOnly) {
 
 }  // namespace
 }  // namespace iinv::sim
+
+namespace iinv::sim {
+namespace {
+
+// The S-curve's achieved radius is the box centre's path length over its turn, summed with its sign within
+// each semicircle. The Steerer's heading turns by its arc length / R: 9.04 m / 1.5 m = 6.03 rad in the
+// run (1.92 semicircles). The box lags the Steerer's heading by at most phi = asin(L/R) = 33 deg = 0.58 rad
+// (L = 0.81 m for the 51 cm box; docs/simulator.md), once at the reversal and once at the end, and its
+// centre's motion leaves its axis by the crab angle d / R = 0.405 / 1.5 = 0.27 rad, which flips at the
+// reversal and stays at the end. So its path turns by between 6.03 - 2 * 0.58 - 2 * 0.27 = 4.33 and
+// 6.03 + 2 * 0.27 = 6.57 rad, and the radius lies in [9.04 / 6.57, 9.04 / 4.33] = [1.38, 2.09] m. Summing
+// the chords' absolute turns instead counted the Pusher's push/align wiggle and gave about 0.9 m for Lily.
+TEST(PusherSteererSCurve, AchievedRadiusIsThePathsNotItsWiggle) {
+  for (const char* protocol : {"pusher-steerer", "pusher-steerer-camel"}) {
+    const SCurveResult result = run_scurve_trial(cornell_pair(protocol), PusherSteererSettings{}, paper_arc_boxes()[0],
+                                                 1.5, 3, 13, trial_seed(1, 0));
+    EXPECT_TRUE(result.completed) << protocol;
+    EXPECT_GE(result.achieved_radius, 1.38) << protocol;
+    EXPECT_LE(result.achieved_radius, 2.09) << protocol;
+  }
+}
+
+}  // namespace
+}  // namespace iinv::sim
