@@ -6,26 +6,28 @@ namespace {
 
 class Counter : public NameVisitor {
  public:
-  explicit Counter(std::map<NameUses::ScopedName, NameUses::Uses>& names) : names_(names) {}
+  Counter(std::map<NameUses::ScopedName, NameUses::Uses>& names, NameUses::Scopes scopes)
+      : names_(names), agents_(scopes == NameUses::Scopes::with_agents) {}
 
   void occurrence(const ast::Name& n, std::string_view scope, bool definition, SymbolKind kind) override {
+    if (!scope.empty() && !agents_) return;
     NameUses::Uses& u = names_[{scope, n.text}];
-    if (u.occurrences++ == 0) {
-      u.first = n.span;
-      u.first_is_definition = definition;
-      u.first_kind = kind;
+    ++u.occurrences;
+    if (definition && !u.declared_at) {
+      u.declared_at = n.span;
+      u.declared_kind = kind;
     }
-    if (definition && !u.declared_at) u.declared_at = n.span;
   }
 
  private:
   std::map<NameUses::ScopedName, NameUses::Uses>& names_;
+  bool agents_;
 };
 
 }  // namespace
 
-NameUses::NameUses(const std::vector<std::shared_ptr<const ast::File>>& files) : files_(files) {
-  Counter counter(names_);
+NameUses::NameUses(const std::vector<std::shared_ptr<const ast::File>>& files, Scopes scopes) : files_(files) {
+  Counter counter(names_, scopes);
   for (const auto& file : files) walk_names(*file, counter);
 }
 

@@ -15,15 +15,17 @@ namespace iinv::index {
 
 class NameUses {
  public:
-  explicit NameUses(const std::vector<std::shared_ptr<const ast::File>>& files);
+  /// Agents' names (scoped by their protocol) are counted only when asked for: the unused-declaration lint
+  /// reads global names alone, and a wide spec has an agent for every two global names.
+  enum class Scopes { global, with_agents };
+  explicit NameUses(const std::vector<std::shared_ptr<const ast::File>>& files, Scopes scopes = Scopes::global);
 
-  /// Ordered by size: a wide spec has tens of thousands of names, each a map node.
+  /// A wide spec has tens of thousands of names, each a map node: only what the lints read. A name whose
+  /// one occurrence is its declaration is unused.
   struct Uses {
-    diag::Span first;                       // the first occurrence in reading order
     std::optional<diag::Span> declared_at;  // the first declaration's name, if any
     std::uint32_t occurrences = 0;          // declarations included
-    SymbolKind first_kind{};                // declared, or expected there
-    bool first_is_definition = false;
+    SymbolKind declared_kind{};             // what declared_at declares
   };
   using ScopedName = std::pair<std::string_view, std::string_view>;  // (scope, name): scope is an agent's protocol
 

@@ -21,7 +21,8 @@ void trivial_claims(const elab::LoadedProgram& loaded, const elab::Model& model,
 
 void lint_program(const elab::LoadedProgram& loaded, const elab::Model& model, diag::Diagnostics& diags,
                   const LintOptions& options) {
-  const index::NameUses names(loaded.files);
+  const index::NameUses names(
+      loaded.files, options.pedantic ? index::NameUses::Scopes::with_agents : index::NameUses::Scopes::global);
   unused_declarations(names, loaded, model, diags);
   if (options.pedantic) idle_resources(names, loaded, model, diags);
   trivial_claims(loaded, model, diags);

@@ -30,12 +30,13 @@ void unused_declarations(const index::NameUses& names, const elab::LoadedProgram
   if (!states_goals(model, root)) return;
   for (const auto& [name, uses] : names.names()) {
     // Used nowhere: its declaration is its only occurrence (a name declared twice is an error already).
-    if (uses.occurrences > 1 || !uses.first_is_definition || uses.first.file != root || !used_in_specs(uses.first_kind))
+    if (uses.occurrences > 1 || !uses.declared_at || uses.declared_at->file != root ||
+        !used_in_specs(uses.declared_kind))
       continue;
     diags
         .warning(
-            uses.first, "W0611",
-            fmt::format("{} '{}' is declared but never used", index::symbol_kind_name(uses.first_kind), name.second))
+            *uses.declared_at, "W0611",
+            fmt::format("{} '{}' is declared but never used", index::symbol_kind_name(uses.declared_kind), name.second))
         .help = "remove it, use it in a claim, or move it to a library file (a file without claims)";
   }
 }
