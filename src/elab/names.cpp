@@ -24,7 +24,7 @@ const char* decl_kind_name(DeclKind k) {
 std::vector<std::string> names_of(const Context& ctx, DeclKind kind) {
   std::vector<std::string> out;
   for (const auto& [name, d] : ctx.names) {
-    if (d.kind == kind) out.push_back(name);
+    if (d.kind == kind) out.emplace_back(name);
   }
   return out;
 }

@@ -3,6 +3,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "diag/diagnostics.hpp"
@@ -25,7 +26,9 @@ struct Context {
   const LoadedProgram& program;
   diag::Diagnostics& diags;
   Model model;
-  std::map<std::string, Declared> names;
+  /// Views of the names in the syntax trees, which outlive the context: a copy of each name was a tenth of
+  /// a wide spec's peak memory where names are long.
+  std::map<std::string_view, Declared, std::less<>> names;
   /// Uses of names declared but not elaborated (broken, or failed with an error of their own) that were
   /// passed over in silence (note_passed_over). Read through PassedOverWatch, never directly.
   std::size_t passed_over = 0;
