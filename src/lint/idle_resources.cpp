@@ -12,9 +12,11 @@ namespace iinv::lint {
 
 namespace {
 
-// Resources that some least cover of the agent's demand takes (ties count: any of them may be the one used).
+// Resources that some least cover of the agent's demand takes (ties count: any of them may be the one used),
+// and the mechanics the demand relies on: a body part that realizes a skill is what makes the skill need
+// nothing else, so it is used though no cover counts it (it costs nothing).
 std::set<calc::ResourceId> covered(const calc::AgentSignature& a) {
-  std::set<calc::ResourceId> used;
+  std::set<calc::ResourceId> used(a.demand.mechanics.begin(), a.demand.mechanics.end());
   for (const auto& [id, n] : a.cover) used.insert(id);
   for (const calc::Cover& c : a.tied) {
     for (const auto& [id, n] : c) used.insert(id);

@@ -64,5 +64,20 @@ TEST(Lint, IdleResourcesOnlyWhenPedantic) {
   EXPECT_EQ(found(text, LintOptions{true}), std::vector<std::string>{"W0612 6:20"});
 }
 
+TEST(Lint, MechanicsThatRealizeASkillAreUsed) {
+  // Agent a (line 6, column 20) runs push on r, whose ramp realizes push: D(push) on r is {ramp}, so the
+  // ramp is what a runs on and the motor is idle (docs/language.md §5, the realizes law). Agent b's robot
+  // has just the motor. Before, the ramp was reported idle too, as no cover counts a mechanics resource.
+  const std::string text = base +
+                           "resource ramp : mechanics realizes push;\nrobot r has motor, ramp;\n"
+                           "protocol p { agent a : r runs push; agent b : m runs pull; }\nrobot m has motor;\n"
+                           "claim push <=0 p;\n";
+  EXPECT_EQ(found(text, LintOptions{true}), std::vector<std::string>{"W0612 6:20"});
+  const driver::CheckedProgram p = driver::load_text("lint.iinv", text, LintOptions{true});
+  ASSERT_EQ(p.diags.items().size(), 1u);
+  EXPECT_NE(p.diags.items()[0].message.find("whose motor is never used"), std::string::npos)
+      << p.diags.items()[0].message;
+}
+
 }  // namespace
 }  // namespace iinv::lint
