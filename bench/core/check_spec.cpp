@@ -2,19 +2,36 @@
 
 #include <benchmark/benchmark.h>
 
+#include <fstream>
+#include <optional>
+
 #include "driver/check.hpp"
+#include "report/machine_report.hpp"
 
 namespace iinv::bench {
 
-std::string check_spec_file(const std::filesystem::path& file, std::size_t& claims) {
+std::string check_spec_file(const std::filesystem::path& file, std::size_t& claims, Report report) {
   driver::CheckedProgram p = driver::load(file);
   if (p.input_errors()) {
     for (const diag::Diagnostic& d : p.diags.items()) {
       if (d.severity == diag::Severity::error) return "the spec has input errors: " + d.message;
     }
   }
-  driver::decide_all(p, prover::ProverOptions{},
-                     [](const driver::CheckedProgram&, driver::CheckedClaim& c) { driver::release_evidence(c); });
+  std::ofstream sink;
+  std::optional<report::MachineReportWriter> writer;
+  if (report == Report::json) {
+    sink.open("/dev/null");
+    writer.emplace(sink, report::MachineFormat::json);
+    writer->begin_file(p);
+  }
+  driver::decide_all(p, prover::ProverOptions{}, [&](const driver::CheckedProgram& program, driver::CheckedClaim& c) {
+    if (writer) writer->claim(program, c);
+    driver::release_evidence(c);
+  });
+  if (writer) {
+    writer->end_file(p);
+    writer->finish(0);  // the report's exit code is not what is measured
+  }
   claims = p.claims.size();
   // Every claim of the generator comes out as written (large_spec.cpp), and every certificate passes
   // the kernel: anything else means the check did other work than `iinv check` would.

@@ -22,14 +22,15 @@ double own_peak_bytes() {
 
 // The child reports its own VmHWM on its standard output. Not the parent's wait4() rusage: ru_maxrss
 // counts the moment before exec, when the spawned child still shares the parent's memory.
-double peak_of_check_in_fresh_process(const std::filesystem::path& spec) {
+double peak_of_check_in_fresh_process(const std::filesystem::path& spec, bool with_json_report) {
   int out[2];
   if (pipe(out) != 0) return -1;
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
   posix_spawn_file_actions_addclose(&actions, out[0]);
-  std::string self = "/proc/self/exe", flag(check_once_flag), file = spec.string();
+  std::string self = "/proc/self/exe", file = spec.string();
+  std::string flag(with_json_report ? check_once_with_json_flag : check_once_flag);
   std::vector<char*> argv = {self.data(), flag.data(), file.data(), nullptr};
   pid_t child = 0;
   const int spawned = posix_spawn(&child, self.c_str(), &actions, nullptr, argv.data(), environ);

@@ -1,5 +1,6 @@
 // The core benchmarks: one binary, each benchmark in its own file. Run as `core_bench --check-once FILE` it
-// checks one spec file and exits instead, for the peak memory of a fresh process (fresh_process_peak.hpp).
+// checks one spec file and exits instead, for the peak memory of a fresh process (fresh_process_peak.hpp);
+// `--check-once-json FILE` also writes the JSON report.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -9,9 +10,11 @@
 #include "fresh_process_peak.hpp"
 
 int main(int argc, char** argv) {
-  if (argc == 3 && argv[1] == iinv::bench::check_once_flag) {
+  const bool json = argc == 3 && argv[1] == iinv::bench::check_once_with_json_flag;
+  if (argc == 3 && (argv[1] == iinv::bench::check_once_flag || json)) {
     std::size_t claims = 0;
-    const std::string error = iinv::bench::check_spec_file(argv[2], claims);
+    const std::string error =
+        iinv::bench::check_spec_file(argv[2], claims, json ? iinv::bench::Report::json : iinv::bench::Report::none);
     if (!error.empty()) {
       std::fprintf(stderr, "%s\n", error.c_str());
       return 1;

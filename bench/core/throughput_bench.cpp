@@ -55,7 +55,8 @@ void parse_and_check(benchmark::State& state) {
   // The peak of one check in a fresh process, as `iinv check F` runs it: the text itself and the process's
   // own footprint (code and libraries) included.
   const double peak = peak_of_check_in_fresh_process(spec.path);
-  if (peak < 0) {
+  const double peak_json = peak_of_check_in_fresh_process(spec.path, true);
+  if (peak < 0 || peak_json < 0) {
     state.SkipWithError("the check in a fresh process failed");
     return;
   }
@@ -65,6 +66,7 @@ void parse_and_check(benchmark::State& state) {
   state.counters["MB_per_s_target"] = 10;
   state.counters["peak_MB"] = peak / 1048576.0;
   state.counters["peak_memory_per_spec_byte"] = peak / text_bytes;  // the target is under 10
+  state.counters["json_report_peak_per_spec_byte"] = peak_json / text_bytes;
 }
 BENCHMARK(parse_and_check)->Arg(1 << 20)->Arg(4 << 20)->Arg(10 << 20)->Unit(benchmark::kMillisecond);
 

@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -13,6 +15,7 @@
 #include "design/design_check.hpp"
 #include "driver/additions_lint.hpp"
 #include "elab/loader.hpp"
+#include "report/machine_report.hpp"
 #include "report/output.hpp"
 #include "report/proof_text.hpp"
 #include "report/style.hpp"
@@ -104,18 +107,26 @@ void report_decided_claim_lints(driver::CheckedProgram& p, diag::Diagnostics fou
   for (const diag::Diagnostic& d : found.items()) p.diags.add(d);
 }
 
+// Where a machine report goes: stdout, or a temporary file beside -o's target, renamed into place at the end.
+struct MachineSink {
+  std::unique_ptr<report::AtomicFile> file;
+  std::optional<report::MachineReportWriter> writer;
+};
+
 int run_check(const CheckOptions& co, const CommonOptions& o) {
   std::vector<std::string> inputs = co.inputs.empty() ? spec_inputs(o) : co.inputs;
   std::vector<fs::path> files = driver::expand_inputs(inputs.empty() ? std::vector<std::string>{"."} : inputs);
   if (!co.affected_by.empty()) files = affected(files, co.affected_by);
   std::vector<driver::CheckedProgram> programs;
+  programs.reserve(files.size());  // designs point into the programs
   prover::ProverOptions popts = prover_options(o);
   // W0614 reads the least additions of claims that hold: they are searched only when asked.
   if (co.pedantic) popts.least = prover::LeastAdditions::always;
   const report::Style style = text_style(o);
   std::ostringstream text;
   // To a terminal or a pipe, each claim's text is shown as soon as it is decided, so that a long check shows
-  // its progress; to -o, the report is written whole (atomically) at the end.
+  // its progress; to -o, the report is written whole (atomically) at the end. A machine report is written
+  // claim by claim either way, to -o's temporary file.
   const bool stream = o.format == "text" && o.output.empty();
   const auto show_so_far = [&] {
     if (!stream) return;
@@ -123,20 +134,35 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
     std::cout.flush();
     text.str("");
   };
+  MachineSink machine;
+  if (const std::optional<report::MachineFormat> format = report::machine_format(o.format)) {
+    std::ostream* out = &std::cout;
+    if (!o.output.empty()) {
+      machine.file = std::make_unique<report::AtomicFile>(o.output);
+      if (!machine.file->error().empty()) {
+        std::cerr << "iinv: " << machine.file->error() << "\n";
+        return 2;
+      }
+      out = &machine.file->stream();
+    }
+    machine.writer.emplace(*out, *format);
+  }
   std::size_t as_written = 0, not_as_written = 0, unknown = 0;
   std::set<fs::path> checked_roots;
   for (const fs::path& f : files) {
     std::error_code ec;
     checked_roots.insert(fs::weakly_canonical(f, ec));
   }
+  design::CheckedDesigns designs;
   for (const fs::path& f : files) {
     programs.push_back(driver::load(f, lint::LintOptions{co.pedantic}));
     driver::CheckedProgram& p = programs.back();
     print_diagnostics(p);
     drop_claims_checked_elsewhere(p, checked_roots);
+    if (machine.writer) machine.writer->begin_file(p);
     // Claim by claim: each is rendered, linted and its certificate saved (with --cert-dir) as soon as it is
-    // decided, then what the text report has shown is released (a machine report, written at the end, still
-    // needs it). A spec of many claims would otherwise hold every claim's evidence at once.
+    // decided, then its evidence is released. A spec of many claims would otherwise hold every claim's
+    // evidence at once.
     diag::Diagnostics claim_lints;
     driver::decide_all(p, popts, [&](const driver::CheckedProgram& program, driver::CheckedClaim& c) {
       if (co.pedantic) driver::lint_additions(program, c, claim_lints);
@@ -149,38 +175,48 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
         if (!co.quiet || as_written == before) report::print_claim(text, program, c, style, o.verbose);
         show_so_far();
       }
+      if (machine.writer) machine.writer->claim(program, c);
       if (c.result.certificate && !o.cert_dir.empty()) save_certificate(o, program, c);
-      if (o.format == "text") driver::release_evidence(c);
-      else c.result.certificate.reset();
+      driver::release_evidence(c);
     });
     if (co.pedantic) report_decided_claim_lints(p, std::move(claim_lints));
+    // `design` declarations are decided like claims, after the program's claims.
+    designs.push_back(design::decide_designs_of(p, checked_roots, popts));
+    if (machine.writer) {
+      machine.writer->end_file(p, design::report_members(p, designs.back()), design::sarif_results(p, designs.back()));
+    }
   }
-  // `design` declarations are decided like claims, once every program is loaded (results point into them).
-  const design::CheckedDesigns designs = design::decide_designs(programs, checked_roots, popts);
   int code = design::exit_code_with_designs(driver::exit_code(programs), designs);
   const std::size_t warnings = warning_count(programs);
   if (co.werror && warnings > 0 && code != 2) {
     std::cerr << "iinv check: " << warnings << " warning(s), and --werror makes them errors\n";
     code = 2;
   }
-  std::string content = design::render_machine_report(o.format, programs, designs);
-  if (o.format == "text") {
-    for (std::size_t i = 0; i < programs.size(); ++i) {
-      design::print_checked_designs(text, programs[i], designs[i], style, o.verbose, co.quiet);
+  if (machine.writer) {
+    machine.writer->finish(code, design::sarif_rules(designs));
+    if (!machine.file) {
+      std::cout.flush();
+      return code;
     }
-    std::size_t errors = 0, simulation = 0;
-    for (const driver::CheckedProgram& p : programs) {
-      errors += p.diags.error_count();
-      simulation += p.model.simulation_claims.size();
-    }
-    if (!co.quiet || code != 0)
-      text << fmt::format("{} file(s), {} claim(s): {} as written, {} not as written, {} unknown{}{}{}\n", files.size(),
-                          as_written + not_as_written + unknown, as_written, not_as_written, unknown,
-                          design::designs_summary(designs), errors ? fmt::format("; {} input error(s)", errors) : "",
-                          simulation ? fmt::format("; {} simulation claim(s) left to `iinv sim`", simulation) : "");
-    content = text.str();
+    const std::string err = machine.file->commit();
+    if (err.empty()) return code;
+    std::cerr << "iinv: " << err << "\n";
+    return 2;
   }
-  if (!(o.format == "text" ? emit_text(o, content) : emit(o, content))) return 2;
+  for (std::size_t i = 0; i < programs.size(); ++i) {
+    design::print_checked_designs(text, programs[i], designs[i], style, o.verbose, co.quiet);
+  }
+  std::size_t errors = 0, simulation = 0;
+  for (const driver::CheckedProgram& p : programs) {
+    errors += p.diags.error_count();
+    simulation += p.model.simulation_claims.size();
+  }
+  if (!co.quiet || code != 0)
+    text << fmt::format("{} file(s), {} claim(s): {} as written, {} not as written, {} unknown{}{}{}\n", files.size(),
+                        as_written + not_as_written + unknown, as_written, not_as_written, unknown,
+                        design::designs_summary(designs), errors ? fmt::format("; {} input error(s)", errors) : "",
+                        simulation ? fmt::format("; {} simulation claim(s) left to `iinv sim`", simulation) : "");
+  if (!emit_text(o, text.str())) return 2;
   return code;
 }
 

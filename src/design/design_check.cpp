@@ -1,5 +1,7 @@
 #include "design/design_check.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "design/design_output.hpp"
@@ -31,18 +33,15 @@ int severity(int code) { return code == 2 ? 3 : code == 1 ? 2 : code == 3 ? 1 : 
 
 }  // namespace
 
-CheckedDesigns decide_designs(const std::vector<driver::CheckedProgram>& programs,
-                              const std::set<fs::path>& checked_roots, const prover::ProverOptions& options) {
-  CheckedDesigns out(programs.size());
-  for (std::size_t i = 0; i < programs.size(); ++i) {
-    const driver::CheckedProgram& p = programs[i];
-    if (p.input_errors()) continue;
-    for (const elab::Design& d : p.model.designs) {
-      if (checked_elsewhere(p, d, checked_roots)) continue;
-      CheckedDesign c{&d, run_design(p.model, query_of(d), options)};
-      judge(c.result, d);
-      out[i].push_back(std::move(c));
-    }
+std::vector<CheckedDesign> decide_designs_of(const driver::CheckedProgram& p, const std::set<fs::path>& checked_roots,
+                                             const prover::ProverOptions& options) {
+  std::vector<CheckedDesign> out;
+  if (p.input_errors()) return out;
+  for (const elab::Design& d : p.model.designs) {
+    if (checked_elsewhere(p, d, checked_roots)) continue;
+    CheckedDesign c{&d, run_design(p.model, query_of(d), options)};
+    judge(c.result, d);
+    out.push_back(std::move(c));
   }
   return out;
 }
@@ -64,21 +63,34 @@ int exit_code_with_designs(int claims_code, const CheckedDesigns& designs) {
   return code;
 }
 
-void add_designs_to_report(json& report, const std::vector<driver::CheckedProgram>& programs,
-                           const CheckedDesigns& designs) {
-  int claims_code = report.value("exit_code", 0);
-  for (std::size_t i = 0; i < programs.size() && i < report["files"].size(); ++i) {
-    if (designs[i].empty()) continue;
-    json list = json::array();
-    for (const CheckedDesign& c : designs[i]) {
-      json j = design_json(programs[i].model, c.result);
-      j["location"] = report::position(*programs[i].sources, c.source->span);
-      j["outcome"] = design_outcome(c.result);
-      list.push_back(std::move(j));
-    }
-    report["files"][i]["designs"] = std::move(list);
+json report_members(const driver::CheckedProgram& p, const std::vector<CheckedDesign>& designs) {
+  if (designs.empty()) return json::object();
+  json list = json::array();
+  for (const CheckedDesign& c : designs) {
+    json j = design_json(p.model, c.result);
+    j["location"] = report::position(*p.sources, c.source->span);
+    j["outcome"] = design_outcome(c.result);
+    list.push_back(std::move(j));
   }
-  report["exit_code"] = exit_code_with_designs(claims_code, designs);
+  return {{"designs", std::move(list)}};
+}
+
+json sarif_results(const driver::CheckedProgram& p, const std::vector<CheckedDesign>& designs) {
+  std::vector<const DesignResult*> results;
+  std::vector<const elab::Design*> sources;
+  for (const CheckedDesign& c : designs) {
+    results.push_back(&c.result);
+    sources.push_back(c.source);
+  }
+  return design_sarif_results(*p.sources, results, sources);
+}
+
+json sarif_rules(const CheckedDesigns& designs) {
+  const bool any = std::any_of(designs.begin(), designs.end(), [](const auto& d) { return !d.empty(); });
+  if (!any) return json::array();
+  return json::array(
+      {{{"id", "design-fails"}, {"shortDescription", {{"text", "A design does not come out as written"}}}},
+       {{"id", "design-unknown"}, {"shortDescription", {{"text", "A design's search ran out of budget"}}}}});
 }
 
 json design_sarif_results(const diag::SourceManager& sources, const std::vector<const DesignResult*>& results,
@@ -92,52 +104,11 @@ json design_sarif_results(const diag::SourceManager& sources, const std::vector<
                    {"level", unknown ? "warning" : "error"},
                    {"message", {{"text", "design " + r.query.text + ": " + r.verdict_detail}}}};
     if (i < declarations.size() && declarations[i]) {
-      const json pos = report::position(sources, declarations[i]->span);
-      std::string uri = pos["file"].get<std::string>();
-      if (uri.rfind("./", 0) == 0) uri = uri.substr(2);  // code-scanning services resolve against the root
-      result["locations"] =
-          json::array({{{"physicalLocation",
-                         {{"artifactLocation", {{"uri", uri}}},
-                          {"region", {{"startLine", pos["line"]}, {"startColumn", pos["column"]}}}}}}});
+      result["locations"] = report::sarif_locations(report::position(sources, declarations[i]->span));
     }
     out.push_back(std::move(result));
   }
   return out;
-}
-
-void add_designs_to_sarif(json& sarif, const std::vector<driver::CheckedProgram>& programs,
-                          const CheckedDesigns& designs) {
-  json& run = sarif["runs"][0];
-  bool any = false;
-  for (std::size_t i = 0; i < programs.size(); ++i) {
-    std::vector<const DesignResult*> results;
-    std::vector<const elab::Design*> sources;
-    for (const CheckedDesign& c : designs[i]) {
-      results.push_back(&c.result);
-      sources.push_back(c.source);
-    }
-    any = any || !results.empty();
-    for (json& r : design_sarif_results(*programs[i].sources, results, sources)) run["results"].push_back(std::move(r));
-  }
-  if (!any) return;
-  json& rules = run["tool"]["driver"]["rules"];
-  rules.push_back({{"id", "design-fails"}, {"shortDescription", {{"text", "A design does not come out as written"}}}});
-  rules.push_back({{"id", "design-unknown"}, {"shortDescription", {{"text", "A design's search ran out of budget"}}}});
-}
-
-std::string render_machine_report(const std::string& format, const std::vector<driver::CheckedProgram>& programs,
-                                  const CheckedDesigns& designs) {
-  if (format == "json") {
-    json report = report::check_report_json(programs);
-    add_designs_to_report(report, programs, designs);
-    return report.dump(2) + "\n";
-  }
-  if (format == "sarif") {
-    json sarif = report::sarif_report(programs);
-    add_designs_to_sarif(sarif, programs, designs);
-    return sarif.dump(2) + "\n";
-  }
-  return {};
 }
 
 void print_checked_designs(std::ostream& out, const driver::CheckedProgram& p,

@@ -22,12 +22,12 @@ struct CheckedDesign {
 /// Per program, in the order given.
 using CheckedDesigns = std::vector<std::vector<CheckedDesign>>;
 
-/// Decides the designs declared in each program's own files; a design of an imported file that is itself
-/// among `checked_roots` is decided there, once (as claims are). Programs with input errors decide none.
-/// The results point into the programs: decide once they are all loaded and will not move.
-CheckedDesigns decide_designs(const std::vector<driver::CheckedProgram>& programs,
-                              const std::set<std::filesystem::path>& checked_roots,
-                              const prover::ProverOptions& options);
+/// Decides the designs declared in a program's own files; a design of an imported file that is itself
+/// among `checked_roots` is decided there, once (as claims are). A program with input errors decides none.
+/// The results point into the program: decide once it will not move.
+std::vector<CheckedDesign> decide_designs_of(const driver::CheckedProgram& p,
+                                             const std::set<std::filesystem::path>& checked_roots,
+                                             const prover::ProverOptions& options);
 
 /// "as-written", "not-as-written", "unknown" (the budget ran out) or "input-error".
 const char* design_outcome(const DesignResult& r);
@@ -36,20 +36,16 @@ const char* design_outcome(const DesignResult& r);
 /// unknowns (3).
 int exit_code_with_designs(int claims_code, const CheckedDesigns& designs);
 
-/// Each program's designs under its file in the check report (`designs`, only where there are some), each
-/// with the declaration's location; the report's exit code includes them.
-void add_designs_to_report(nlohmann::json& report, const std::vector<driver::CheckedProgram>& programs,
-                           const CheckedDesigns& designs);
-/// SARIF results for the designs that did not come out as written (and rules for them) in a SARIF log.
-void add_designs_to_sarif(nlohmann::json& sarif, const std::vector<driver::CheckedProgram>& programs,
-                          const CheckedDesigns& designs);
+/// A program's designs as members of its file's entry in the JSON report (`designs`, only where there are
+/// some), each with the declaration's location.
+nlohmann::json report_members(const driver::CheckedProgram& p, const std::vector<CheckedDesign>& designs);
+/// SARIF results for a program's designs that did not come out as written.
+nlohmann::json sarif_results(const driver::CheckedProgram& p, const std::vector<CheckedDesign>& designs);
+/// The SARIF rules those results name (none when no program has a design).
+nlohmann::json sarif_rules(const CheckedDesigns& designs);
 /// SARIF results of some design results; a null source has no location (a query from the command line).
 nlohmann::json design_sarif_results(const diag::SourceManager& sources, const std::vector<const DesignResult*>& results,
                                     const std::vector<const elab::Design*>& declarations);
-
-/// The check report in `format` (json or sarif) with the designs added; "" for any other format.
-std::string render_machine_report(const std::string& format, const std::vector<driver::CheckedProgram>& programs,
-                                  const CheckedDesigns& designs);
 
 /// Each design as `iinv design` prints it (`only_problems`: those not as written), and the summary's addition
 /// ("" when there are none).

@@ -1,11 +1,9 @@
 #include "report/json_report.hpp"
 
-#include "codec/certificate_json.hpp"
-#include "report/sarif_report.hpp"
+#include <sstream>
 
-#ifndef IINV_VERSION
-#define IINV_VERSION "0.0.0"
-#endif
+#include "codec/certificate_json.hpp"
+#include "report/machine_report.hpp"
 
 namespace iinv::report {
 
@@ -69,39 +67,36 @@ json direction_json(const calc::ResourceTable& r, const prover::DirectionResult&
   return j;
 }
 
-json check_report_json(const std::vector<driver::CheckedProgram>& programs) {
-  json files = json::array();
-  for (const driver::CheckedProgram& p : programs) {
-    json diags = json::array();
-    for (const diag::Diagnostic& d : p.diags.items()) diags.push_back(diagnostic_json(*p.sources, d));
-    json claims = json::array();
-    for (const driver::CheckedClaim& c : p.claims) {
-      json dirs = json::array();
-      for (const prover::DirectionResult& d : c.result.directions) dirs.push_back(direction_json(p.model.resources, d));
-      claims.push_back(
-          {{"claim", c.source->text},
-           {"location", position(*p.sources, c.source->span)},
-           {"verdict", c.result.verdict == prover::Verdict::holds     ? "holds"
-                       : c.result.verdict == prover::Verdict::refuted ? "refuted"
-                                                                      : "unknown"},
-           {"outcome", claim_outcome(c.result)},
-           {"kernel", c.result.kernel.accepted() ? "accepted" : kernel::rejection_name(c.result.kernel.rejection)},
-           {"search_nodes", c.result.nodes},
-           {"directions", std::move(dirs)}});
-    }
-    files.push_back({{"file", p.root.string()}, {"diagnostics", std::move(diags)}, {"claims", std::move(claims)}});
-  }
-  return {{"format", "iinv-report"},
-          {"version", report_version},
-          {"tool", std::string("iinv ") + IINV_VERSION},
-          {"exit_code", driver::exit_code(programs)},
-          {"files", std::move(files)}};
+json claim_json(const driver::CheckedProgram& p, const driver::CheckedClaim& c) {
+  json dirs = json::array();
+  for (const prover::DirectionResult& d : c.result.directions) dirs.push_back(direction_json(p.model.resources, d));
+  return {{"claim", c.source->text},
+          {"location", position(*p.sources, c.source->span)},
+          {"verdict", c.result.verdict == prover::Verdict::holds     ? "holds"
+                      : c.result.verdict == prover::Verdict::refuted ? "refuted"
+                                                                     : "unknown"},
+          {"outcome", claim_outcome(c.result)},
+          {"kernel", c.result.kernel.accepted() ? "accepted" : kernel::rejection_name(c.result.kernel.rejection)},
+          {"search_nodes", c.result.nodes},
+          {"directions", std::move(dirs)}};
 }
 
 std::string render_machine_report(const std::string& format, const std::vector<driver::CheckedProgram>& programs) {
-  if (format == "json") return check_report_json(programs).dump(2) + "\n";
-  if (format == "sarif") return sarif_report(programs).dump(2) + "\n";
-  return {};
+  const std::optional<MachineFormat> f = machine_format(format);
+  if (!f) return {};
+  std::ostringstream out;
+  MachineReportWriter writer(out, *f);
+  for (const driver::CheckedProgram& p : programs) {
+    writer.begin_file(p);
+    for (const driver::CheckedClaim& c : p.claims) writer.claim(p, c);
+    writer.end_file(p);
+  }
+  writer.finish(driver::exit_code(programs));
+  return out.str();
+}
+
+json check_report_json(const std::vector<driver::CheckedProgram>& programs) {
+  return json::parse(render_machine_report("json", programs));
 }
 
 }  // namespace iinv::report

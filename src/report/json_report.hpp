@@ -12,6 +12,10 @@ namespace iinv::report {
 inline constexpr int report_version = 1;
 
 nlohmann::json direction_json(const calc::ResourceTable& resources, const prover::DirectionResult& d);
+/// One claim's entry in the JSON report: its statement, place, verdict, outcome, the kernel's word and both
+/// directions (what the claim's evidence says, so render it before the evidence is released).
+nlohmann::json claim_json(const driver::CheckedProgram& p, const driver::CheckedClaim& c);
+/// The whole JSON report of programs whose claims still hold their evidence (as MachineReportWriter writes it).
 nlohmann::json check_report_json(const std::vector<driver::CheckedProgram>& programs);
 /// A claim's outcome as reports name it: as-written, not-as-written, unknown or kernel-rejected.
 std::string claim_outcome(const prover::ClaimResult& r);
@@ -19,7 +23,8 @@ std::string claim_outcome(const prover::ClaimResult& r);
 nlohmann::json position(const diag::SourceManager& sources, diag::Span span);
 nlohmann::json diagnostic_json(const diag::SourceManager& sources, const diag::Diagnostic& d);
 
-/// `json` or `sarif` renderings of checked programs, ready to write; empty for any other format.
+/// `json` or `sarif` renderings of checked programs, ready to write; empty for any other format. A front end
+/// that decides many claims streams them through MachineReportWriter instead.
 std::string render_machine_report(const std::string& format, const std::vector<driver::CheckedProgram>& programs);
 
 }  // namespace iinv::report

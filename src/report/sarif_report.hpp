@@ -1,5 +1,6 @@
 #pragma once
 /// SARIF 2.1.0 renderings of checked programs, for CI annotations (GitHub code scanning and the like).
+#include <optional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -8,6 +9,16 @@
 
 namespace iinv::report {
 
+/// A SARIF result located at `d`'s span.
+nlohmann::json sarif_diagnostic_result(const diag::SourceManager& sources, const diag::Diagnostic& d);
+/// A SARIF result for a claim that does not come out as written or is unknown; none for one as written.
+std::optional<nlohmann::json> sarif_claim_result(const driver::CheckedProgram& p, const driver::CheckedClaim& c);
+/// The `physicalLocation` list of a result at a position as `report::position` gives it.
+nlohmann::json sarif_locations(const nlohmann::json& position);
+/// The rules every claim result names.
+nlohmann::json sarif_claim_rules();
+
+/// The whole SARIF log of programs whose claims still hold their evidence (as MachineReportWriter writes it).
 nlohmann::json sarif_report(const std::vector<driver::CheckedProgram>& programs);
 
 }  // namespace iinv::report

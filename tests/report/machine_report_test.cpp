@@ -2,8 +2,11 @@
 // and SARIF's results, on a program whose diagnostics and verdicts are worked by hand below.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "driver/check.hpp"
 #include "report/json_report.hpp"
+#include "report/machine_report.hpp"
 #include "report/sarif_report.hpp"
 
 namespace iinv::report {
@@ -75,6 +78,72 @@ TEST(Sarif, OneResultPerDiagnosticAndPerClaimNotAsWrittenWithRepositoryRelativeU
   EXPECT_EQ(where["artifactLocation"]["uri"], "specs/t.iinv");  // the leading "./" dropped
   EXPECT_EQ(where["region"]["startLine"], 6);
   EXPECT_EQ(where["region"]["startColumn"], 1);
+}
+
+// The writer lays its pieces out as nlohmann::json's dump(2) would lay out the whole: read back with the
+// member order kept, the report dumps to the very same text.
+TEST(MachineReportWriter, WritesWhatDumpWritesInTheWritersMemberOrder) {
+  for (const char* format : {"json", "sarif"}) {
+    const std::string text = render_machine_report(format, decided("t.iinv"));
+    EXPECT_EQ(nlohmann::ordered_json::parse(text).dump(2) + "\n", text) << format;
+  }
+}
+
+// `iinv check` writes each claim as soon as it is decided and then releases its evidence. The claim is in
+// the stream before the next one is decided, and its directions (evidence) are there after the release.
+// The second claim's least addition is worked by hand: `blind` has the motor and lacks only the eye, one
+// sensor at the default cost 1 (docs/language.md §3).
+TEST(MachineReportWriter, WritesEachClaimBeforeTheNextIsDecidedSoItsEvidenceCanBeReleased) {
+  driver::CheckedProgram p = driver::load_text("t.iinv", spec);
+  std::ostringstream out;
+  MachineReportWriter writer(out, MachineFormat::json);
+  writer.begin_file(p);
+  std::vector<std::string> seen_when_decided;
+  driver::decide_all(p, prover::ProverOptions{}, [&](const driver::CheckedProgram& program, driver::CheckedClaim& c) {
+    seen_when_decided.push_back(out.str());
+    writer.claim(program, c);
+    driver::release_evidence(c);
+    EXPECT_TRUE(c.result.directions.empty());
+  });
+  writer.end_file(p, {{"designs", json::array()}});
+  writer.finish(0);
+  ASSERT_EQ(seen_when_decided.size(), 2u);
+  EXPECT_EQ(seen_when_decided[0].find("not seeing <=0 blind"), std::string::npos);
+  EXPECT_NE(seen_when_decided[1].find("not seeing <=0 blind"), std::string::npos);  // written, and not yet the 2nd
+  EXPECT_EQ(seen_when_decided[1].find("\"seeing <=0 blind\""), std::string::npos);
+  const json j = json::parse(out.str());
+  const json& claims = j["files"][0]["claims"];
+  ASSERT_EQ(claims.size(), 2u);
+  const json& d = claims[1]["directions"][0];
+  EXPECT_EQ(d["least_additions"], json::array({{{"eye", 1}}}));
+  EXPECT_EQ(d["least_cost"], 1);
+  EXPECT_EQ(d["least_status"], "least");
+  EXPECT_EQ(j["files"][0]["designs"], json::array());  // the front end's own members follow the diagnostics
+  EXPECT_EQ(j["files"][0]["diagnostics"].size(), 1u);
+}
+
+// SARIF keeps each program's diagnostics: those of loading before its claims, and those added while its
+// claims were decided (the `--pedantic` lints) after them.
+TEST(MachineReportWriter, SarifWritesDiagnosticsAddedWhileDecidingAfterTheClaims) {
+  std::vector<driver::CheckedProgram> programs = decided("t.iinv");
+  driver::CheckedProgram& p = programs.front();
+  std::ostringstream out;
+  MachineReportWriter writer(out, MachineFormat::sarif);
+  writer.begin_file(p);
+  for (const driver::CheckedClaim& c : p.claims) writer.claim(p, c);
+  p.diags.warning(p.claims.front().source->span, "W0614", "a later lint");
+  writer.end_file(p, json::object(), json::array({{{"ruleId", "design-fails"}}}));
+  writer.finish(0, json::array({{{"id", "design-fails"}}}));
+  const json s = json::parse(out.str());
+  const json& results = s["runs"][0]["results"];
+  ASSERT_EQ(results.size(), 4u);
+  EXPECT_EQ(results[0]["ruleId"], "W0303");
+  EXPECT_EQ(results[1]["ruleId"], "claim-fails");
+  EXPECT_EQ(results[2]["ruleId"], "W0614");
+  EXPECT_EQ(results[3]["ruleId"], "design-fails");
+  const json& rules = s["runs"][0]["tool"]["driver"]["rules"];
+  ASSERT_EQ(rules.size(), 3u);  // the two claim rules, then the one given
+  EXPECT_EQ(rules[2]["id"], "design-fails");
 }
 
 }  // namespace
