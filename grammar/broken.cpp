@@ -4,6 +4,7 @@
 
 #include <string_view>
 
+#include "grammar/declaration_words.hpp"
 #include "grammar/lexical.hpp"
 
 namespace iinv::grammar {
@@ -26,16 +27,10 @@ bool is_name(const token& t, const char* end) {
   return t.begin < end && lex::is_name_start(*t.begin) && !lex::is_keyword(t.text());
 }
 
+// `claim` declares nothing; `import` is broken_import's.
 std::optional<ast::BrokenDecl::Kind> declared_kind(std::string_view keyword) {
-  using Kind = ast::BrokenDecl::Kind;
-  if (keyword == "resource") return Kind::resource;
-  if (keyword == "robot") return Kind::robot;
-  if (keyword == "skill") return Kind::skill;
-  if (keyword == "protocol") return Kind::protocol;
-  if (keyword == "part") return Kind::part;
-  if (keyword == "scenario") return Kind::scenario;
-  if (keyword == "catalogue") return Kind::catalogue;
-  return std::nullopt;  // `claim` declares nothing; `import` is broken_import's
+  const DeclarationWord* w = declaration_word(keyword);
+  return w ? w->declares : std::nullopt;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "grammar/broken.hpp"
+#include "grammar/declaration_words.hpp"
 #include "grammar/lexical.hpp"
 #include "grammar/recovery.hpp"
 #include "grammar/rules_def.hpp"
@@ -27,25 +28,15 @@ void keep_broken(ast::File& result, const parse_state& state, const char* statem
   if (auto import = broken_import(state, statement, error, end)) result.broken_imports.push_back(std::move(*import));
 }
 
-using Declarations = ast::KindLists<ast::Declaration>;
 using KindCounts = std::array<std::size_t, Declarations::kinds>;
 
 // The kind of a statement from its first word, and its third for `protocol NAME {` against
 // `protocol NAME = BASE with ...`.
 std::optional<std::size_t> statement_kind(std::string_view keyword, std::string_view third) {
-  if (keyword == "import") return Declarations::index_of<ast::Import>();
-  if (keyword == "resource") return Declarations::index_of<ast::ResourceDecl>();
-  if (keyword == "robot") return Declarations::index_of<ast::RobotDecl>();
-  if (keyword == "skill") return Declarations::index_of<ast::SkillDecl>();
-  if (keyword == "protocol") {
-    return third == "=" ? Declarations::index_of<ast::ProtocolAlias>() : Declarations::index_of<ast::ProtocolDecl>();
-  }
-  if (keyword == "part") return Declarations::index_of<ast::PartDecl>();
-  if (keyword == "scenario") return Declarations::index_of<ast::ScenarioDecl>();
-  if (keyword == "claim") return Declarations::index_of<ast::ClaimDecl>();
-  if (keyword == "catalogue") return Declarations::index_of<ast::CatalogueDecl>();
-  if (keyword == "design") return Declarations::index_of<ast::DesignDecl>();
-  return std::nullopt;
+  const DeclarationWord* w = declaration_word(keyword);
+  if (!w) return std::nullopt;
+  if (keyword == "protocol" && third == "=") return Declarations::index_of<ast::ProtocolAlias>();
+  return w->kind;
 }
 
 // How many declarations of each kind a text holds, for reserving their lists: a ';' or a '}' at the top

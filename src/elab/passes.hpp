@@ -98,7 +98,7 @@ void for_each_decl(const Context& ctx, F&& f) {
 template <typename T>
 std::size_t count_decls(const Context& ctx) {
   std::size_t n = 0;
-  for_each_decl<T>(ctx, [&](const T&) { ++n; });
+  for (const auto& file : ctx.program.files) n += file->declarations.template of<T>().size();
   return n;
 }
 
