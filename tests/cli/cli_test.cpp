@@ -64,6 +64,10 @@ TEST_F(Cli, CheckValidatesScenariosAndWarnsWithWerror) {
   const RunResult w = iinv("check unused.iinv --werror");
   EXPECT_EQ(w.exit_code, 2);
   EXPECT_NE(w.err.find("W0611"), std::string::npos) << w.err;
+  // A machine report states the exit code the process returns, --werror included.
+  const RunResult j = iinv("check unused.iinv --werror --format json");
+  EXPECT_EQ(j.exit_code, 2);
+  EXPECT_EQ(json::parse(j.out)["exit_code"], 2);
 }
 
 TEST_F(Cli, PedanticFlagsAdditionsThatAreNotLeast) {
