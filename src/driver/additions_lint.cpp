@@ -16,14 +16,20 @@ void lint_additions(const CheckedProgram& program, const CheckedClaim& c, diag::
   if (!least.searched || !least.complete || least.least_additions.empty()) return;
   const std::uint64_t written = calc::total_cost(r, s.additions);
   if (least.value >= written) return;
+  // A least R* of cost 0 is the empty addition (or free items): the claim holds with nothing added.
+  const bool nothing_needed = least.value == 0;
   std::string alternatives;
   for (const calc::ResourceCounts& a : least.least_additions) {
     alternatives += (alternatives.empty() ? "{" : " | {") + calc::format_counts(r, a) + "}";
   }
-  diags
-      .warning(c.source->span, "W0614",
-               fmt::format("the additions cost {}, but {} (cost {}) serves too", written, alternatives, least.value))
-      .help = "add only what R* lists, or write `minimal` to have the checker hold the claim to least additions";
+  const std::string message =
+      nothing_needed
+          ? fmt::format("the additions cost {}, but the claim holds with nothing added", written)
+          : fmt::format("the additions cost {}, but {} (cost {}) serves too", written, alternatives, least.value);
+  diags.warning(c.source->span, "W0614", message).help =
+      nothing_needed
+          ? "drop the additions, or write `minimal` to have the checker hold the claim to least additions"
+          : "add only what R* lists, or write `minimal` to have the checker hold the claim to least additions";
 }
 
 }  // namespace iinv::driver

@@ -96,6 +96,16 @@ TEST_F(Cli, PedanticFlagsAdditionsThatAreNotLeast) {
   const RunResult least = iinv("check --pedantic least.iinv");
   EXPECT_EQ(least.exit_code, 0);
   EXPECT_EQ(least.err.find("W0614"), std::string::npos) << least.err;  // (the unused camera is W0611)
+  // seer serves groper's push with nothing added (its robot has the motor), so R* = {} and `+ eye` is more
+  // than it needs: said in words, not as the empty set.
+  write("empty.iinv", spec + "claim groper <=0 seer + eye;\n");
+  const RunResult empty = iinv("check --pedantic empty.iinv");
+  EXPECT_EQ(empty.exit_code, 0);
+  EXPECT_NE(empty.err.find("empty.iinv:10:1: warning: the additions cost 1, but the claim holds with nothing added "
+                           "[W0614]"),
+            std::string::npos)
+      << empty.err;
+  EXPECT_NE(empty.err.find("help: drop the additions"), std::string::npos) << empty.err;
 }
 
 TEST_F(Cli, QuietPrintsOnlyWhatNeedsAttention) {
