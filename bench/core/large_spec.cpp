@@ -1,5 +1,7 @@
 #include "large_spec.hpp"
 
+#include <string_view>
+
 #include <fmt/format.h>
 
 namespace iinv::bench {
@@ -94,6 +96,22 @@ std::string large_spec(std::size_t target_bytes) {
         "claim alone-{0} ~ team-{0} by simulation trial-{0} {{ time-limit 5 s; }};\n"
         "\n",
         b);
+  }
+  return out;
+}
+
+std::string without_comments(const std::string& spec) {
+  std::string out;
+  out.reserve(spec.size());
+  std::size_t begin = 0;
+  while (begin < spec.size()) {
+    std::size_t end = spec.find('\n', begin);
+    if (end == std::string::npos) end = spec.size();
+    std::string_view line(spec.data() + begin, end - begin);
+    line = line.substr(0, line.find('#'));  // the generator writes '#' only to start a comment
+    while (!line.empty() && line.back() == ' ') line.remove_suffix(1);
+    if (!line.empty()) out.append(line).push_back('\n');
+    begin = end + 1;
   }
   return out;
 }

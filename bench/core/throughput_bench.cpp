@@ -20,18 +20,21 @@ namespace {
 struct SpecFile {
   std::filesystem::path path;
   std::size_t bytes = 0;
-  explicit SpecFile(std::size_t size)
+  SpecFile(std::size_t size, bool dense)
       : path(std::filesystem::temp_directory_path() / ("iinv-wide-" + std::to_string(::getpid()) + ".iinv")) {
-    const std::string text = large_spec(size);
+    // The dense text is cut from a generated one twice its size, so that both hold about `size` bytes.
+    const std::string text = dense ? without_comments(large_spec(2 * size)) : large_spec(size);
     std::ofstream(path, std::ios::binary) << text;
     bytes = text.size();
   }
   ~SpecFile() { std::remove(path.c_str()); }
 };
 
+// range(0): the spec's size; range(1): 1 for the same declarations without comments (about twice as many
+// per byte).
 void parse_and_check(benchmark::State& state) {
   // The text is read from a file, as `iinv check` reads it.
-  const SpecFile spec(static_cast<std::size_t>(state.range(0)));
+  const SpecFile spec(static_cast<std::size_t>(state.range(0)), state.range(1) == 1);
   const double text_bytes = static_cast<double>(spec.bytes);
   std::size_t claims = 0;
   // One untimed pass first. The first pass of a process pays for the kernel mapping a fresh heap (on the
@@ -68,7 +71,12 @@ void parse_and_check(benchmark::State& state) {
   state.counters["peak_memory_per_spec_byte"] = peak / text_bytes;  // the target is under 10
   state.counters["json_report_peak_per_spec_byte"] = peak_json / text_bytes;
 }
-BENCHMARK(parse_and_check)->Arg(1 << 20)->Arg(4 << 20)->Arg(10 << 20)->Unit(benchmark::kMillisecond);
+BENCHMARK(parse_and_check)
+    ->Args({1 << 20, 0})
+    ->Args({4 << 20, 0})
+    ->Args({10 << 20, 0})
+    ->Args({10 << 20, 1})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace iinv::bench

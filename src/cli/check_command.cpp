@@ -1,7 +1,9 @@
 // `iinv check [FILES|DIRS...]`: every claim, with its verdict and (for failures or -v) its proof.
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -68,17 +70,23 @@ std::vector<fs::path> affected(const std::vector<fs::path>& candidates, const st
 }
 
 // An imported file's claims are decided once, under that file, when it is checked too: a program importing
-// it would otherwise decide and print them again.
+// it would otherwise decide and print them again. Each file's path is made canonical once: per claim, the
+// system calls it takes were a tenth of a wide spec's check.
 void drop_claims_checked_elsewhere(driver::CheckedProgram& p, const std::set<fs::path>& checked_roots) {
+  std::error_code ec;
+  const fs::path root = fs::weakly_canonical(p.root, ec);
+  std::map<diag::FileId, bool> elsewhere;
+  const auto checked_elsewhere = [&](diag::FileId file) {
+    auto [it, inserted] = elsewhere.emplace(file, false);
+    if (inserted && p.sources->contains(file)) {
+      const fs::path own = fs::weakly_canonical(fs::absolute(p.sources->file(file).name(), ec), ec);
+      it->second = own != root && checked_roots.count(own) > 0;
+    }
+    return it->second;
+  };
   auto& claims = p.model.claims;
   claims.erase(std::remove_if(claims.begin(), claims.end(),
-                              [&](const elab::Claim& c) {
-                                if (!p.sources->contains(c.span.file)) return false;
-                                std::error_code ec;
-                                const fs::path own =
-                                    fs::weakly_canonical(fs::absolute(p.sources->file(c.span.file).name(), ec), ec);
-                                return own != fs::weakly_canonical(p.root, ec) && checked_roots.count(own) > 0;
-                              }),
+                              [&](const elab::Claim& c) { return checked_elsewhere(c.span.file); }),
                claims.end());
 }
 
@@ -107,6 +115,42 @@ void report_decided_claim_lints(driver::CheckedProgram& p, diag::Diagnostics fou
   for (const diag::Diagnostic& d : found.items()) p.diags.add(d);
 }
 
+// The text report shown as it grows: in pieces of at least 64 KiB or every 0.2 s, also while a long claim's
+// searches tick (it is the claims' observer, passing everything on to the progress line). A write and a
+// flush per claim were a tenth of a wide spec's check.
+class TextShown : public prover::BudgetObserver {
+ public:
+  TextShown(const CommonOptions& o, std::ostringstream& text, prover::BudgetObserver* inner)
+      : o_(o), text_(text), inner_(inner), shown_at_(Clock::now()) {}
+  void show_so_far(bool now) {
+    const Clock::time_point at = Clock::now();
+    if (!now && text_.tellp() < 65536 && at - shown_at_ < std::chrono::milliseconds(200)) return;
+    if (text_.tellp() > 0) {
+      emit_text(o_, text_.str());
+      std::cout.flush();
+      text_.str("");
+    }
+    shown_at_ = at;
+  }
+  void begin(const std::string& label) override {
+    if (inner_) inner_->begin(label);
+  }
+  void on_tick(const prover::Budget& budget) override {
+    show_so_far(false);
+    if (inner_) inner_->on_tick(budget);
+  }
+  void end() override {
+    if (inner_) inner_->end();
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  const CommonOptions& o_;
+  std::ostringstream& text_;
+  prover::BudgetObserver* inner_;
+  Clock::time_point shown_at_;
+};
+
 // Where a machine report goes: stdout, or a temporary file beside -o's target, renamed into place at the end.
 struct MachineSink {
   std::unique_ptr<report::AtomicFile> file;
@@ -124,16 +168,12 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
   if (co.pedantic) popts.least = prover::LeastAdditions::always;
   const report::Style style = text_style(o);
   std::ostringstream text;
-  // To a terminal or a pipe, each claim's text is shown as soon as it is decided, so that a long check shows
-  // its progress; to -o, the report is written whole (atomically) at the end. A machine report is written
-  // claim by claim either way, to -o's temporary file.
+  // To a terminal or a pipe, the claims' text is shown as they are decided, so that a long check shows its
+  // progress; to -o, the report is written whole (atomically) at the end. A machine report is written claim
+  // by claim either way, to -o's temporary file.
   const bool stream = o.format == "text" && o.output.empty();
-  const auto show_so_far = [&] {
-    if (!stream) return;
-    emit_text(o, text.str());
-    std::cout.flush();
-    text.str("");
-  };
+  TextShown shown(o, text, popts.observer);
+  if (stream) popts.observer = &shown;
   MachineSink machine;
   if (const std::optional<report::MachineFormat> format = report::machine_format(o.format)) {
     std::ostream* out = &std::cout;
@@ -173,12 +213,13 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
         else if (c.result.verdict == prover::Verdict::unknown) ++unknown;
         else ++as_written;
         if (!co.quiet || as_written == before) report::print_claim(text, program, c, style, o.verbose);
-        show_so_far();
+        if (stream) shown.show_so_far(false);
       }
       if (machine.writer) machine.writer->claim(program, c);
       if (c.result.certificate && !o.cert_dir.empty()) save_certificate(o, program, c);
       driver::release_evidence(c);
     });
+    if (stream) shown.show_so_far(true);  // before this program's claim lints go to stderr
     if (co.pedantic) report_decided_claim_lints(p, std::move(claim_lints));
     // `design` declarations are decided like claims, after the program's claims.
     designs.push_back(design::decide_designs_of(p, checked_roots, popts));

@@ -306,7 +306,7 @@ ClaimResult decide_claim(const calc::ResourceTable& resources, const calc::Skill
     for (DirectionResult& d : r.directions) find_least(resources, d, options, budget);
   }
   if (r.verdict != Verdict::unknown) {
-    r.certificate = make_certificate(resources, skills, r);
+    r.certificate = std::make_unique<kernel::Certificate>(make_certificate(resources, skills, r));
     r.kernel = kernel::check_certificate(*r.certificate);
   }
   r.nodes = budget.nodes_used;

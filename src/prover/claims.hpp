@@ -70,7 +70,9 @@ struct ClaimResult {
   std::unique_ptr<calc::Protocol> lhs;
   std::unique_ptr<calc::Protocol> rhs;
   std::vector<DirectionResult> directions;
-  std::optional<kernel::Certificate> certificate;
+  // Boxed: a claim whose evidence was released (driver::release_evidence) keeps 320 bytes, not 890, and a
+  // wide spec keeps every claim's result to the end.
+  std::unique_ptr<kernel::Certificate> certificate;
   kernel::KernelResult kernel;  // the kernel's word on the certificate
   std::uint64_t nodes = 0;      // search nodes spent
 };

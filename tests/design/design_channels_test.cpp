@@ -142,7 +142,7 @@ TEST(DesignChannels, AFrontTradesBoughtLinksAgainstBits) {
   EXPECT_EQ(points(r.result), (std::vector<elab::FrontPoint>{{6, 2, 2}, {8, 1, 2}, {10, 0, 2}}));
   for (const design::FrontPoint& p : r.result.front) {
     EXPECT_TRUE(p.proved);
-    ASSERT_TRUE(p.serving.certificate.has_value());
+    ASSERT_TRUE(p.serving.certificate != nullptr);
     EXPECT_TRUE(p.serving.kernel.accepted());
     EXPECT_EQ(p.serving.certificate->claim.bits, std::optional<std::uint64_t>(p.bits));
     ASSERT_EQ(p.no_cheaper.size(), 1u);

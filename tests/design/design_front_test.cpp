@@ -29,7 +29,7 @@ TEST(DesignFront, BundledSpecComesOutAsWritten) {
     EXPECT_EQ(r.as_written, std::optional<bool>(true)) << d.text << ": " << r.verdict_detail;
     for (const design::FrontPoint& fp : r.front) {
       EXPECT_TRUE(fp.proved) << d.text;
-      ASSERT_TRUE(fp.serving.certificate.has_value());
+      ASSERT_TRUE(fp.serving.certificate != nullptr);
       EXPECT_TRUE(kernel::check_certificate(*fp.serving.certificate).accepted()) << d.text;
     }
   }

@@ -95,7 +95,7 @@ TEST(DesignMutation, EditedServingCertificatesAreRejected) {
   auto in = instance_with_splits();
   ASSERT_TRUE(in.has_value());
   const design::FrontPoint& point = in->result.front.front();
-  ASSERT_TRUE(point.serving.certificate.has_value());
+  ASSERT_TRUE(point.serving.certificate != nullptr);
   kernel::Certificate cert = *point.serving.certificate;
   ASSERT_TRUE(kernel::check_certificate(cert).accepted());
   ASSERT_TRUE(cert.directions.front().installation.has_value());

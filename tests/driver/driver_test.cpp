@@ -92,7 +92,7 @@ TEST(DecideAll, ChecksEveryClaimWithTheKernelAndBindsItsSources) {
   EXPECT_FALSE(p.claims[2].result.as_written);
   for (const CheckedClaim& c : p.claims) {
     EXPECT_TRUE(c.result.kernel.accepted()) << c.source->text;
-    ASSERT_TRUE(c.result.certificate.has_value());
+    ASSERT_TRUE(c.result.certificate != nullptr);
     ASSERT_EQ(c.result.certificate->sources.size(), 1u);
     EXPECT_EQ(c.result.certificate->sources[0].path, "t.iinv");
   }
@@ -120,7 +120,7 @@ TEST(DecideAll, ReleasingAClaimsEvidenceKeepsWhatTheExitCodeReads) {
     EXPECT_EQ(r.as_written, as_written[i]);
     EXPECT_TRUE(r.kernel.accepted());
     EXPECT_TRUE(r.directions.empty());
-    EXPECT_FALSE(r.certificate.has_value());
+    EXPECT_EQ(r.certificate, nullptr);
     EXPECT_EQ(r.lhs, nullptr);
     EXPECT_EQ(r.rhs, nullptr);
   }

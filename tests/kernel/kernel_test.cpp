@@ -59,7 +59,7 @@ class KernelTest : public ::testing::Test {
   static void TearDownTestSuite() { delete decided_; }
   static json certificate(std::size_t claim) {
     const auto& r = decided_->claim(claim);
-    EXPECT_TRUE(r.certificate.has_value());
+    EXPECT_TRUE(r.certificate != nullptr);
     return codec::to_json(*r.certificate);
   }
   static Decided* decided_;

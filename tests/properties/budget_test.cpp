@@ -107,7 +107,7 @@ RC_GTEST_PROP(Budgets, VerdictsAreExactOrUnknown, ()) {
   options.cover_cap = *cover_caps();
   const prover::ClaimResult res = prover::decide_claim(r, p.model.skills, c, from, to, options);
   if (res.verdict == prover::Verdict::unknown) {
-    RC_ASSERT(!res.certificate.has_value());
+    RC_ASSERT(res.certificate == nullptr);
     RC_TAG("unknown");
     return;
   }

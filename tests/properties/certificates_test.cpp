@@ -126,7 +126,7 @@ RC_GTEST_PROP(Certificates, EveryEmittedCertificateIsAccepted, ()) {
   std::size_t decided = 0;
   for_each_decided_claim(seed, [&](const driver::CheckedProgram&, const prover::ClaimResult& r) {
     ++decided;
-    RC_ASSERT(r.certificate.has_value());
+    RC_ASSERT(r.certificate != nullptr);
     RC_ASSERT(r.kernel.accepted());
     // The saved form (JSON) is accepted too: what `iinv verify` reads.
     RC_ASSERT(check_json(codec::to_json(*r.certificate)).accepted());
