@@ -1,5 +1,7 @@
 #include "large_spec.hpp"
 
+#include <algorithm>
+#include <set>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -96,6 +98,46 @@ std::string large_spec(std::size_t target_bytes) {
         "claim alone-{0} ~ team-{0} by simulation trial-{0} {{ time-limit 5 s; }};\n"
         "\n",
         b);
+  }
+  return out;
+}
+
+std::string issue_shaped_spec(std::size_t target_bytes) {
+  static constexpr const char* kinds[] = {"sensor", "effector", "state bits 16", "computation", "communication"};
+  std::string out;
+  out.reserve(target_bytes + 1024);
+  for (int i = 0; i < 600; ++i) {
+    out += fmt::format("resource res-kind-{} : {} cost {}", i, kinds[i % 5], 1 + i % 4);
+    if (i >= 400 && i % 5 != 1) {  // a shared kind provides one of the first 400, never an effector
+      int provided = (i * 7) % 400;
+      if (provided % 5 == 1) ++provided;
+      out += fmt::format(" provides res-kind-{}", provided);
+    }
+    out += ";\n";
+  }
+  // Skill s uses two kinds; robot j carries skill j's kinds and four more.
+  const auto skill_kind = [](int s, int t) { return (s * 11 + t * 53) % 600; };
+  for (int s = 0; s < 200; ++s) {
+    const int a = skill_kind(s, 0), b = skill_kind(s, 1);
+    out += fmt::format("skill skill-{} uses res-kind-{}, res-kind-{};\n", s, std::min(a, b), std::max(a, b));
+  }
+  for (int j = 0; j < 200; ++j) {
+    std::set<int> carried = {skill_kind(j, 0), skill_kind(j, 1)};
+    for (int t = 0; t < 4; ++t) carried.insert((j * 13 + t * 37) % 600);
+    std::string list;
+    for (int r : carried) list += fmt::format("{}res-kind-{}", list.empty() ? "" : ", ", r);
+    out += fmt::format("robot Robot-{} has {};\n", j, list);
+  }
+  for (int p = 0; out.size() < target_bytes; ++p) {
+    const int a = p % 200, b = (p * 7 + 1) % 200;
+    out += fmt::format(
+        "protocol proto-{0}-a {{ agent worker : Robot-{1} runs skill-{1}; agent helper : Robot-{2} runs skill-{2}; "
+        "link worker -> helper : msg bits 4; }}\n"
+        "protocol proto-{0}-b {{ agent worker : Robot-{2} runs skill-{2}; agent helper : Robot-{1} runs skill-{1}; "
+        "link helper -> worker : msg bits 4; }}\n"
+        "claim proto-{0}-a =0 proto-{0}-b;\nclaim proto-{0}-b <= proto-{0}-a;\n"
+        "claim proto-{0}-a <=4 proto-{0}-b;\nclaim proto-{0}-b =0 proto-{0}-a;\n",
+        p, a, b);
   }
   return out;
 }

@@ -20,21 +20,24 @@ namespace {
 struct SpecFile {
   std::filesystem::path path;
   std::size_t bytes = 0;
-  SpecFile(std::size_t size, bool dense)
+  SpecFile(std::size_t size, int shape)
       : path(std::filesystem::temp_directory_path() / ("iinv-wide-" + std::to_string(::getpid()) + ".iinv")) {
-    // The dense text is cut from a generated one twice its size, so that both hold about `size` bytes.
-    const std::string text = dense ? without_comments(large_spec(2 * size)) : large_spec(size);
+    // The text without comments is cut from a generated one twice its size, so that it holds about `size`.
+    const std::string text = shape == 2   ? issue_shaped_spec(size)
+                             : shape == 1 ? without_comments(large_spec(2 * size))
+                                          : large_spec(size);
     std::ofstream(path, std::ios::binary) << text;
     bytes = text.size();
   }
   ~SpecFile() { std::remove(path.c_str()); }
 };
 
-// range(0): the spec's size; range(1): 1 for the same declarations without comments (about twice as many
-// per byte).
+// range(0): the spec's size; range(1): the shape: 0 the bundled specs' (large_spec.cpp), 1 the same
+// declarations without comments (about twice as many per byte), 2 the issue's (issue_shaped_spec: 9 claims
+// per kilobyte, where the bundled shape has 1.7).
 void parse_and_check(benchmark::State& state) {
   // The text is read from a file, as `iinv check` reads it.
-  const SpecFile spec(static_cast<std::size_t>(state.range(0)), state.range(1) == 1);
+  const SpecFile spec(static_cast<std::size_t>(state.range(0)), static_cast<int>(state.range(1)));
   const double text_bytes = static_cast<double>(spec.bytes);
   std::size_t claims = 0;
   // One untimed pass first. The first pass of a process pays for the kernel mapping a fresh heap (on the
@@ -76,6 +79,7 @@ BENCHMARK(parse_and_check)
     ->Args({4 << 20, 0})
     ->Args({10 << 20, 0})
     ->Args({10 << 20, 1})
+    ->Args({10 << 20, 2})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
