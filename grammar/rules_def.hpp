@@ -372,6 +372,9 @@ const auto set_protocol = [](auto& ctx) {
     x3::_val(ctx) = std::move(alias);
   } else {
     ast::ProtocolDecl block = std::move(parts.block);
+    // Items arrive one by one, so the list's capacity is the next power of two: for the common three items
+    // (two agents and a link) a quarter of the list was slack, the largest part of a wide spec's trees.
+    block.items.shrink_to_fit();
     block.name = std::move(parts.name);
     block.span = parts.span;
     x3::_val(ctx) = std::move(block);
