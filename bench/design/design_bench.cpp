@@ -45,6 +45,16 @@ bool skipped(bench::Shape shape, std::uint64_t seed) {
   return want != name && want != name + ":" + std::to_string(seed);
 }
 
+// IINV_DESIGN_BENCH_SEEDS=FIRST-LAST runs those seeds instead of 1-3 (labs the search was not measured on).
+std::pair<std::uint64_t, std::uint64_t> seeds() {
+  const char* range = std::getenv("IINV_DESIGN_BENCH_SEEDS");
+  if (!range || !*range) return {1, 3};
+  char* end = nullptr;
+  const std::uint64_t first = std::strtoull(range, &end, 10);
+  const std::uint64_t last = *end == '-' ? std::strtoull(end + 1, nullptr, 10) : first;
+  return {first, last};
+}
+
 [[noreturn]] void disagree(const std::string& what) {
   std::cerr << "DIFFERENT ANSWERS: " << what << std::endl;
   std::abort();
@@ -137,7 +147,7 @@ void front_vs_brute_force(benchmark::State& state) {
   Totals totals;
   for (auto _ : state) {
     for (bench::Shape shape : bench::all_shapes) {
-      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      for (std::uint64_t seed = seeds().first; seed <= seeds().second; ++seed) {
         if (skipped(shape, seed)) continue;
         const Lab lab = load_lab(shape, seed, size);
         profile_repeats(lab);
@@ -186,7 +196,7 @@ void least_vs_cbc(benchmark::State& state) {
   Totals totals;
   for (auto _ : state) {
     for (bench::Shape shape : bench::all_shapes) {
-      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      for (std::uint64_t seed = seeds().first; seed <= seeds().second; ++seed) {
         if (skipped(shape, seed)) continue;
         const Lab lab = load_lab(shape, seed, size);
         const design::TeamProblem& p = *lab.problem;
@@ -230,7 +240,7 @@ void front_vs_cbc(benchmark::State& state) {
   Totals totals;
   for (auto _ : state) {
     for (bench::Shape shape : bench::all_shapes) {
-      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      for (std::uint64_t seed = seeds().first; seed <= seeds().second; ++seed) {
         if (skipped(shape, seed)) continue;
         const Lab lab = load_lab(shape, seed, size);
         profile_repeats(lab);

@@ -101,4 +101,19 @@ std::optional<std::uint64_t> PricedTeams::bound(const TeamRegion& region, std::u
   return static_cast<std::uint64_t>(std::min<Wide>(rounded, static_cast<Wide>(UINT64_MAX)));
 }
 
+void RecentPrices::remember(std::shared_ptr<const PricedTeams> priced) {
+  if (kept_.size() == kept) kept_.pop_front();
+  kept_.push_back(std::move(priced));
+}
+
+const PricedTeams* RecentPrices::closing(const TeamRegion& region, std::uint64_t min_bodies, std::uint64_t max_bodies,
+                                         std::uint64_t at_least, const PricedTeams* skip) const {
+  for (const std::shared_ptr<const PricedTeams>& priced : kept_) {
+    if (priced.get() == skip || (priced->prices()[0].empty() && priced->prices()[1].empty())) continue;
+    const auto bound = priced->bound(region, min_bodies, max_bodies);
+    if (!bound || *bound >= at_least) return priced.get();
+  }
+  return nullptr;
+}
+
 }  // namespace iinv::design

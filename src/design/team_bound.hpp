@@ -6,6 +6,8 @@
 /// true bound; the search takes them from an LP, the checker only evaluates them.
 #include <array>
 #include <cstdint>
+#include <deque>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -40,6 +42,22 @@ class PricedTeams {
   std::array<calc::ResourceCounts, 2> prices_;
   Wide demand_ = 0;                                    // A's groups at their cheapest covers
   std::vector<std::pair<Wide, std::size_t>> reduced_;  // (reduced cost, type), ascending
+};
+
+/// The prices of the last LPs a search solved, oldest first. Any prices give a true bound, so a region its
+/// parent's prices leave open may be closed by a neighbour's (the branch's last solves lie next to it) at
+/// O(types) each, where its own LP costs a factorization.
+class RecentPrices {
+ public:
+  static constexpr std::size_t kept = 8;
+  void remember(std::shared_ptr<const PricedTeams> priced);
+  /// The first kept prices other than `skip` whose bound over the region's teams of [min_bodies, max_bodies]
+  /// bodies is at least `at_least`, or that find no such team (then their bound is 0); nullptr when none.
+  const PricedTeams* closing(const TeamRegion& region, std::uint64_t min_bodies, std::uint64_t max_bodies,
+                             std::uint64_t at_least, const PricedTeams* skip = nullptr) const;
+
+ private:
+  std::deque<std::shared_ptr<const PricedTeams>> kept_;
 };
 
 /// Why `prices` may not be used (a price above its resource's weight), or "".

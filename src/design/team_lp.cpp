@@ -81,6 +81,10 @@ TeamLp::TeamLp(const TeamProblem& p) : p_(p), model_(std::make_unique<ClpSimplex
   model_->setLogLevel(0);
   model_->loadProblem(static_cast<int>(starts.size()) - 1, body_row_ + 1, starts.data(), rows.data(), values.data(),
                       lower.data(), upper.data(), cost.data(), row_lower.data(), row_upper.data());
+  // Each solve sizes CLP's arrays afresh; with persistence they are reallocated only when a solve needs
+  // larger ones. Only memory changes, not the pivots: every solution is the one CLP gave without it.
+  // (Set after loading: CLP copies the loaded matrix into its permanent arrays.)
+  model_->setPersistenceFlag(1);
 }
 
 TeamLp::~TeamLp() = default;

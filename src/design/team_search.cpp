@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <set>
 
 #include "design/team_bound.hpp"
@@ -156,10 +157,17 @@ class Search {
       if (!inherited) return leaf(TeamNode::Kind::priced, 0);
       if (*inherited >= best_.cost) return leaf(TeamNode::Kind::priced, *inherited, parent->prices());
     }
+    // So do the last LPs' (RecentPrices): a neighbour's often closes a region the parent's leave open.
+    if (const PricedTeams* recent = recent_.closing(region, p_.min_bodies, max_bodies_, best_.cost, parent)) {
+      const auto b = recent->bound(region, p_.min_bodies, max_bodies_);
+      return b ? leaf(TeamNode::Kind::priced, *b, recent->prices()) : leaf(TeamNode::Kind::priced, 0);
+    }
     const TeamLpSolution lp = lp_.solve(region, p_.min_bodies, max_bodies_);
     std::array<calc::ResourceCounts, 2> prices;
     if (lp.solved) prices = lp.prices;
-    const PricedTeams priced(p_, prices);
+    const auto own = std::make_shared<const PricedTeams>(p_, prices);
+    recent_.remember(own);
+    const PricedTeams& priced = *own;
     const auto bound = priced.bound(region, p_.min_bodies, max_bodies_);
     if (!bound) return leaf(TeamNode::Kind::priced, 0);  // no admissible team here
     if (*bound >= best_.cost) return leaf(TeamNode::Kind::priced, *bound, prices);
@@ -248,6 +256,7 @@ class Search {
   prover::Budget& budget_;
   TeamLp& lp_;
   TeamPricer pricer_;
+  RecentPrices recent_;
   LeastTeam best_;
   std::set<Team> probed_;
   std::uint64_t nodes_ = 0;

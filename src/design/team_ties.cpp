@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -70,18 +71,22 @@ class TieSearch {
       const auto inherited = parent_prices->bound(region, bodies_, bodies_);
       if (!inherited || *inherited > cost_) return;
     }
+    // So do the prices of the last LPs solved, the neighbours' in the branch's order: a region the
+    // parent's prices leave open often lies where a neighbour's LP priced teams dearer than the cost.
+    if (!parent && recent_.closing(region, bodies_, bodies_, cost_ + 1, parent_prices)) return;
     // The body count pinned: the LP and the bound see only teams of exactly the point's size.
     TeamLpSolution fresh;
     if (!parent) fresh = lp_.solve(region, bodies_, bodies_);
     const TeamLpSolution& lp = parent ? *parent : fresh;
     // A reused LP's prices are the parent's: its bound is already computed.
-    std::optional<PricedTeams> own;
+    std::shared_ptr<const PricedTeams> own;
     if (!parent) {
-      own.emplace(p_, lp.solved ? lp.prices : std::array<calc::ResourceCounts, 2>{});
+      own = std::make_shared<const PricedTeams>(p_, lp.solved ? lp.prices : std::array<calc::ResourceCounts, 2>{});
+      recent_.remember(own);
       const auto bound = own->bound(region, bodies_, bodies_);
       if (!bound || *bound > cost_) return;  // nothing here, or everything here is dearer
     }
-    const PricedTeams* priced = own ? &*own : parent_prices;
+    const PricedTeams* priced = own ? own.get() : parent_prices;
     if (!parent && lp.solved && peel(region, lp, priced)) return;
     std::size_t type = region.size();
     for (std::size_t r = 0; r < region.size(); ++r) {
@@ -199,6 +204,7 @@ class TieSearch {
   prover::Budget budget_;
   TeamLp& lp_;
   TeamPricer pricer_;
+  RecentPrices recent_;
   Ties out_;
 };
 

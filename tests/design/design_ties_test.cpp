@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "design/front.hpp"
+#include "design/team_problem.hpp"
 #include "driver/check.hpp"
 
 namespace iinv {
@@ -26,23 +27,51 @@ design::DesignResult run(const std::string& spec) {
   return design::run_design(p.model, design::DesignQuery{"task from lab", {"task"}, "lab", {}, {}}, {});
 }
 
+// The front is one point at (cost, 0, bodies) with `teams` teams, all counted, every certificate accepted.
+// False (and a failure) when the front is not one point.
+bool expect_one_point(const design::DesignResult& r, std::uint64_t cost, std::uint64_t bodies, std::uint64_t teams) {
+  if (r.front.size() != 1) {
+    ADD_FAILURE() << "a front of " << r.front.size() << " points";
+    return false;
+  }
+  EXPECT_EQ(r.front[0].cost, cost);
+  EXPECT_EQ(r.front[0].bodies, bodies);
+  EXPECT_TRUE(r.front[0].ties_complete);
+  EXPECT_EQ(r.front[0].teams_here, teams);
+  EXPECT_TRUE(r.certificates_ok);
+  return true;
+}
+
 TEST(DesignTies, EveryTeamAtThePointIsCountedAndListed) {
   // Two agents on two of three identical types (limit 2 each): the multisets of size 2 from 3 types,
   // C(3 + 2 - 1, 2) = 6 teams, all at (10, 0, 2).
   const design::DesignResult r = run(identical_types(3, 2, " limit 2"));
-  ASSERT_EQ(r.front.size(), 1u);
+  ASSERT_TRUE(expect_one_point(r, 10, 2, 6));
   const design::FrontPoint& p = r.front[0];
-  EXPECT_EQ(p.cost, 10u);
-  EXPECT_EQ(p.bodies, 2u);
-  EXPECT_TRUE(p.ties_complete);
-  EXPECT_EQ(p.teams_here, 6u);
   ASSERT_EQ(p.ties.size(), 5u);
-  EXPECT_TRUE(r.certificates_ok);
   for (const design::TiedPoint& t : p.ties) {
     EXPECT_NE(t.team, p.team);
     EXPECT_EQ(design::TeamProblem::bodies(t.team), 2u);
     EXPECT_EQ(t.serving.verdict, prover::Verdict::holds) << t.serving.claim.text;
     EXPECT_TRUE(t.serving.kernel.accepted()) << t.serving.claim.text;
+  }
+}
+
+TEST(DesignTies, RegionsOfDearerTeamsArePrunedAndTheCountStaysExact) {
+  // Seven types with the same inventory, R0-R3 at 5 and R4-R6 at 6 (limit 3 each); three agents. The least
+  // cost is 15: three bodies of R0-R3, the multisets of size 3 from 4 types, C(4 + 3 - 1, 3) = 20 teams;
+  // a team with any body of R4-R6 costs at least 16, so the tie search must prune those regions (by its
+  // own LP's prices or by an earlier LP's) without losing any of the 20.
+  std::string spec = identical_types(7, 3, " limit 3");
+  for (int t = 4; t < 7; ++t) {
+    const std::string from = fmt::format("robot R{} cost 5", t);
+    spec.replace(spec.find(from), from.size(), fmt::format("robot R{} cost 6", t));
+  }
+  const design::DesignResult r = run(spec);
+  ASSERT_TRUE(expect_one_point(r, 15, 3, 20));
+  EXPECT_EQ(r.front[0].ties.size(), design::tie_list_cap);
+  for (const design::TiedPoint& t : r.front[0].ties) {
+    EXPECT_EQ(t.team[4] + t.team[5] + t.team[6], 0u) << design::team_name(*r.tasks[0].problem, t.team);
   }
 }
 
