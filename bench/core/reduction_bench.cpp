@@ -43,6 +43,12 @@ const ReductionShape shapes[] = {
 
 // IINV_REDUCTION_BENCH_ONLY=N runs only instance N, and IINV_BENCH_SPECS=DIR saves each instance's spec there
 // as reduction-N.iinv: for profiling one instance, or racing another solver on the same files.
+// IINV_REDUCTION_BENCH_SEED=S generates instance i from seed S + i instead of 2000 + i: the same shapes,
+// other instances, so that a change is not tuned to the twelve.
+std::uint64_t first_seed() {
+  const char* seed = std::getenv("IINV_REDUCTION_BENCH_SEED");
+  return seed && *seed ? std::strtoull(seed, nullptr, 10) : 2000;
+}
 bool skipped(std::size_t instance) {
   const char* only = std::getenv("IINV_REDUCTION_BENCH_ONLY");
   return only && *only && std::to_string(instance) != only;
@@ -59,7 +65,7 @@ void reductions(benchmark::State& state) {
     for (std::size_t i = 0; i < std::size(shapes); ++i) {
       if (skipped(i)) continue;
       const ReductionShape& s = shapes[i];
-      const std::string text = reduction_spec(2000 + i, s);
+      const std::string text = reduction_spec(first_seed() + i, s);
       save_spec(i, text);
       driver::CheckedProgram p = driver::load_text("reduction.iinv", text);
       if (p.input_errors()) disagree(fmt::format("instance {}: the generated spec has input errors", i));

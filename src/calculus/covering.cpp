@@ -56,6 +56,7 @@ std::array<ResourceCounts, 2> usage(const CoveringProblem& p, const Assignment& 
   std::array<ResourceCounts, 2> used;
   for (std::size_t g = 0; g < p.groups.size(); ++g) {
     for (std::size_t c = 0; c < p.groups[g].covers.size(); ++c) {
+      if (x[g][c] == 0) continue;  // most covers of a large class take no agent: no entry for them
       for (const auto& [id, n] : p.groups[g].covers[c]) used[p.groups[g].pool][id] += n * x[g][c];
     }
   }
@@ -166,6 +167,7 @@ std::uint64_t DenseCovering::value(const Assignment& x) const {
   for (std::size_t g = 0; g < covers_.size(); ++g) {
     const int pool = problem_.groups[g].pool;
     for (std::size_t c = 0; c < covers_[g].size(); ++c) {
+      if (x[g][c] == 0) continue;
       for (const Entry& e : covers_[g][c]) used[e.type][pool] += e.count * static_cast<std::int64_t>(x[g][c]);
     }
   }

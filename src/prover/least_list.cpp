@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "prover/branching.hpp"
 #include "prover/lp_relaxation.hpp"
@@ -26,10 +27,21 @@ using Caps = std::map<calc::ResourceId, Range>;
 class CappedSearch {
  public:
   CappedSearch(const calc::ResourceTable& resources, const calc::DenseCovering& dense, std::uint64_t least,
-               Budget& budget)
-      : resources_(resources), dense_(dense), least_(least), budget_(budget), lp_(dense) {}
+               Budget& budget, LpRelaxation* shared)
+      : resources_(resources),
+        dense_(dense),
+        least_(least),
+        budget_(budget),
+        own_(shared ? std::nullopt : std::make_optional<LpRelaxation>(dense)),
+        lp_(shared ? *shared : *own_),
+        search_basis_(lp_.basis()) {}
 
-  std::optional<calc::Assignment> find(const Caps& caps) {
+  /// `start`: an optimal basis of the LP over a box that holds `caps` (or empty). Every box the listing
+  /// searches only tightens the box it was cut from (an upper cap, raised lower bounds), so that box's
+  /// basis stays dual feasible here and the first LP is a pure dual simplex. Most boxes hold nothing at
+  /// `least` and that LP shows it at once. From the last search's basis instead, which may sit at a cap
+  /// this box lifts, CLP falls back to its primal simplex: 63 % of the listing's LP time on bench #5.
+  std::optional<calc::Assignment> find(const Caps& caps, const std::vector<unsigned char>& start) {
     for (std::size_t t = 0; t < dense_.types().size(); ++t) lp_.bound_additions(t, 0, infinity);
     for (const auto& [id, r] : caps) {
       if (auto t = dense_.type_of(id)) {
@@ -41,10 +53,33 @@ class CappedSearch {
     }
     caps_ = &caps;
     found_.reset();
+    box_basis_.clear();
     calc::PartialAssignment partial(dense_.problem().groups.size());
+    if (!start.empty()) {
+      if (!budget_.spend()) {
+        stopped_ = true;
+        return std::nullopt;
+      }
+      lp_.start_from(start);
+      const LpSolution root = lp_.solve(partial);
+      if (!root.solved) {
+        if (!root.infeasible) stopped_ = true;  // a numerical failure proves nothing
+        return std::nullopt;
+      }
+      if (lp_.objective() > static_cast<double>(least_) + 0.5) return std::nullopt;
+      box_basis_ = lp_.basis();
+      // A box that may hold something is searched from the last search's basis, as before: that optimum
+      // lies near the additions last found and rounds to an assignment far more often (searched from
+      // `start`, the bench's #4 took 70,000 nodes where it takes 16).
+      if (!search_basis_.empty()) lp_.start_from(search_basis_);
+    }
     explore(partial);
+    search_basis_ = lp_.basis();
     return found_;
   }
+
+  /// An optimal basis of the LP over the last box searched (empty when none was kept).
+  const std::vector<unsigned char>& box_basis() const { return box_basis_; }
 
   bool stopped() const { return stopped_; }
 
@@ -87,6 +122,7 @@ class CappedSearch {
         if (!solved->infeasible) stopped_ = true;  // a numerical failure proves nothing
         return false;
       }
+      if (!parent && box_basis_.empty()) box_basis_ = lp_.basis();
       if (lp_.objective() > static_cast<double>(least_) + 0.5) return false;
       calc::Assignment rounded = round_to_assignment(dense_.problem(), partial, solved->x);
       if (accept(rounded)) {
@@ -115,7 +151,10 @@ class CappedSearch {
   const calc::DenseCovering& dense_;
   std::uint64_t least_;
   Budget& budget_;
-  LpRelaxation lp_;
+  std::optional<LpRelaxation> own_;
+  LpRelaxation& lp_;
+  std::vector<unsigned char> search_basis_;  // where the last search ended: the next one starts there
+  std::vector<unsigned char> box_basis_;
   const Caps* caps_ = nullptr;
   std::optional<calc::Assignment> found_;
   bool stopped_ = false;
@@ -129,7 +168,8 @@ class Lister {
  public:
   Lister(CappedSearch& search, std::size_t cap, LeastList& out) : search_(search), cap_(cap), out_(out) {}
 
-  void branch(const Caps& caps, const calc::ResourceCounts& r) {
+  /// `basis`: an optimal basis of the LP over `caps`' box (or empty), for each box cut from it (see find).
+  void branch(const Caps& caps, const calc::ResourceCounts& r, const std::vector<unsigned char>& basis) {
     Caps rest = caps;
     for (const auto& [id, n] : r) {
       if (out_.capped || search_.stopped()) return;
@@ -138,14 +178,15 @@ class Lister {
       Range& b = below[id];
       b.hi = std::min(b.hi, n - 1);
       if (b.lo <= b.hi) {
-        if (auto x = search_.find(below)) {
+        if (auto x = search_.find(below, basis)) {
           calc::ResourceCounts found = search_.additions_of(*x);
           out_.additions.push_back(found);
           if (out_.additions.size() > cap_) {
             out_.capped = true;
             return;
           }
-          branch(below, found);
+          const std::vector<unsigned char> below_basis = search_.box_basis();
+          branch(below, found, below_basis);
         }
       }
       Range& a = rest[id];
@@ -163,12 +204,12 @@ class Lister {
 }  // namespace
 
 LeastList list_least_additions(const calc::ResourceTable& resources, const calc::DenseCovering& dense,
-                               std::uint64_t least, const calc::ResourceCounts& first, Budget& budget,
-                               std::size_t cap) {
+                               std::uint64_t least, const calc::ResourceCounts& first, Budget& budget, std::size_t cap,
+                               LpRelaxation* lp, const std::vector<unsigned char>& root_basis) {
   LeastList out;
   out.additions.push_back(first);
-  CappedSearch search(resources, dense, least, budget);
-  Lister(search, cap, out).branch({}, first);
+  CappedSearch search(resources, dense, least, budget, lp);
+  Lister(search, cap, out).branch({}, first, root_basis);
   out.complete = !search.stopped();
   return out;
 }

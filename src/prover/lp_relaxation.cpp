@@ -69,6 +69,22 @@ void LpRelaxation::bound_additions(std::size_t type, double lo, double hi) {
 
 double LpRelaxation::objective() const { return model_->objectiveValue(); }
 
+std::vector<unsigned char> LpRelaxation::basis() const {
+  const unsigned char* status = model_->statusArray();
+  if (!status) return {};
+  return {status, status + model_->numberColumns() + model_->numberRows()};
+}
+
+void LpRelaxation::start_from(const std::vector<unsigned char>& basis) {
+  if (basis.size() != static_cast<std::size_t>(model_->numberColumns() + model_->numberRows())) return;
+  // Written in place once there is a status array: CLP keeps its work areas between solves (see solve).
+  if (unsigned char* status = model_->statusArray()) {
+    std::copy(basis.begin(), basis.end(), status);
+  } else {
+    model_->copyinStatus(basis.data());
+  }
+}
+
 LpSolution LpRelaxation::solve(const calc::PartialAssignment& partial) {
   const calc::CoveringProblem& p = dense_.problem();
   for (std::size_t g = 0; g < p.groups.size(); ++g) {

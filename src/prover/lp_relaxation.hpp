@@ -33,6 +33,12 @@ class LpRelaxation {
   void bound_additions(std::size_t type, double lo, double hi);
   /// The LP optimum's value at the last solve.
   double objective() const;
+  /// The last solve's basis (each column's and row's status), and a basis to start the next solve from.
+  /// A basis that was optimal for some bounds stays dual feasible when bounds are only tightened, so the
+  /// next solve is a pure dual simplex; the last solve's basis may not be (the listing loosens the caps it
+  /// set), and CLP then falls back to its primal simplex.
+  std::vector<unsigned char> basis() const;
+  void start_from(const std::vector<unsigned char>& basis);
 
  private:
   const calc::DenseCovering& dense_;

@@ -72,7 +72,11 @@ class Bounder {
     // With the LP the counting bound comes only at a complete assignment, where it is the exact value:
     // elsewhere the LP's prices nearly always bound higher, and on large problems counting (which sorts
     // each class's increments) costs more than a warm-started LP solve.
-    const bool counting = !use_lp_ || !has_choice(partial);
+    // Before the LP is built (at the root), counting is tried once whatever the node when a threshold is
+    // set: on a large "does R suffice?" problem it nearly always refutes at the root, in a fraction of the
+    // time that building the LP takes.
+    const bool counting =
+        !use_lp_ || !has_choice(partial) || (!lp_ && enough != std::numeric_limits<std::uint64_t>::max());
     if (counting) out.bound = dense_.lower_bound(partial);
     if (out.bound >= enough || (dense_.unit_weights() && !use_lp_)) return out;
     auto consider = [&](calc::ResourceCounts prices) {
@@ -103,6 +107,7 @@ class Bounder {
     }
     if (!lp_) lp_.emplace(dense_);
     auto s = std::make_shared<LpSolution>(lp_->solve(partial));
+    if (s->solved && !parent && root_basis_.empty()) root_basis_ = lp_->basis();
     if (!s->solved) {
       if (!counting) out.bound = std::max(out.bound, dense_.lower_bound(partial));
       return out;
@@ -131,6 +136,10 @@ class Bounder {
 
   const DenseCovering& dense() const { return dense_; }
   bool uses_lp() const { return use_lp_; }
+  /// The LP relaxation, if the search built one (for the R* listing to take over).
+  LpRelaxation* lp() { return lp_ ? &*lp_ : nullptr; }
+  /// The root LP's optimal basis (empty when the root took no LP solve).
+  const std::vector<unsigned char>& root_basis() const { return root_basis_; }
 
  private:
   // The cover prices of the prices last used: a child is priced with its parent's prices nearly always,
@@ -147,6 +156,7 @@ class Bounder {
   bool use_lp_ = false;
   std::optional<LpRelaxation> lp_;
   std::optional<calc::ResourceCounts> root_prices_;
+  std::vector<unsigned char> root_basis_;
 };
 
 class LowerBoundSearch {
@@ -277,7 +287,8 @@ class Minimizer {
     if (!list_ties_ && !budget_.exhausted && !trivially_optimal()) {
       // The least cost is proved; the other R* are found by cutting the additions space (least_list.hpp)
       // rather than by walking every assignment that ties, which on large symmetric problems are legion.
-      const LeastList list = list_least_additions(resources_, dense, best_, additions_of(best_witness_), budget_, cap_);
+      const LeastList list = list_least_additions(resources_, dense, best_, additions_of(best_witness_), budget_, cap_,
+                                                  bounder_.lp(), bounder_.root_basis());
       alternatives_ = {list.additions.begin(), list.additions.end()};
       capped_ = list.capped;
       list_complete = list.complete;

@@ -2,6 +2,9 @@
 // the kernel checks it, beats counting where counting is weak.
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <vector>
+
 #include "calculus/signature.hpp"
 #include "driver/check.hpp"
 #include "prover/lp_relaxation.hpp"
@@ -73,6 +76,35 @@ TEST(LpRelaxation, DecidedCountsBoundTheLp) {
   ASSERT_TRUE(s.solved);
   EXPECT_EQ(dense.lower_bound(a_on_s, s.prices), 3u);
   EXPECT_EQ(round_to_assignment(pr.covering, a_on_s, s.x), (calc::Assignment{{1, 0, 0}, {0, 1, 0}}));
+}
+
+TEST(LpRelaxation, CappedAdditionsSolvedFromTheRootBasis) {
+  // By hand: two agents each need a sensor and B offers one p. Uncapped, the other agent buys a q (1).
+  // With no q bought it buys a p (2); with neither, an s (3). The capped solves start from the uncapped
+  // root's basis, as the R* listing's do, and a lifted cap gives back 1.
+  Problem pr;
+  const calc::DenseCovering dense(pr.program.model.resources, pr.covering, calc::Measure{{}, false});
+  const auto type = [&](const char* name) { return *dense.type_of(*pr.program.model.resources.find(name)); };
+  constexpr double unbounded = std::numeric_limits<double>::max();
+  LpRelaxation lp(dense);
+  const calc::PartialAssignment root(2);
+  ASSERT_TRUE(lp.solve(root).solved);
+  EXPECT_NEAR(lp.objective(), 1.0, 1e-9);
+  const std::vector<unsigned char> basis = lp.basis();
+  EXPECT_FALSE(basis.empty());
+  lp.bound_additions(type("q"), 0, 0);
+  lp.start_from(basis);
+  ASSERT_TRUE(lp.solve(root).solved);
+  EXPECT_NEAR(lp.objective(), 2.0, 1e-9);
+  lp.bound_additions(type("p"), 0, 0);
+  lp.start_from(basis);
+  ASSERT_TRUE(lp.solve(root).solved);
+  EXPECT_NEAR(lp.objective(), 3.0, 1e-9);
+  lp.bound_additions(type("p"), 0, unbounded);
+  lp.bound_additions(type("q"), 0, unbounded);
+  lp.start_from(basis);
+  ASSERT_TRUE(lp.solve(root).solved);
+  EXPECT_NEAR(lp.objective(), 1.0, 1e-9);
 }
 
 TEST(LpRelaxation, PricesAboveTheirCostAreNamed) {
