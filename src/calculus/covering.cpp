@@ -103,22 +103,30 @@ bool assignment_shape_ok(const CoveringProblem& p, const Assignment& x) {
 
 DenseCovering::DenseCovering(const ResourceTable& resources, const CoveringProblem& problem, const Measure& measure)
     : problem_(problem) {
-  std::map<ResourceId, std::size_t> index;
+  // A slot per resource id rather than a map: on a large problem the covers hold 10^5 entries, and the
+  // map's look-ups were most of the time spent building this view (which each search does once).
+  constexpr std::size_t unused = std::numeric_limits<std::size_t>::max();
+  std::vector<std::size_t> index;
   for (const DemandGroup& g : problem.groups) {
     for (const Cover& c : g.covers) {
-      for (const auto& [id, n] : c) index.emplace(id, 0);
+      for (const auto& [id, n] : c) {
+        if (id >= index.size()) index.resize(id + 1, unused);
+        index[id] = 0;
+      }
     }
   }
-  std::size_t next = 0;
-  for (auto& [id, slot] : index) {
-    slot = next++;
+  for (ResourceId id = 0; id < index.size(); ++id) {
+    if (index[id] == unused) continue;
+    index[id] = types_.size();
     types_.push_back(id);  // in increasing id order, so type_of can search it
   }
+  const std::size_t next = types_.size();
   unit_weights_ = measure.unit_weights;
   available_.assign(next, {0, 0});
   weight_.assign(next, 0);
   extra_.assign(next, 0);
-  for (const auto& [id, slot] : index) {
+  for (std::size_t slot = 0; slot < next; ++slot) {
+    const ResourceId id = types_[slot];
     for (int pool : {on_body, off_board}) {
       auto it = problem.available[pool].find(id);
       if (it != problem.available[pool].end()) available_[slot][pool] = static_cast<std::int64_t>(it->second);
@@ -127,11 +135,14 @@ DenseCovering::DenseCovering(const ResourceTable& resources, const CoveringProbl
     auto e = measure.extra.find(id);
     if (e != measure.extra.end()) extra_[slot] = static_cast<std::int64_t>(e->second);
   }
+  covers_.reserve(problem.groups.size());
   for (const DemandGroup& g : problem.groups) {
     std::vector<std::vector<Entry>> group_covers;
+    group_covers.reserve(g.covers.size());
     for (const Cover& c : g.covers) {
       std::vector<Entry> entries;
-      for (const auto& [id, n] : c) entries.push_back({index.at(id), static_cast<std::int64_t>(n)});
+      entries.reserve(c.size());
+      for (const auto& [id, n] : c) entries.push_back({index[id], static_cast<std::int64_t>(n)});
       group_covers.push_back(std::move(entries));
     }
     covers_.push_back(std::move(group_covers));

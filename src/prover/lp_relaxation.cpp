@@ -57,6 +57,9 @@ LpRelaxation::LpRelaxation(const calc::DenseCovering& dense) : dense_(dense), mo
     row_upper.push_back(static_cast<double>(dense.free_supply(t)));
   }
   model_->setLogLevel(0);
+  // Unscaled: the entries are small whole numbers (1, -1 and cover counts), and scaling them again at every
+  // solve was a fifth of the R* listing's time on the bench's large reductions.
+  model_->scaling(0);
   model_->loadProblem(columns + types, groups + types, starts.data(), rows.data(), values.data(), lower.data(),
                       upper.data(), cost.data(), row_lower.data(), row_upper.data());
 }
@@ -98,7 +101,9 @@ LpSolution LpRelaxation::solve(const calc::PartialAssignment& partial) {
       }
     }
   }
-  model_->dual(0, 1);  // keep the work areas between solves: a search solves thousands of nearby LPs
+  // 1: keep the work areas between solves, a search solves thousands of nearby LPs; 4: and keep the
+  // matrix's checks and row copy, since only bounds change (CLP tracks that in its whatsChanged flags).
+  model_->dual(0, 1 | 4);
   LpSolution out;
   if (!model_->isProvenOptimal()) {
     out.infeasible = model_->isProvenPrimalInfeasible();
