@@ -57,6 +57,9 @@ LpRelaxation::LpRelaxation(const calc::DenseCovering& dense) : dense_(dense), mo
     row_upper.push_back(static_cast<double>(dense.free_supply(t)));
   }
   model_->setLogLevel(0);
+  // Unscaled: the entries are small whole numbers (1, -1 and cover counts), and scaling them again at every
+  // solve was a fifth of the R* listing's time on the bench's large reductions.
+  model_->scaling(0);
   model_->loadProblem(columns + types, groups + types, starts.data(), rows.data(), values.data(), lower.data(),
                       upper.data(), cost.data(), row_lower.data(), row_upper.data());
 }
@@ -68,6 +71,22 @@ void LpRelaxation::bound_additions(std::size_t type, double lo, double hi) {
 }
 
 double LpRelaxation::objective() const { return model_->objectiveValue(); }
+
+std::vector<unsigned char> LpRelaxation::basis() const {
+  const unsigned char* status = model_->statusArray();
+  if (!status) return {};
+  return {status, status + model_->numberColumns() + model_->numberRows()};
+}
+
+void LpRelaxation::start_from(const std::vector<unsigned char>& basis) {
+  if (basis.size() != static_cast<std::size_t>(model_->numberColumns() + model_->numberRows())) return;
+  // Written in place once there is a status array: CLP keeps its work areas between solves (see solve).
+  if (unsigned char* status = model_->statusArray()) {
+    std::copy(basis.begin(), basis.end(), status);
+  } else {
+    model_->copyinStatus(basis.data());
+  }
+}
 
 LpSolution LpRelaxation::solve(const calc::PartialAssignment& partial) {
   const calc::CoveringProblem& p = dense_.problem();
@@ -82,7 +101,9 @@ LpSolution LpRelaxation::solve(const calc::PartialAssignment& partial) {
       }
     }
   }
-  model_->dual(0, 1);  // keep the work areas between solves: a search solves thousands of nearby LPs
+  // 1: keep the work areas between solves, a search solves thousands of nearby LPs; 4: and keep the
+  // matrix's checks and row copy, since only bounds change (CLP tracks that in its whatsChanged flags).
+  model_->dual(0, 1 | 4);
   LpSolution out;
   if (!model_->isProvenOptimal()) {
     out.infeasible = model_->isProvenPrimalInfeasible();
