@@ -3,7 +3,6 @@ function(iinv_add_bench name)
   cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${B_SOURCES})
   target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark iinv_warnings)
-  iinv_use_mimalloc(${name})  # as the iinv executable runs, for the timings and peaks they report
 endfunction()
 
 file(GLOB bench_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

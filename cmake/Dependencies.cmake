@@ -20,22 +20,3 @@ endif()
 if(IINV_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
-
-# mimalloc under the executables (iinv, the benchmarks): a check makes many small allocations per claim, and
-# with mimalloc instead of glibc's malloc `iinv check` spent 14 % less CPU on the bundled specs' shape and 26 %
-# less on the issue-sized wide spec (docs/calculus.md, "Wide specs"). Not under the sanitizers or libFuzzer,
-# which replace malloc themselves. Without the package the build goes on with glibc's malloc.
-option(IINV_WITH_MIMALLOC "Link the executables with mimalloc (Debian: libmimalloc-dev)" ON)
-if(IINV_WITH_MIMALLOC AND NOT IINV_SANITIZE AND NOT IINV_BUILD_FUZZ)
-  find_package(mimalloc 2.0 QUIET)
-  if(NOT mimalloc_FOUND)
-    message(STATUS "mimalloc not found: the executables use glibc's malloc")
-  endif()
-endif()
-# Links mimalloc into an executable so that it replaces malloc for the whole process (a shared library ahead of
-# libc; --no-as-needed because nothing calls it by name).
-function(iinv_use_mimalloc target)
-  if(TARGET mimalloc AND IINV_WITH_MIMALLOC AND NOT IINV_SANITIZE AND NOT IINV_BUILD_FUZZ)
-    target_link_libraries(${target} PRIVATE -Wl,--push-state,--no-as-needed mimalloc -Wl,--pop-state)
-  endif()
-endfunction()

@@ -9,7 +9,6 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   libgraphviz-dev graphviz libbullet-dev libplplot-dev plplot-driver-cairo
   libopenmpi-dev openmpi-bin coinor-libclp-dev coinor-libcbc-dev libssl-dev python3 python3-jsonschema
-  libmimalloc-dev  # the executables' malloc (cmake/Dependencies.cmake)
   neovim  # editor support: the neovim client test (tests/lsp)
   zsh fish  # the completion scripts are run in each shell (tests/cli)
 )

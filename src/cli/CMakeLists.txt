@@ -24,7 +24,6 @@ endif()
 add_executable(iinv main.cpp)
 target_compile_definitions(iinv PRIVATE IINV_VERSION="${PROJECT_VERSION}")
 target_link_libraries(iinv PRIVATE iinv_cli iinv_warnings)
-iinv_use_mimalloc(iinv)
 
 # The manual page and shell completions, written by the built binary from its own command definitions
 # (`iinv man`, `iinv completion SHELL`), so they never fall behind the commands; installed by cmake/Packaging.cmake.
