@@ -1,7 +1,7 @@
 # The command line: a library of subcommands (tested directly) and a thin executable. Every subcommand's
 # options and output live here, the `mems` and `sim` families too (cli/mems/, cli/sim/); what they run is
 # the libraries' (iinv_mems, iinv_sim), which know nothing of CLI11.
-add_library(iinv_cli STATIC common.cpp progress.cpp certificate_origin.cpp check_command.cpp prove_command.cpp
+add_library(iinv_cli STATIC common.cpp progress.cpp certificate_origin.cpp check_command.cpp check_output.cpp prove_command.cpp
   describe_commands.cpp verify_command.cpp explain_command.cpp output_format.cpp design_command.cpp
   lsp_command.cpp fmt_command.cpp manual_command.cpp subcommands.cpp
   mems/mems_command.cpp mems/part_options.cpp mems/mems_figures.cpp mems/equilibria_command.cpp

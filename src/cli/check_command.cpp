@@ -1,23 +1,22 @@
 // `iinv check [FILES|DIRS...]`: every claim, with its verdict and (for failures or -v) its proof.
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
-#include <optional>
 #include <set>
 #include <sstream>
 
 #include <fmt/format.h>
 
+#include "cli/check_output.hpp"
+#include "cli/check_output.hpp"
 #include "cli/common.hpp"
 #include "cli/output_format.hpp"
 #include "codec/certificate_json.hpp"
 #include "design/design_check.hpp"
 #include "driver/additions_lint.hpp"
 #include "elab/loader.hpp"
-#include "report/machine_report.hpp"
 #include "report/output.hpp"
 #include "report/proof_text.hpp"
 #include "report/style.hpp"
@@ -115,48 +114,6 @@ void report_decided_claim_lints(driver::CheckedProgram& p, diag::Diagnostics fou
   for (const diag::Diagnostic& d : found.items()) p.diags.add(d);
 }
 
-// The text report shown as it grows: in pieces of at least 64 KiB or every 0.2 s, also while a long claim's
-// searches tick (it is the claims' observer, passing everything on to the progress line). A write and a
-// flush per claim were a tenth of a wide spec's check.
-class TextShown : public prover::BudgetObserver {
- public:
-  TextShown(const CommonOptions& o, std::ostringstream& text, prover::BudgetObserver* inner)
-      : o_(o), text_(text), inner_(inner), shown_at_(Clock::now()) {}
-  void show_so_far(bool now) {
-    const Clock::time_point at = Clock::now();
-    if (!now && text_.tellp() < 65536 && at - shown_at_ < std::chrono::milliseconds(200)) return;
-    if (text_.tellp() > 0) {
-      emit_text(o_, text_.str());
-      std::cout.flush();
-      text_.str("");
-    }
-    shown_at_ = at;
-  }
-  void begin(const std::string& label) override {
-    if (inner_) inner_->begin(label);
-  }
-  void on_tick(const prover::Budget& budget) override {
-    show_so_far(false);
-    if (inner_) inner_->on_tick(budget);
-  }
-  void end() override {
-    if (inner_) inner_->end();
-  }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  const CommonOptions& o_;
-  std::ostringstream& text_;
-  prover::BudgetObserver* inner_;
-  Clock::time_point shown_at_;
-};
-
-// Where a machine report goes: stdout, or a temporary file beside -o's target, renamed into place at the end.
-struct MachineSink {
-  std::unique_ptr<report::AtomicFile> file;
-  std::optional<report::MachineReportWriter> writer;
-};
-
 int run_check(const CheckOptions& co, const CommonOptions& o) {
   std::vector<std::string> inputs = co.inputs.empty() ? spec_inputs(o) : co.inputs;
   std::vector<fs::path> files = driver::expand_inputs(inputs.empty() ? std::vector<std::string>{"."} : inputs);
@@ -174,18 +131,11 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
   const bool stream = o.format == "text" && o.output.empty();
   TextShown shown(o, text, popts.observer);
   if (stream) popts.observer = &shown;
-  MachineSink machine;
-  if (const std::optional<report::MachineFormat> format = report::machine_format(o.format)) {
-    std::ostream* out = &std::cout;
-    if (!o.output.empty()) {
-      machine.file = std::make_unique<report::AtomicFile>(o.output);
-      if (!machine.file->error().empty()) {
-        std::cerr << "iinv: " << machine.file->error() << "\n";
-        return 2;
-      }
-      out = &machine.file->stream();
-    }
-    machine.writer.emplace(*out, *format);
+  std::string sink_error;
+  const std::unique_ptr<MachineSink> machine = MachineSink::open(o, sink_error);
+  if (!sink_error.empty()) {
+    std::cerr << "iinv: " << sink_error << "\n";
+    return 2;
   }
   std::size_t as_written = 0, not_as_written = 0, unknown = 0;
   std::set<fs::path> checked_roots;
@@ -199,7 +149,7 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
     driver::CheckedProgram& p = programs.back();
     print_diagnostics(p);
     drop_claims_checked_elsewhere(p, checked_roots);
-    if (machine.writer) machine.writer->begin_file(p);
+    if (machine) machine->writer().begin_file(p);
     // Claim by claim: each is rendered, linted and its certificate saved (with --cert-dir) as soon as it is
     // decided, then its evidence is released. A spec of many claims would otherwise hold every claim's
     // evidence at once.
@@ -215,7 +165,7 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
         if (!co.quiet || as_written == before) report::print_claim(text, program, c, style, o.verbose);
         if (stream) shown.show_so_far(false);
       }
-      if (machine.writer) machine.writer->claim(program, c);
+      if (machine) machine->writer().claim(program, c);
       if (c.result.certificate && !o.cert_dir.empty()) save_certificate(o, program, c);
       driver::release_evidence(c);
     });
@@ -223,8 +173,9 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
     if (co.pedantic) report_decided_claim_lints(p, std::move(claim_lints));
     // `design` declarations are decided like claims, after the program's claims.
     designs.push_back(design::decide_designs_of(p, checked_roots, popts));
-    if (machine.writer) {
-      machine.writer->end_file(p, design::report_members(p, designs.back()), design::sarif_results(p, designs.back()));
+    if (machine) {
+      machine->writer().end_file(p, design::report_members(p, designs.back()),
+                                 design::sarif_results(p, designs.back()));
     }
   }
   int code = design::exit_code_with_designs(driver::exit_code(programs), designs);
@@ -233,13 +184,8 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
     std::cerr << "iinv check: " << warnings << " warning(s), and --werror makes them errors\n";
     code = 2;
   }
-  if (machine.writer) {
-    machine.writer->finish(code, design::sarif_rules(designs));
-    if (!machine.file) {
-      std::cout.flush();
-      return code;
-    }
-    const std::string err = machine.file->commit();
+  if (machine) {
+    const std::string err = machine->close(code, design::sarif_rules(designs));
     if (err.empty()) return code;
     std::cerr << "iinv: " << err << "\n";
     return 2;
