@@ -10,7 +10,6 @@
 #include <fmt/format.h>
 
 #include "cli/check_output.hpp"
-#include "cli/check_output.hpp"
 #include "cli/common.hpp"
 #include "cli/output_format.hpp"
 #include "codec/certificate_json.hpp"
