@@ -216,7 +216,7 @@ class ReorientationTrial::Impl {
     return schedule;
   }
 
-  void step() {
+  void step(const std::vector<WheelCommand>* replayed = nullptr) {
     if (finished_) return;
     if (with_agents_ && !halted_) {
       for (auto& io : ios_) io->begin_tick();
@@ -234,9 +234,23 @@ class ReorientationTrial::Impl {
         io->end_tick();
       }
     }
+    if (replayed != nullptr) apply(*replayed);
     world_->step();
     for (auto& io : ios_) io->after_world_step();
     referee();
+  }
+
+  void apply(const std::vector<WheelCommand>& commands) {
+    std::size_t body = 0;
+    for (long id : robot_of_agent_)
+      if (id >= 0) world_->wheels(static_cast<RobotId>(id)).apply(commands.at(body++));
+  }
+
+  std::vector<WheelCommand> wheel_commands() const {
+    std::vector<WheelCommand> commands;
+    for (long id : robot_of_agent_)
+      if (id >= 0) commands.push_back(world_->wheels(static_cast<RobotId>(id)).command());
+    return commands;
   }
 
   static constexpr std::size_t running_window_factor = 4;
@@ -343,6 +357,8 @@ ReorientationTrial::ReorientationTrial(const ProtocolBinding& binding, const Sce
     : impl_(std::make_unique<Impl>(binding, settings, trial, registry, with_agents, record_interval)) {}
 ReorientationTrial::~ReorientationTrial() = default;
 void ReorientationTrial::step() { impl_->step(); }
+void ReorientationTrial::step_replaying(const std::vector<WheelCommand>& commands) { impl_->step(&commands); }
+std::vector<WheelCommand> ReorientationTrial::wheel_commands() const { return impl_->wheel_commands(); }
 void ReorientationTrial::run() {
   while (!impl_->finished()) impl_->step();
 }

@@ -18,6 +18,7 @@
 #include "scenario/scenario.hpp"
 #include "sim/behaviours/behaviour.hpp"
 #include "sim/physics/planar_geometry.hpp"
+#include "sim/physics/synchro_drive.hpp"
 
 namespace iinv::sim {
 
@@ -75,6 +76,12 @@ class ReorientationTrial {
 
   /// One control tick and one world step; then the experimenter's checks.
   void step();
+  /// The same step with the robots' motors set to `commands` (one per body, in agent order) in place of
+  /// what the programs would command: replays another trial's wheel_commands() in a trial built without
+  /// agents, which then moves exactly as that trial did with none of its behaviours running.
+  void step_replaying(const std::vector<WheelCommand>& commands);
+  /// What each body's motors were commanded in the last step, in agent order.
+  std::vector<WheelCommand> wheel_commands() const;
   /// Steps until the trial is over (settled or the time limit).
   void run();
   bool finished() const;

@@ -34,6 +34,12 @@ void FootprintFriction::begin_step(double time_step) {
 
 void FootprintFriction::finish_step(double time_step) { iterate(time_step); }
 
+namespace {
+struct EffectiveMass {
+  double k11 = 0.0, k22 = 0.0, k12 = 0.0, determinant = 1.0;
+};
+}  // namespace
+
 void FootprintFriction::iterate(double time_step) {
   const double inverse_mass = body_->getInvMass();
   if (inverse_mass <= 0.0) return;
@@ -45,7 +51,18 @@ void FootprintFriction::iterate(double time_step) {
   double omega = body_->getAngularVelocity().z();
   const std::size_t count = points_.size();
   std::vector<Vec2> arms(count);
-  for (std::size_t i = 0; i < count; ++i) arms[i] = rotate(points_[i].local, heading);
+  // Each point's effective inverse mass K = (1/m) I + (1/I) r_perp r_perp^T depends only on its arm, which
+  // stays put through the sweeps: computed once here rather than in each of them.
+  std::vector<EffectiveMass> masses(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    arms[i] = rotate(points_[i].local, heading);
+    const Vec2 r = arms[i];
+    EffectiveMass& k = masses[i];
+    k.k11 = inverse_mass + inverse_inertia * r.y * r.y;
+    k.k22 = inverse_mass + inverse_inertia * r.x * r.x;
+    k.k12 = -inverse_inertia * r.x * r.y;
+    k.determinant = k.k11 * k.k22 - k.k12 * k.k12;
+  }
 
   for (int iteration = 0; iteration < iterations_; ++iteration) {
     // Alternate the sweep direction: Gauss-Seidel's ordering bias cancels to first order, which keeps a
@@ -55,14 +72,10 @@ void FootprintFriction::iterate(double time_step) {
       const Vec2 r = arms[i];
       const double capacity = friction_coefficient_ * weight * points_[i].load_share * time_step;
       const Vec2 point_velocity{velocity.x - omega * r.y, velocity.y + omega * r.x};
-      // The point's effective inverse mass K = (1/m) I + (1/I) r_perp r_perp^T; the impulse that stops
-      // the point is -K^{-1} v.
-      const double k11 = inverse_mass + inverse_inertia * r.y * r.y;
-      const double k22 = inverse_mass + inverse_inertia * r.x * r.x;
-      const double k12 = -inverse_inertia * r.x * r.y;
-      const double determinant = k11 * k22 - k12 * k12;
-      const Vec2 stop{-(k22 * point_velocity.x - k12 * point_velocity.y) / determinant,
-                      -(-k12 * point_velocity.x + k11 * point_velocity.y) / determinant};
+      // The impulse that stops the point is -K^{-1} v.
+      const EffectiveMass& m = masses[i];
+      const Vec2 stop{-(m.k22 * point_velocity.x - m.k12 * point_velocity.y) / m.determinant,
+                      -(-m.k12 * point_velocity.x + m.k11 * point_velocity.y) / m.determinant};
       Vec2 accumulated = impulses_[i] + stop;
       const double magnitude = norm(accumulated);
       if (magnitude > capacity) {

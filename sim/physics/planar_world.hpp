@@ -54,6 +54,7 @@ class PlanarWorld {
   const btRigidBody& robot_body(RobotId id) const { return *robots_.at(id).body; }
   const RobotSpec& robot_spec(RobotId id) const { return robots_.at(id).spec; }
   SynchroDriveConstraint& wheels(RobotId id) { return *robots_.at(id).wheels; }
+  const SynchroDriveConstraint& wheels(RobotId id) const { return *robots_.at(id).wheels; }
 
   Pose2 object_pose(ObjectId id) const { return planar_pose(object_body(id)); }
   Twist2 object_twist(ObjectId id) const { return planar_twist(object_body(id)); }

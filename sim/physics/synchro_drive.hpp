@@ -20,6 +20,15 @@
 
 namespace iinv::sim {
 
+/// What a robot's controller asked of its two motors for one step: enough to drive the same wheels again
+/// without the controller (the simulator's benchmark replays a trial's commands this way).
+struct WheelCommand {
+  bool drive_on = false;
+  double drive_speed = 0.0;
+  bool steer_on = true;
+  double steer_rate = 0.0;
+};
+
 class SynchroDriveConstraint : public btTypedConstraint {
  public:
   SynchroDriveConstraint(btRigidBody& robot_body, const RobotSpec& spec);
@@ -42,6 +51,15 @@ class SynchroDriveConstraint : public btTypedConstraint {
   void steer_off() {
     steer_on_ = false;
     steer_rate_ = 0.0;
+  }
+
+  WheelCommand command() const { return {drive_on_, drive_speed_, steer_on_, steer_rate_}; }
+  /// Sets both motors as `command` says (a replayed rate is already clamped).
+  void apply(const WheelCommand& command) {
+    drive_on_ = command.drive_on;
+    drive_speed_ = command.drive_speed;
+    steer_on_ = command.steer_on;
+    steer_rate_ = command.steer_rate;
   }
 
   bool drive_on() const { return drive_on_; }

@@ -146,6 +146,36 @@ TEST(Reorientation, SameResultsForOneAndTwoThreads) {
   }
 }
 
+// A world without agents that replays a trial's motor commands step by step moves exactly as the trial did
+// (the physics is deterministic and reads nothing else the behaviours do), so bench/sim can time the physics
+// of the scene's motion without its behaviours. The object must also have moved at all, or the comparison
+// would hold for a world at rest.
+TEST(Reorientation, ReplayedWheelCommandsMoveTheSceneAlike) {
+  const BehaviourRegistry registry = standard_behaviours();
+  auto spec = load_spec(reorientation_spec);
+  ASSERT_TRUE(spec->ok);
+  const auto settings = scenario_settings(*spec, "couch");
+  diag::Diagnostics diags;
+  const auto binding = bind_protocol(*spec->model.protocol("synch-online"), spec->model.skills, spec->model.resources,
+                                     registry, diags, {});
+  ASSERT_TRUE(settings && binding);
+  ReorientationTrial original(*binding, *settings, 0, registry, true, 0.5);
+  ReorientationTrial replay(*binding, *settings, 0, registry, false, 0.5);
+  for (int i = 0; i < 1500; ++i) {  // 6 s at 4 ms
+    original.step();
+    replay.step_replaying(original.wheel_commands());
+  }
+  const auto a = original.outcome().trajectory, b = replay.outcome().trajectory;
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].object.x, b[i].object.x) << "sample " << i;
+    EXPECT_EQ(a[i].object.theta, b[i].object.theta) << "sample " << i;
+    ASSERT_EQ(a[i].robots.size(), b[i].robots.size());
+    for (std::size_t r = 0; r < a[i].robots.size(); ++r) EXPECT_EQ(a[i].robots[r].y, b[i].robots[r].y);
+  }
+  EXPECT_GT(std::abs(a.back().object.theta - a.front().object.theta), radians(5.0));
+}
+
 // Two seeds of local-offline both end in 90 +- 5 deg (above), so their robust Hausdorff distance is at
 // most 10 deg... in practice the stop rule bounds it by the tolerance band (6 deg) < epsilon 10 deg:
 // equivalent. With a 60-degree goal the two limit sets are 30 deg apart (> epsilon): different.
