@@ -65,6 +65,17 @@ TEST_F(Cli, TooFewTrialsAreInconclusiveAndSayHowManyAreNeeded) {
   EXPECT_EQ(iinv("sim equiv " + spec + " local-offline local-offline --scenario couch --trials x").exit_code, 2);
 }
 
+// An offset off the 0.51 m face (|0.3| >= 0.255) is refused before any push runs: no table rows on stdout,
+// no results file, exit 2, and the message says which values would do.
+TEST_F(Cli, PushOffsetOffTheFaceIsRefusedBeforeAnyPush) {
+  const auto off = iinv("sim push --offset 0 0.3 -o push.json");
+  EXPECT_EQ(off.exit_code, 2);
+  EXPECT_NE(off.err.find("--offset 0.3 is not on the pushed face"), std::string::npos) << off.err;
+  EXPECT_NE(off.err.find("|offset| < width / 2 = 0.255 m"), std::string::npos) << off.err;
+  EXPECT_EQ(off.out.find("0.000"), std::string::npos) << off.out;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "push.json"));
+}
+
 // Names given on the command line are located there, with "did you mean"; nothing runs.
 TEST_F(Cli, UnknownSimNamesAreLocatedWithASuggestion) {
   const auto protocol = iinv("sim run " + spec + " asynch-onlin --scenario couch");

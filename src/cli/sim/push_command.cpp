@@ -22,6 +22,15 @@ struct PushOptions {
 
 int run_push(const CommonOptions& o, const PushOptions& options) {
   sim::SinglePushSettings settings = options.push;
+  // Every offset is checked before any push runs, so a bad one leaves no partial table.
+  for (double offset : options.offsets)
+    if (!(std::abs(offset) < settings.box.width / 2)) {
+      std::cerr << fmt::format(
+          "error: --offset {} is not on the pushed face: give offsets with |offset| < width / 2 = {:.4g} m, or a "
+          "larger --width\n",
+          offset, settings.box.width / 2);
+      return 2;
+    }
   nlohmann::json runs = nlohmann::json::array();
   std::cout << fmt::format("box {:.3g} x {:.3g} m, {:.3g} kg, floor mu {:.3g}; push {:.3g} m/s for {:.3g} m\n",
                            settings.box.width, settings.box.length, settings.box.mass, settings.box.floor_friction,
@@ -29,11 +38,6 @@ int run_push(const CommonOptions& o, const PushOptions& options) {
   std::cout
       << "offset [m]  heading rate [deg/m]  turned [deg]  release speed [m/s]  stop distance [mm]  stop turn [deg]\n";
   for (double offset : options.offsets) {
-    if (std::abs(offset) >= settings.box.width / 2) {
-      std::cerr << "error: --offset " << offset
-                << " is not on the pushed face (|offset| < width / 2 = " << settings.box.width / 2 << " m)\n";
-      return 2;
-    }
     settings.offset = offset;
     const sim::SinglePushResult r = sim::run_single_push(settings);
     std::cout << fmt::format("{:10.3f}  {:20.2f}  {:12.2f}  {:19.3f}  {:18.2f}  {:15.2f}\n", offset,
