@@ -52,6 +52,7 @@ class PricedWalk {
       key.push_back(it == prices.end() ? 0 : it->second);
     }
     space_.sort_servers_by(key);
+    for (std::size_t c = 0; c < candidates; ++c) unserved_of_.push_back(space_.served_by(c).size());
   }
 
   void run() {
@@ -67,6 +68,9 @@ class PricedWalk {
 
  private:
   WidePrice rest_bound() const {
+    // A server's ratio is the same for every demand it serves, so it is worked out once per call, at the
+    // first demand that asks (-1: not yet).
+    ratio_.assign(price_.size(), -1);
     WidePrice sum = 0, shared = 0;
     for (std::size_t d = 0; d < space_.demand_count(); ++d) {
       if (space_.served(d)) continue;
@@ -74,14 +78,35 @@ class PricedWalk {
       WidePrice least = no_limit;
       for (std::size_t c : space_.servers(d)) {
         if (space_.forbidden(c)) continue;
-        WidePrice unserved = 0;
-        for (std::size_t e : space_.served_by(c)) unserved += space_.served(e) ? 0 : 1;
-        least = std::min(least, price_[c] / unserved);
+        if (ratio_[c] < 0) ratio_[c] = price_per_unserved(c);
+        least = std::min(least, ratio_[c]);
       }
       if (least == no_limit) return no_limit;
       sum += least;
     }
     return std::max(sum, shared);
+  }
+
+  WidePrice price_per_unserved(std::size_t c) const {
+    const auto unserved = static_cast<std::int64_t>(unserved_of_[c]);
+    // The same quotient in 64 bits when the price fits, which is nearly always: 128-bit division is a call.
+    if (price_[c] <= std::numeric_limits<std::int64_t>::max()) return static_cast<std::int64_t>(price_[c]) / unserved;
+    return price_[c] / unserved;
+  }
+
+  // choose and unchoose keep unserved_of_ up to date: a demand that becomes served (or unserved again) changes
+  // the count of each of its servers.
+  void choose(std::size_t c) {
+    for (std::size_t d : space_.served_by(c))
+      if (!space_.served(d))
+        for (std::size_t s : space_.servers(d)) --unserved_of_[s];
+    space_.choose(c);
+  }
+  void unchoose(std::size_t c) {
+    space_.unchoose(c);
+    for (std::size_t d : space_.served_by(c))
+      if (!space_.served(d))
+        for (std::size_t s : space_.servers(d)) ++unserved_of_[s];
   }
 
   void extend(std::vector<std::size_t>& chosen, WidePrice price) {
@@ -102,11 +127,11 @@ class PricedWalk {
     std::vector<std::size_t> forbidden_here;
     for (std::size_t c : space_.servers(next.demand)) {
       if (space_.forbidden(c)) continue;
-      space_.choose(c);
+      choose(c);
       chosen.push_back(c);
       if (space_.each_serves_alone(chosen)) extend(chosen, price + price_[c]);
       chosen.pop_back();
-      space_.unchoose(c);
+      unchoose(c);
       if (capped) break;
       space_.forbid(c);
       forbidden_here.push_back(c);
@@ -116,7 +141,9 @@ class PricedWalk {
 
   HittingSpace space_;
   std::vector<WidePrice> price_;
-  std::vector<WidePrice> share_;  // per demand
+  std::vector<std::size_t> unserved_of_;  // per server, how many of its demands no chosen server serves yet
+  mutable std::vector<WidePrice> ratio_;  // rest_bound's scratch: per server, price per unserved demand
+  std::vector<WidePrice> share_;          // per demand
   WidePrice below_;
   std::size_t cap_;
   bool least_;
