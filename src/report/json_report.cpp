@@ -95,8 +95,4 @@ std::string render_machine_report(const std::string& format, const std::vector<d
   return out.str();
 }
 
-json check_report_json(const std::vector<driver::CheckedProgram>& programs) {
-  return json::parse(render_machine_report("json", programs));
-}
-
 }  // namespace iinv::report

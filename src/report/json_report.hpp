@@ -15,8 +15,6 @@ nlohmann::json direction_json(const calc::ResourceTable& resources, const prover
 /// One claim's entry in the JSON report: its statement, place, verdict, outcome, the kernel's word and both
 /// directions (what the claim's evidence says, so render it before the evidence is released).
 nlohmann::json claim_json(const driver::CheckedProgram& p, const driver::CheckedClaim& c);
-/// The whole JSON report of programs whose claims still hold their evidence (as MachineReportWriter writes it).
-nlohmann::json check_report_json(const std::vector<driver::CheckedProgram>& programs);
 /// A claim's outcome as reports name it: as-written, not-as-written, unknown or kernel-rejected.
 std::string claim_outcome(const prover::ClaimResult& r);
 /// A span as `{file, line, column, end_line, end_column}`, the location every JSON report uses.

@@ -51,8 +51,4 @@ json sarif_claim_rules() {
        {{"id", "claim-unknown"}, {"shortDescription", {{"text", "A claim's search ran out of budget"}}}}});
 }
 
-json sarif_report(const std::vector<driver::CheckedProgram>& programs) {
-  return json::parse(render_machine_report("sarif", programs));
-}
-
 }  // namespace iinv::report

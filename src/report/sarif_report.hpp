@@ -18,7 +18,4 @@ nlohmann::json sarif_locations(const nlohmann::json& position);
 /// The rules every claim result names.
 nlohmann::json sarif_claim_rules();
 
-/// The whole SARIF log of programs whose claims still hold their evidence (as MachineReportWriter writes it).
-nlohmann::json sarif_report(const std::vector<driver::CheckedProgram>& programs);
-
 }  // namespace iinv::report

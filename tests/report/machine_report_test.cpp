@@ -31,6 +31,14 @@ std::vector<driver::CheckedProgram> decided(const std::string& name) {
   return out;
 }
 
+// The whole report as `iinv check --format json|sarif` writes it, read back.
+json check_report_json(const std::vector<driver::CheckedProgram>& programs) {
+  return json::parse(render_machine_report("json", programs));
+}
+json sarif_report(const std::vector<driver::CheckedProgram>& programs) {
+  return json::parse(render_machine_report("sarif", programs));
+}
+
 TEST(ClaimOutcome, NamesEachOfTheFourOutcomes) {
   prover::ClaimResult r;
   r.verdict = prover::Verdict::holds;
