@@ -34,20 +34,21 @@ class Search {
     best_.cost = p.no_team_cost;
   }
 
-  // The previous least team less one body of some type, its agents where they were: each is one
-  // evaluation of the measure, no search.
+  // The previous least team less one body of some type, its agents where they were and then repaired:
+  // each is a few evaluations of the measure, no search.
   void seed(const LeastTeam& previous) {
     if (previous.team.empty() || previous.installation.empty()) return;
     for (std::size_t r = 0; r < previous.team.size(); ++r) {
       if (previous.team[r] == 0) continue;
       Team t = previous.team;
       --t[r];
-      if (!admissible(t) || !calc::assignment_shape_ok(p_.base, previous.installation) ||
-          !improves(t, p_.robot_cost(t) + pricer_.additions_cost(t, previous.installation)))
-        continue;
+      if (!admissible(t) || !calc::assignment_shape_ok(p_.base, previous.installation)) continue;
+      // The agents of the body left out move to other covers where that costs less (TeamPricer::improve).
+      calc::Assignment x = previous.installation;
+      if (!improves(t, p_.robot_cost(t) + pricer_.improve(t, x))) continue;
       const calc::CoveringProblem problem = problem_with_team(p_, t);
       const calc::DenseCovering dense(p_.weighted, problem, calc::Measure{});
-      offer(t, problem, dense, previous.installation);
+      offer(t, problem, dense, x);
     }
   }
 
@@ -112,8 +113,11 @@ class Search {
     // The team's covering problem has A's groups (only what is available differs): the rounding and a
     // first price need only the base problem; the team's own problem prices a candidate that improves.
     const calc::PartialAssignment nothing_decided(p_.base.groups.size());
-    const calc::Assignment x = prover::round_to_assignment(p_.base, nothing_decided, lp.covers);
-    if (!calc::assignment_shape_ok(p_.base, x) || !improves(t, p_.robot_cost(t) + pricer_.additions_cost(t, x))) return;
+    calc::Assignment x = prover::round_to_assignment(p_.base, nothing_decided, lp.covers);
+    if (!calc::assignment_shape_ok(p_.base, x)) return;
+    // Rounded covers often waste where demands have several providers: repaired by descent first (a
+    // better incumbent sooner closes more of the tree at the prices).
+    if (!improves(t, p_.robot_cost(t) + pricer_.improve(t, x))) return;
     const calc::CoveringProblem problem = problem_with_team(p_, t);
     const calc::DenseCovering dense(p_.weighted, problem, calc::Measure{});
     offer(t, problem, dense, x);

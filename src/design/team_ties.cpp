@@ -64,7 +64,12 @@ class TieSearch {
   // `parent`: the parent's LP solution when it lies within this region. It is then this region's LP
   // optimum too (a restriction that keeps the optimum), so solving again could neither prune (its bound is
   // the parent's, at most the cost) nor guide the split differently: it is reused.
-  void node(TeamRegion& region, const PricedTeams* parent_prices = nullptr, const TeamLpSolution* parent = nullptr) {
+  //
+  // `guide`: the LP of the node that cut this region off (its optimum may lie outside). A region of one
+  // team is first tried on the guide's covers, rounded: on a plateau of ties most singles tie so, and each
+  // would otherwise solve an LP of its own only to round its covers the same way.
+  void node(TeamRegion& region, const PricedTeams* parent_prices = nullptr, const TeamLpSolution* parent = nullptr,
+            const TeamLpSolution* guide = nullptr) {
     if (!budget_.spend()) return;
     // The parent's prices bound a child too (any prices do): many regions close without an LP.
     if (parent_prices && (!parent_prices->prices()[0].empty() || !parent_prices->prices()[1].empty())) {
@@ -74,6 +79,7 @@ class TieSearch {
     // So do the prices of the last LPs solved, the neighbours' in the branch's order: a region the
     // parent's prices leave open often lies where a neighbour's LP priced teams dearer than the cost.
     if (!parent && recent_.closing(region, bodies_, bodies_, cost_ + 1, parent_prices)) return;
+    if (!parent && guide && guide->solved && one_team(region) && rounded_tie(team_of(region), *guide)) return;
     // The body count pinned: the LP and the bound see only teams of exactly the point's size.
     TeamLpSolution fresh;
     if (!parent) fresh = lp_.solve(region, bodies_, bodies_);
@@ -101,7 +107,7 @@ class TieSearch {
       region[type] = c;
       const bool keeps_optimum = lp.solved && lp.bodies[type] >= static_cast<double>(c.lo) - integral_tolerance &&
                                  lp.bodies[type] <= static_cast<double>(c.hi) + integral_tolerance;
-      node(region, priced, keeps_optimum ? &lp : nullptr);
+      node(region, priced, keeps_optimum ? &lp : nullptr, &lp);
       if (budget_.exhausted) break;
     }
     region[type] = whole;
@@ -150,7 +156,7 @@ class TieSearch {
     }
     for (std::size_t i = 0; i < boxes.size() && !budget_.exhausted; ++i) {
       enter(i);
-      node(region, priced, nullptr);
+      node(region, priced, nullptr, &lp);
     }
     region = whole;
     return true;
@@ -159,31 +165,49 @@ class TieSearch {
   // One team: it ties when some assignment's additions cost at most what the point leaves after its robots.
   // The region's LP covers, rounded, are tried first: an assignment within the cost is a tie without a
   // search (the point is proved, so it costs exactly the point's cost).
-  void single(const TeamRegion& region, const TeamLpSolution& lp) {
+  static bool one_team(const TeamRegion& region) {
+    return std::all_of(region.begin(), region.end(), [](const calc::CountInterval& c) { return c.lo == c.hi; });
+  }
+  static Team team_of(const TeamRegion& region) {
     Team t;
     for (const calc::CountInterval& c : region) t.push_back(c.lo);
-    if (TeamProblem::bodies(t) != bodies_) return;
-    if (t == known_) {  // the point's own team: its cost is the point's, nothing to search
+    return t;
+  }
+
+  // Whether team t was counted as a tie on `lp`'s covers, rounded: the point's own team (its cost is the
+  // point's, nothing to price), or an assignment whose additions cost at most what the point leaves after
+  // t's robots. False says nothing: other covers may still tie. Not counted twice: every team lies in one
+  // region, and a region answered here returns at once.
+  bool rounded_tie(const Team& t, const TeamLpSolution& lp) {
+    if (TeamProblem::bodies(t) != bodies_) return false;
+    if (t == known_) {
       ++out_.count;
-      return;
+      return true;
     }
     const std::uint64_t robots = p_.robot_cost(t);
-    if (robots > cost_) return;
+    if (robots > cost_ || !lp.solved) return false;
     // The team's covering problem has A's groups: the rounding and its price need only the base problem
     // (TeamPricer: DenseCovering::value's sums). Only a listed tie needs the team's own problem, for its
     // additions.
-    if (lp.solved) {
-      const calc::PartialAssignment nothing_decided(p_.base.groups.size());
-      calc::Assignment x = prover::round_to_assignment(p_.base, nothing_decided, lp.covers);
-      if (calc::assignment_shape_ok(p_.base, x) && robots + pricer_.additions_cost(t, x) <= cost_) {
-        ++out_.count;
-        if (out_.teams.size() < list_cap_) {
-          const calc::CoveringProblem problem = problem_with_team(p_, t);
-          out_.teams.push_back({t, calc::additions_needed(problem, x), std::move(x)});
-        }
-        return;
-      }
+    const calc::PartialAssignment nothing_decided(p_.base.groups.size());
+    calc::Assignment x = prover::round_to_assignment(p_.base, nothing_decided, lp.covers);
+    // Not repaired by TeamPricer::improve as the least search's incumbents are: tried, it made substitutes
+    // 40 x 400 #1 of the design bench twice as slow (7.1 s against 3.4-3.6 s; the repair itself was 2%).
+    if (!calc::assignment_shape_ok(p_.base, x) || robots + pricer_.additions_cost(t, x) > cost_) return false;
+    ++out_.count;
+    if (out_.teams.size() < list_cap_) {
+      const calc::CoveringProblem problem = problem_with_team(p_, t);
+      out_.teams.push_back({t, calc::additions_needed(problem, x), std::move(x)});
     }
+    return true;
+  }
+
+  void single(const TeamRegion& region, const TeamLpSolution& lp) {
+    const Team t = team_of(region);
+    if (TeamProblem::bodies(t) != bodies_) return;
+    if (rounded_tie(t, lp)) return;
+    const std::uint64_t robots = p_.robot_cost(t);
+    if (robots > cost_) return;
     const calc::CoveringProblem problem = problem_with_team(p_, t);
     const calc::DenseCovering dense(p_.weighted, problem, calc::Measure{});
     const prover::LowerBoundProof proof = prover::prove_lower_bound(dense, cost_ - robots + 1, budget_);

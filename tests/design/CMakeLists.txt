@@ -1,6 +1,6 @@
 # Design queries: catalogue and design declarations, fronts against brute force, checkers against edits.
 iinv_add_test(design_test SOURCES design_elab_test.cpp design_front_test.cpp design_mutation_test.cpp
-  design_ties_test.cpp design_channels_test.cpp design_bound_test.cpp
+  design_ties_test.cpp design_channels_test.cpp design_bound_test.cpp design_pricer_test.cpp
   LIBS iinv_design iinv_driver)
 target_include_directories(design_test PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 # The command end to end on the bundled spec: every design as written (exit 0).
