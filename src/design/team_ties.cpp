@@ -162,9 +162,6 @@ class TieSearch {
     return true;
   }
 
-  // One team: it ties when some assignment's additions cost at most what the point leaves after its robots.
-  // The region's LP covers, rounded, are tried first: an assignment within the cost is a tie without a
-  // search (the point is proved, so it costs exactly the point's cost).
   static bool one_team(const TeamRegion& region) {
     return std::all_of(region.begin(), region.end(), [](const calc::CountInterval& c) { return c.lo == c.hi; });
   }
@@ -202,6 +199,9 @@ class TieSearch {
     return true;
   }
 
+  // One team: it ties when some assignment's additions cost at most what the point leaves after its robots.
+  // The region's LP covers, rounded, are tried first: an assignment within the cost is a tie without a
+  // search (the point is proved, so it costs exactly the point's cost).
   void single(const TeamRegion& region, const TeamLpSolution& lp) {
     const Team t = team_of(region);
     if (TeamProblem::bodies(t) != bodies_) return;
