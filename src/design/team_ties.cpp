@@ -188,8 +188,9 @@ class TieSearch {
     // additions.
     const calc::PartialAssignment nothing_decided(p_.base.groups.size());
     calc::Assignment x = prover::round_to_assignment(p_.base, nothing_decided, lp.covers);
-    // Not repaired by TeamPricer::improve as the least search's incumbents are: tried, it made substitutes
-    // 40 x 400 #1 of the design bench twice as slow (7.1 s against 3.4-3.6 s; the repair itself was 2%).
+    // Not repaired by TeamPricer::improve as the least search's incumbents are: tried here and only before
+    // the prover, it made substitutes 40 x 400 #1 of the design bench twice as slow (7 s against 3.4 s; the
+    // repair itself was 2%), though single points at 20 x 400 got faster (docs/design.md, "Measured").
     if (!calc::assignment_shape_ok(p_.base, x) || robots + pricer_.additions_cost(t, x) > cost_) return false;
     ++out_.count;
     if (out_.teams.size() < list_cap_) {
