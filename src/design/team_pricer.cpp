@@ -96,7 +96,9 @@ std::uint64_t TeamPricer::improve(const Team& team, calc::Assignment& x) const {
           touched.clear();
           for (const auto* c : {&covers_[g][a], &covers_[g][b]}) {
             for (const Entry& e : *c) {
-              if (!seen[e.type]) seen[e.type] = 1, touched.push_back(e.type);
+              if (seen[e.type]) continue;
+              seen[e.type] = 1;
+              touched.push_back(e.type);
             }
           }
           std::int64_t before = 0;
