@@ -78,7 +78,11 @@ BENCHMARK(parse_and_check)
     ->Args({1 << 20, 0})
     ->Args({4 << 20, 0})
     ->Args({10 << 20, 0})
+    ->Args({1 << 20, 1})
+    ->Args({4 << 20, 1})
     ->Args({10 << 20, 1})
+    ->Args({1 << 20, 2})
+    ->Args({4 << 20, 2})
     ->Args({10 << 20, 2})
     ->Unit(benchmark::kMillisecond);
 

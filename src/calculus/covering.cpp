@@ -8,7 +8,7 @@
 namespace iinv::calc {
 
 CoveringProblem make_covering_problem(const ResourceTable& resources, const SkillTable& skills, const Protocol& a,
-                                      const Signature& b, std::size_t cover_cap) {
+                                      const Signature& b, std::size_t cover_cap, CoverMemo* memo) {
   CoveringProblem p;
   p.available[on_body] = b.pool();
   p.available[off_board] = b.protocol->offboard;
@@ -21,7 +21,7 @@ CoveringProblem make_covering_problem(const ResourceTable& resources, const Skil
     if (inserted) {
       DemandGroup g;
       g.demand = d;
-      CoverList list = minimal_covers(resources, d, nullptr, cover_cap);
+      CoverList list = minimal_covers_of(resources, d, cover_cap, memo);
       p.covers_capped = p.covers_capped || list.capped;
       g.all_listed = !list.capped;
       g.covers = std::move(list.covers);
@@ -42,7 +42,7 @@ CoveringProblem make_covering_problem(const ResourceTable& resources, const Skil
       else g.demand.units[id] = n;
     }
     if (!g.demand.units.empty()) {
-      CoverList list = minimal_covers(resources, g.demand, nullptr, cover_cap);
+      CoverList list = minimal_covers_of(resources, g.demand, cover_cap, memo);
       p.covers_capped = p.covers_capped || list.capped;
       g.all_listed = !list.capped;
       g.covers = std::move(list.covers);

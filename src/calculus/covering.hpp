@@ -50,8 +50,9 @@ struct CountInterval {
 using PartialAssignment = std::vector<std::vector<CountInterval>>;
 
 /// `cover_cap` bounds each group's enumeration (minimal_covers); groups past it are not all_listed.
+/// With a memo (over `resources`), each demand's covers are looked up there.
 CoveringProblem make_covering_problem(const ResourceTable& resources, const SkillTable& skills, const Protocol& a,
-                                      const Signature& b, std::size_t cover_cap = 4096);
+                                      const Signature& b, std::size_t cover_cap = 4096, CoverMemo* memo = nullptr);
 
 /// Instances used per pool by a complete assignment.
 std::array<ResourceCounts, 2> usage(const CoveringProblem& p, const Assignment& x);

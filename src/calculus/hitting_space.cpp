@@ -1,14 +1,16 @@
 #include "calculus/hitting_space.hpp"
 
 #include <algorithm>
-#include <map>
+
+#include <boost/container/flat_map.hpp>
 
 namespace iinv::calc {
 
 HittingSpace::HittingSpace(const ResourceTable& resources, const std::vector<ResourceId>& demands,
                            const ResourceCounts* allowed)
     : servers_(demands.size()), times_served_(demands.size(), 0), servers_left_(demands.size(), 0) {
-  std::map<ResourceId, std::size_t> index;
+  // A sorted vector, not a tree: a demand has a few servers, and this is built for every cover search.
+  boost::container::flat_map<ResourceId, std::size_t> index;
   for (std::size_t d = 0; d < demands.size(); ++d) {
     for (ResourceId s : resources.servers_of(demands[d])) {
       const Resource& r = resources[s];

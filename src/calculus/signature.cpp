@@ -33,14 +33,15 @@ std::uint64_t Signature::state_bits(const ResourceTable& resources) const {
   return sum;
 }
 
-Signature signature(const ResourceTable& resources, const SkillTable& skills, const Protocol& protocol) {
+Signature signature(const ResourceTable& resources, const SkillTable& skills, const Protocol& protocol,
+                    CoverMemo* memo) {
   Signature sig;
   sig.protocol = &protocol;
   for (const Agent& agent : protocol.agents) {
     AgentSignature a;
     a.agent = &agent;
     a.demand = peak_demand(resources, skills, agent.program, agent.inventory);
-    SignatureCover sc = signature_cover(resources, a.demand, agent.inventory);
+    SignatureCover sc = signature_cover_of(resources, a.demand, agent.inventory, memo);
     if (sc.cover) a.cover = *sc.cover;
     a.tied = std::move(sc.tied);
     a.missing = std::move(sc.missing);

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "calculus/cover.hpp"
+#include "calculus/cover_memo.hpp"
 #include "calculus/protocol.hpp"
 
 namespace iinv::calc {
@@ -26,6 +27,9 @@ struct Signature {
   std::uint64_t state_bits(const ResourceTable& resources) const;
 };
 
-Signature signature(const ResourceTable& resources, const SkillTable& skills, const Protocol& protocol);
+/// With a memo (over `resources`), each agent's cover is looked up there: the same signature, computed once
+/// per demand and inventory.
+Signature signature(const ResourceTable& resources, const SkillTable& skills, const Protocol& protocol,
+                    CoverMemo* memo = nullptr);
 
 }  // namespace iinv::calc

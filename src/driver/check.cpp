@@ -32,13 +32,18 @@ void decide_all(CheckedProgram& program, const prover::ProverOptions& options, c
   // Once per program: hashing every file again for each claim made a wide spec's check quadratic in its size.
   const std::vector<kernel::SourceDigest> digests =
       m.claims.empty() ? std::vector<kernel::SourceDigest>{} : source_digests(program);
+  // The claims of a wide spec share a few demands and robots: their covers are computed once (the options
+  // given may bring a memo of their own, over the same table).
+  calc::CoverMemo memo(m.resources);
+  prover::ProverOptions with_memo = options;
+  if (!with_memo.covers || &with_memo.covers->resources() != &m.resources) with_memo.covers = &memo;
   for (const elab::Claim& c : m.claims) {
     auto lhs = m.side(c.lhs);
     auto rhs = m.side(c.rhs);
     if (!lhs || !rhs) continue;  // reported by elab
     if (options.observer) options.observer->begin("claim " + c.text);
     program.claims.push_back(
-        {&c, prover::decide_claim(m.resources, m.skills, c, std::move(*lhs), std::move(*rhs), options)});
+        {&c, prover::decide_claim(m.resources, m.skills, c, std::move(*lhs), std::move(*rhs), with_memo)});
     if (options.observer) options.observer->end();
     if (auto& cert = program.claims.back().result.certificate) cert->sources = digests;
     if (decided) decided(program, program.claims.back());

@@ -1,11 +1,13 @@
 #pragma once
 /// The elaboration passes and the context they share (internal to elab).
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "calculus/cover_memo.hpp"
 #include "diag/diagnostics.hpp"
 #include "elab/loader.hpp"
 #include "elab/model.hpp"
@@ -37,6 +39,9 @@ struct Context {
   std::set<std::string> incomplete;
   /// Per protocol (and re-binding), agents whose items the parser dropped after their names.
   std::map<std::string, std::set<std::string>> broken_agents;
+  /// Agents' covers, computed once per demand and robot (a wide spec has a few of each and many agents);
+  /// made when the resource table is complete.
+  std::optional<calc::CoverMemo> covers;
 };
 
 /// True when `name` was elaborated without some part (see Context::incomplete).

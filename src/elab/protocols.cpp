@@ -96,7 +96,7 @@ class ProtocolBuilder {
   void check_demand(const calc::Agent& agent, diag::Span span) {
     const calc::ResourceTable& r = ctx_.model.resources;
     const calc::Demand d = calc::peak_demand(r, ctx_.model.skills, agent.program, agent.inventory);
-    const calc::SignatureCover cover = calc::signature_cover(r, d, agent.inventory);
+    const calc::SignatureCover& cover = ctx_.covers->signature_cover(d, agent.inventory);
     for (calc::ResourceId missing : cover.missing) {
       const std::uint64_t need = d.units.at(missing);
       const auto have_it = agent.inventory.find(missing);
@@ -292,7 +292,7 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
       continue;
     }
     const calc::Demand d = calc::peak_demand(ctx.model.resources, ctx.model.skills, agent->program, agent->inventory);
-    const calc::SignatureCover cover = calc::signature_cover(ctx.model.resources, d, agent->inventory);
+    const calc::SignatureCover& cover = ctx.covers->signature_cover(d, agent->inventory);
     for (calc::ResourceId missing : cover.missing) {
       ctx.diags.error(robot_name.span, "E0514",
                       fmt::format("agent '{}' on robot '{}' needs '{}', which the robot cannot serve", agent->name,
@@ -307,6 +307,7 @@ void rebind(Context& ctx, const ast::ProtocolAlias& alias) {
 
 void elaborate_protocols(Context& ctx) {
   ctx.model.protocols.reserve(count_decls<ast::ProtocolDecl>(ctx) + count_decls<ast::ProtocolAlias>(ctx));
+  ctx.covers.emplace(ctx.model.resources);  // the table is closed: no pass after the skills changes it
   for_each_decl<ast::ProtocolDecl>(ctx, [&](const ast::ProtocolDecl& d) {
     if (!owns_its_name(ctx, d)) return;
     add_protocol(ctx, ProtocolBuilder(ctx, d).build(), d.name.span);

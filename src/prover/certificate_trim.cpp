@@ -1,9 +1,10 @@
 #include "prover/certificate_trim.hpp"
 
 #include <algorithm>
-#include <set>
 #include <stdexcept>
 #include <vector>
+
+#include <boost/container/flat_set.hpp>
 
 namespace iinv::prover {
 
@@ -34,8 +35,9 @@ class Reach {
     }
   }
 
-  std::set<calc::SkillId> skills_kept;
-  std::set<calc::ResourceId> resources_kept;
+  // Sorted vectors, not trees: a claim keeps a dozen ids, and a node per id was a tenth of the trimming.
+  boost::container::flat_set<calc::SkillId> skills_kept;
+  boost::container::flat_set<calc::ResourceId> resources_kept;
 
  private:
   void keep_resource(calc::ResourceId r) {
@@ -72,7 +74,7 @@ class Reach {
 // and the design query builds one per front point and listed tie.
 class Numbering {
  public:
-  explicit Numbering(const std::set<std::uint32_t>& kept) : kept_(kept.begin(), kept.end()) {}
+  explicit Numbering(const boost::container::flat_set<std::uint32_t>& kept) : kept_(kept.begin(), kept.end()) {}
   std::uint32_t at(std::uint32_t id) const {
     const auto it = std::lower_bound(kept_.begin(), kept_.end(), id);
     if (it == kept_.end() || *it != id) throw std::out_of_range("an id the reach did not keep");

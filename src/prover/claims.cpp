@@ -38,13 +38,13 @@ Budget claim_budget(const ProverOptions& options) {
 DirectionResult prepare_direction(const calc::ResourceTable& resources, const calc::SkillTable& skills,
                                   const calc::Protocol& from, const calc::Protocol& to,
                                   const calc::ResourceCounts& extra, std::optional<std::uint64_t> bits,
-                                  std::size_t cover_cap) {
+                                  std::size_t cover_cap, calc::CoverMemo* memo) {
   DirectionResult d;
   d.from = &from;
   d.to = &to;
   d.extra = extra;
-  d.to_signature = calc::signature(resources, skills, to);
-  d.problem = calc::make_covering_problem(resources, skills, from, d.to_signature, cover_cap);
+  d.to_signature = calc::signature(resources, skills, to, memo);
+  d.problem = calc::make_covering_problem(resources, skills, from, d.to_signature, cover_cap, memo);
   start_incomplete_lists(resources, d.problem);
   d.channels = calc::match_channels(from.channels, to.channels);
   d.channels_ok = !bits || d.channels.unmatched_bits <= *bits;
@@ -288,9 +288,11 @@ ClaimResult decide_claim(const calc::ResourceTable& resources, const calc::Skill
   using calc::Relation;
   const calc::Protocol& a = claim.relation == Relation::reduced_by ? *r.rhs : *r.lhs;
   const calc::Protocol& b = claim.relation == Relation::reduced_by ? *r.lhs : *r.rhs;
-  r.directions.push_back(prepare_direction(resources, skills, a, b, claim.additions, claim.bits, options.cover_cap));
+  r.directions.push_back(
+      prepare_direction(resources, skills, a, b, claim.additions, claim.bits, options.cover_cap, options.covers));
   if (claim.relation == Relation::equivalent) {
-    r.directions.push_back(prepare_direction(resources, skills, *r.rhs, *r.lhs, {}, claim.bits, options.cover_cap));
+    r.directions.push_back(
+        prepare_direction(resources, skills, *r.rhs, *r.lhs, {}, claim.bits, options.cover_cap, options.covers));
   }
   Budget budget = claim_budget(options);
   for (std::size_t i = 0; i < r.directions.size(); ++i) {
@@ -315,7 +317,8 @@ ClaimResult decide_claim(const calc::ResourceTable& resources, const calc::Skill
 
 DirectionResult least_reduction(const calc::ResourceTable& resources, const calc::SkillTable& skills,
                                 const calc::Protocol& from, const calc::Protocol& to, const ProverOptions& options) {
-  DirectionResult d = prepare_direction(resources, skills, from, to, {}, std::nullopt, options.cover_cap);
+  DirectionResult d =
+      prepare_direction(resources, skills, from, to, {}, std::nullopt, options.cover_cap, options.covers);
   Budget budget = claim_budget(options);
   decide_direction(resources, d, false, nullptr, options, budget);
   find_least(resources, d, options, budget);

@@ -34,6 +34,9 @@ struct ProverOptions {
   /// An installation the caller already has for the claim's first direction (a design's team search found
   /// it): taken as the witness when it is complete and `to + extra` serves it, searched for otherwise.
   const calc::Assignment* installation_hint = nullptr;
+  /// Covers already computed over the same resource table (one program's claims share it): the claim's
+  /// signatures and covering problems look them up there. The kernel never does: it recomputes its own.
+  calc::CoverMemo* covers = nullptr;
 };
 
 /// The search results of `from <= to + extra` (both kept alive by the owning ClaimResult).
