@@ -26,9 +26,11 @@ class CoverMemo {
   /// signature_cover(resources(), demand, inventory).
   const SignatureCover& signature_cover(const Demand& demand, const ResourceCounts& inventory);
 
-  /// Entries kept at most per function: past them the oldest are not evicted, the memo is cleared (a spec
-  /// with that many distinct demands gains little from it, and its memory stays bounded).
-  static constexpr std::size_t most_entries = 1 << 14;
+  /// Entries kept at most per function: past them the memo is cleared, not evicted one by one. A spec with
+  /// that many distinct demands gains little from it (the bundled specs' shape, with fresh names per block,
+  /// never repeats one), and its memory stays small: at 16,384 entries the memos of elaboration and of the
+  /// claims added half a byte per byte of spec to the peak of `iinv check` on that shape.
+  static constexpr std::size_t most_entries = 1 << 10;
 
  private:
   using CoversKey = std::tuple<ResourceCounts, std::set<ResourceId>, std::size_t>;
