@@ -7,7 +7,7 @@
 namespace iinv::elab {
 
 Model elaborate(const LoadedProgram& program, diag::Diagnostics& diags) {
-  Context ctx{program, diags, {}, {}, 0, {}, {}};
+  Context ctx{program, diags, {}, {}, 0, {}, {}, {}};
   // The passes, in dependency order: each reads what the previous ones built.
   collect_names(ctx);
   elaborate_resources(ctx);
