@@ -1,6 +1,6 @@
 # Benchmarks of the core: parse+check throughput, array scaling, exact least additions against brute
 # force and against CBC (an integer-programming encoding of the same problem). Each reports its ratio.
-iinv_add_bench(core_bench SOURCES main.cpp instances.cpp large_spec.cpp check_spec.cpp fresh_process_peak.cpp throughput_bench.cpp array_bench.cpp covering_bench.cpp refutation_bench.cpp LIBS iinv_driver iinv_report)
+iinv_add_bench(core_bench SOURCES main.cpp instances.cpp large_spec.cpp check_spec.cpp fresh_process_peak.cpp throughput_bench.cpp threads_bench.cpp array_bench.cpp covering_bench.cpp refutation_bench.cpp LIBS iinv_driver iinv_report)
 target_include_directories(core_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
 # CBC (coinor-libcbc-dev) runs in this process, so its time is its solve alone.
 pkg_check_modules(CBC IMPORTED_TARGET cbc osi-clp)

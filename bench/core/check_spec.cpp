@@ -10,7 +10,7 @@
 
 namespace iinv::bench {
 
-std::string check_spec_file(const std::filesystem::path& file, std::size_t& claims, Report report) {
+std::string check_spec_file(const std::filesystem::path& file, std::size_t& claims, Report report, std::size_t jobs) {
   driver::CheckedProgram p = driver::load(file);
   if (p.input_errors()) {
     for (const diag::Diagnostic& d : p.diags.items()) {
@@ -24,10 +24,13 @@ std::string check_spec_file(const std::filesystem::path& file, std::size_t& clai
     writer.emplace(sink, report::MachineFormat::json);
     writer->begin_file(p);
   }
-  driver::decide_all(p, prover::ProverOptions{}, [&](const driver::CheckedProgram& program, driver::CheckedClaim& c) {
-    if (writer) writer->claim(program, c);
-    driver::release_evidence(c);
-  });
+  driver::decide_all(
+      p, prover::ProverOptions{},
+      [&](const driver::CheckedProgram& program, driver::CheckedClaim& c) {
+        if (writer) writer->claim(program, c);
+        driver::release_evidence(c);
+      },
+      jobs);
   if (writer) {
     writer->end_file(p);
     writer->finish(0);  // the report's exit code is not what is measured

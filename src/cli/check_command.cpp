@@ -31,7 +31,8 @@ struct CheckOptions {
   std::vector<std::string> affected_by;
   bool pedantic = false;
   bool werror = false;
-  bool quiet = false;  // only what needs attention: no claim or design as written, no summary when all pass
+  bool quiet = false;    // only what needs attention: no claim or design as written, no summary when all pass
+  std::size_t jobs = 1;  // threads deciding claims; 0: one per hardware thread
 };
 
 // A spec is affected by a change when it is one of the changed files or imports one, directly or not, or
@@ -153,21 +154,24 @@ int run_check(const CheckOptions& co, const CommonOptions& o) {
     // decided, then its evidence is released. A spec of many claims would otherwise hold every claim's
     // evidence at once.
     diag::Diagnostics claim_lints;
-    driver::decide_all(p, popts, [&](const driver::CheckedProgram& program, driver::CheckedClaim& c) {
-      if (co.pedantic) driver::lint_additions(program, c, claim_lints);
-      if (o.format == "text") {
-        const std::size_t before = as_written;
-        if (!c.result.kernel.accepted() || (c.result.verdict != prover::Verdict::unknown && !c.result.as_written))
-          ++not_as_written;
-        else if (c.result.verdict == prover::Verdict::unknown) ++unknown;
-        else ++as_written;
-        if (!co.quiet || as_written == before) report::print_claim(text, program, c, style, o.verbose);
-        if (stream) shown.show_so_far(false);
-      }
-      if (machine) machine->writer().claim(program, c);
-      if (c.result.certificate && !o.cert_dir.empty()) save_certificate(o, program, c);
-      driver::release_evidence(c);
-    });
+    driver::decide_all(
+        p, popts,
+        [&](const driver::CheckedProgram& program, driver::CheckedClaim& c) {
+          if (co.pedantic) driver::lint_additions(program, c, claim_lints);
+          if (o.format == "text") {
+            const std::size_t before = as_written;
+            if (!c.result.kernel.accepted() || (c.result.verdict != prover::Verdict::unknown && !c.result.as_written))
+              ++not_as_written;
+            else if (c.result.verdict == prover::Verdict::unknown) ++unknown;
+            else ++as_written;
+            if (!co.quiet || as_written == before) report::print_claim(text, program, c, style, o.verbose);
+            if (stream) shown.show_so_far(false);
+          }
+          if (machine) machine->writer().claim(program, c);
+          if (c.result.certificate && !o.cert_dir.empty()) save_certificate(o, program, c);
+          driver::release_evidence(c);
+        },
+        co.jobs);
     if (stream) shown.show_so_far(true);  // before this program's claim lints go to stderr
     if (co.pedantic) report_decided_claim_lints(p, std::move(claim_lints));
     // `design` declarations are decided like claims, after the program's claims.
@@ -221,6 +225,9 @@ Action register_check(CLI::App& app, CommonOptions& o) {
   CLI::Option* quiet = cmd->add_flag("-q,--quiet", co->quiet,
                                      "Print only what needs attention: claims and designs not as written or unknown, "
                                      "diagnostics, and the summary when the exit code is not 0");
+  cmd->add_option("-j,--jobs", co->jobs,
+                  "Threads deciding claims (0: one per hardware thread); the report is the same whatever the number")
+      ->capture_default_str();
   add_common(*cmd, o, true, {"text", "json", "sarif"});
   quiet->excludes(cmd->get_option("-v"));
   return with_formats("check", o, {"text", "json", "sarif"}, [co, &o] { return run_check(*co, o); });

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "codec/certificate_digest.hpp"
+#include "driver/decide_in_parallel.hpp"
 
 namespace iinv::driver {
 
@@ -25,13 +26,29 @@ std::vector<kernel::SourceDigest> source_digests(const frontend::Program& progra
   return out;
 }
 
-void decide_all(CheckedProgram& program, const prover::ProverOptions& options, const ClaimDecided& decided) {
+void decide_all(CheckedProgram& program, const prover::ProverOptions& options, const ClaimDecided& decided,
+                std::size_t jobs) {
   if (program.input_errors()) return;
   const elab::Model& m = program.model;
   program.claims.reserve(m.claims.size());
   // Once per program: hashing every file again for each claim made a wide spec's check quadratic in its size.
   const std::vector<kernel::SourceDigest> digests =
       m.claims.empty() ? std::vector<kernel::SourceDigest>{} : source_digests(program);
+  const auto record = [&](const elab::Claim& c, prover::ClaimResult result) {
+    program.claims.push_back({&c, std::move(result)});
+    if (auto& cert = program.claims.back().result.certificate) cert->sources = digests;
+    if (decided) decided(program, program.claims.back());
+  };
+  jobs = resolve_jobs(jobs);
+  if (jobs > 1 && m.claims.size() > 1) {
+    std::vector<const elab::Claim*> decidable;
+    decidable.reserve(m.claims.size());
+    for (const elab::Claim& c : m.claims) {
+      if (m.has_side(c.lhs) && m.has_side(c.rhs)) decidable.push_back(&c);  // the others are reported by elab
+    }
+    decide_in_parallel(m, decidable, options, jobs, record);
+    return;
+  }
   // The claims of a wide spec share a few demands and robots: their covers are computed once (the options
   // given may bring a memo of their own, over the same table).
   calc::CoverMemo memo(m.resources);
@@ -42,11 +59,10 @@ void decide_all(CheckedProgram& program, const prover::ProverOptions& options, c
     auto rhs = m.side(c.rhs);
     if (!lhs || !rhs) continue;  // reported by elab
     if (options.observer) options.observer->begin("claim " + c.text);
-    program.claims.push_back(
-        {&c, prover::decide_claim(m.resources, m.skills, c, std::move(*lhs), std::move(*rhs), with_memo)});
+    prover::ClaimResult result =
+        prover::decide_claim(m.resources, m.skills, c, std::move(*lhs), std::move(*rhs), with_memo);
     if (options.observer) options.observer->end();
-    if (auto& cert = program.claims.back().result.certificate) cert->sources = digests;
-    if (decided) decided(program, program.claims.back());
+    record(c, std::move(result));
   }
 }
 

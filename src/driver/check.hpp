@@ -45,8 +45,11 @@ void release_evidence(CheckedClaim& claim);
 using ClaimDecided = std::function<void(const CheckedProgram&, CheckedClaim&)>;
 
 /// Decides every claim of a loaded program (nothing when it has input errors); each certificate records the
-/// digests of the program's files.
-void decide_all(CheckedProgram& program, const prover::ProverOptions& options, const ClaimDecided& decided = {});
+/// digests of the program's files. With `jobs` other than 1 (0: one per hardware thread) the claims are
+/// decided on that many threads; `decided` is still called on this thread, in the claims' order, and every
+/// result is the same as with one.
+void decide_all(CheckedProgram& program, const prover::ProverOptions& options, const ClaimDecided& decided = {},
+                std::size_t jobs = 1);
 
 /// The exit code of docs/language.md §8 for a set of checked programs.
 int exit_code(const std::vector<CheckedProgram>& programs);

@@ -28,6 +28,10 @@ std::optional<calc::Protocol> Model::side(const std::string& name) const {
   return p;
 }
 
+bool Model::has_side(const std::string& name) const {
+  return protocol(name) != nullptr || skills.find(name).has_value();
+}
+
 const Part* Model::part(const std::string& name) const {
   for (const Part& p : parts) {
     if (p.name == name) return &p;

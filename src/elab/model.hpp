@@ -71,6 +71,8 @@ struct Model {
   const calc::Protocol* protocol(const std::string& name) const;
   /// A protocol, or a bare skill as a one-agent protocol on a robot carrying exactly its demand.
   std::optional<calc::Protocol> side(const std::string& name) const;
+  /// Whether `side(name)` has one, without building it.
+  bool has_side(const std::string& name) const;
   const Part* part(const std::string& name) const;
   const Scenario* scenario(const std::string& name) const;
 };
