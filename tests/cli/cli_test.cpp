@@ -219,6 +219,29 @@ TEST_F(Cli, ExitThreeWhenTheBudgetRunsOut) {
   EXPECT_NE(iinv("check bad.iinv --budget 1").exit_code, 0);
 }
 
+TEST_F(Cli, JobsGiveTheSameReportAsOneThread) {
+  // The one-thread run is the reference: -j changes when claims are decided, never what is reported.
+  write("bad.iinv", std::string(good) + failing_tail);
+  write("seer.iinv", iinv::test_support::seer_and_blind);
+  for (const char* format : {"text", "json", "sarif"}) {
+    for (const char* budget : {"", " --budget 1"}) {
+      const std::string args = std::string("check bad.iinv seer.iinv --format ") + format + budget;
+      const RunResult one = iinv(args + " -j 1 --cert-dir one");
+      for (const char* jobs : {" -j 3", " -j 0"}) {
+        const RunResult many = iinv(args + jobs + " --cert-dir many");
+        EXPECT_EQ(many.exit_code, one.exit_code) << args << jobs;
+        EXPECT_EQ(many.out, one.out) << args << jobs;
+        std::size_t certificates = 0;
+        for (const auto& cert : std::filesystem::directory_iterator(dir_ / "one")) {
+          EXPECT_EQ(slurp(dir_ / "many" / cert.path().filename()), slurp(cert.path())) << cert.path();
+          ++certificates;
+        }
+        EXPECT_GT(certificates, 2u);  // seer.iinv's three claims have one each
+      }
+    }
+  }
+}
+
 TEST_F(Cli, HelpAndVersion) {
   const RunResult help = iinv("--help");
   EXPECT_EQ(help.exit_code, 0);
