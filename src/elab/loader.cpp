@@ -72,9 +72,14 @@ class Loader {
   }
 
   std::shared_ptr<const ast::File> parse(const std::string& display, const fs::path& canonical, std::string text) {
-    if (hooks_.syntax) return hooks_.syntax->parse(display, canonical, std::move(text), sources_, diags_);
+    if (hooks_.syntax) {
+      out_.trees_are_the_loaders = false;
+      return hooks_.syntax->parse(display, canonical, std::move(text), sources_, diags_);
+    }
     const diag::FileId id = sources_.add(display, std::move(text));
-    return std::make_shared<const ast::File>(grammar::parse(sources_, id, diags_));
+    // Made mutable and handed out const: elaboration may release parts of a tree no one else holds
+    // (LoadedProgram::trees_are_the_loaders).
+    return std::make_shared<ast::File>(grammar::parse(sources_, id, diags_));
   }
 
   void follow(const ast::Import& imp, const fs::path& dir, const fs::path& display_dir) {

@@ -20,6 +20,9 @@ struct LoadedProgram {
   std::vector<std::filesystem::path> paths;  // canonical, one per file
   /// Imports that could not be read (E0101), canonical: a deleted or renamed file still affects its importers.
   std::vector<std::filesystem::path> missing;
+  /// Whether the loader parsed every tree itself (none came from a SyntaxSource's cache), so that they are
+  /// mutable objects behind their const pointers.
+  bool trees_are_the_loaders = true;
 };
 
 /// Texts that stand in for files on disk, by canonical path: an editor's unsaved documents.

@@ -42,6 +42,8 @@ struct Context {
   /// Agents' covers, computed once per demand and robot (a wide spec has a few of each and many agents);
   /// made when the resource table is complete.
   std::optional<calc::CoverMemo> covers;
+  /// Whether the protocols' items may be released once elaborated (elaborate_releasing).
+  bool release_items = false;
 };
 
 /// True when `name` was elaborated without some part (see Context::incomplete).

@@ -242,6 +242,12 @@ class ProtocolBuilder {
   std::map<std::pair<std::string, std::string>, Shortfall> shortfalls_;  // (robot, what is missing)
 };
 
+// No pass after this one reads a protocol's items, and with Context::release_items the tree is a mutable
+// object (elab/loader.cpp) that this program alone holds: its const view may be written through.
+void release_items(const ast::ProtocolDecl& d) {
+  std::vector<ast::ProtocolItem>().swap(const_cast<ast::ProtocolDecl&>(d).items);
+}
+
 void add_protocol(Context& ctx, calc::Protocol p, diag::Span span) {
   ctx.model.protocol_index[p.name] = ctx.model.protocols.size();
   ctx.model.protocol_spans[p.name] = span;
@@ -311,6 +317,7 @@ void elaborate_protocols(Context& ctx) {
   for_each_decl<ast::ProtocolDecl>(ctx, [&](const ast::ProtocolDecl& d) {
     if (!owns_its_name(ctx, d)) return;
     add_protocol(ctx, ProtocolBuilder(ctx, d).build(), d.name.span);
+    if (ctx.release_items) release_items(d);
   });
   // Re-bindings may refer to each other in any order: resolve until no progress.
   std::vector<const ast::ProtocolAlias*> pending;

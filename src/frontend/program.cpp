@@ -46,8 +46,11 @@ void finish_load(Program& p, elab::LoadedProgram loaded, const LoadOptions& opti
   // A root that could not be read has no tree: it is the last text added.
   if (p.files.empty() && p.sources->size() > 0) p.files.push_back(static_cast<diag::FileId>(p.sources->size() - 1));
   if (!p.files.empty()) p.root_file = p.files.front();
-  p.model = elab::elaborate(loaded, p.diags);
-  if (options.lint && !p.diags.has_errors()) lint::lint_program(loaded, p.model, p.diags, options.lints);
+  // The lints' view of the trees is taken first: without keep_syntax, elaboration releases what it has read.
+  std::optional<lint::SyntaxFacts> facts;
+  if (options.lint) facts.emplace(lint::syntax_facts(loaded, options.lints));
+  p.model = options.keep_syntax ? elab::elaborate(loaded, p.diags) : elab::elaborate_releasing(loaded, p.diags);
+  if (facts && !p.diags.has_errors()) lint::lint_program(*facts, p.model, p.diags, options.lints);
   lint::apply_suppressions(*p.sources, p.diags);
   p.diags.sort_and_unique();
   p.diags = in_reading_order(std::move(p.diags), p.files);

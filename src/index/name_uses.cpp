@@ -11,7 +11,7 @@ class Counter : public NameVisitor {
 
   void occurrence(const ast::Name& n, std::string_view scope, bool definition, SymbolKind kind) override {
     if (!scope.empty() && !agents_) return;
-    NameUses::Uses& u = names_[{scope, n.text}];
+    NameUses::Uses& u = names_[{std::string(scope), n.text}];
     ++u.occurrences;
     if (definition && !u.declared_at) {
       u.declared_at = n.span;
@@ -26,7 +26,7 @@ class Counter : public NameVisitor {
 
 }  // namespace
 
-NameUses::NameUses(const std::vector<std::shared_ptr<const ast::File>>& files, Scopes scopes) : files_(files) {
+NameUses::NameUses(const std::vector<std::shared_ptr<const ast::File>>& files, Scopes scopes) {
   Counter counter(names_, scopes);
   for (const auto& file : files) walk_names(*file, counter);
 }

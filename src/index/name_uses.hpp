@@ -5,7 +5,7 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <string_view>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -27,14 +27,15 @@ class NameUses {
     std::uint32_t occurrences = 0;          // declarations included
     SymbolKind declared_kind{};             // what declared_at declares
   };
-  using ScopedName = std::pair<std::string_view, std::string_view>;  // (scope, name): scope is an agent's protocol
+  /// (scope, name): scope is an agent's protocol. Copies, not views: the counts outlive the trees they were
+  /// counted in, which elaboration may release (elab::elaborate).
+  using ScopedName = std::pair<std::string, std::string>;
 
   /// By scope and name. An agent re-bound through an alias counts under the protocol the alias names as its
   /// base (the symbol index follows a chain of aliases; the lints read only global names and declarations).
   const std::map<ScopedName, Uses>& names() const { return names_; }
 
  private:
-  std::vector<std::shared_ptr<const ast::File>> files_;  // what the views point into
   std::map<ScopedName, Uses> names_;
 };
 

@@ -6,7 +6,6 @@
 
 #include "calculus/signature.hpp"
 #include "lint/lint.hpp"
-#include "lint/root_file.hpp"
 
 namespace iinv::lint {
 
@@ -35,10 +34,8 @@ std::map<std::pair<std::string_view, std::string_view>, diag::Span> agent_spans(
 
 }  // namespace
 
-void idle_resources(const index::NameUses& names, const elab::LoadedProgram& loaded, const elab::Model& model,
+void idle_resources(const index::NameUses& names, diag::FileId root, const elab::Model& model,
                     diag::Diagnostics& diags) {
-  if (loaded.files.empty()) return;
-  const diag::FileId root = root_file(loaded);
   const auto agents = agent_spans(names);
   for (const calc::Protocol& p : model.protocols) {
     const auto span = model.protocol_spans.find(p.name);

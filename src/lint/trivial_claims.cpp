@@ -5,9 +5,7 @@
 
 namespace iinv::lint {
 
-void trivial_claims(const elab::LoadedProgram& loaded, const elab::Model& model, diag::Diagnostics& diags) {
-  if (loaded.files.empty()) return;
-  const diag::FileId root = root_file(loaded);
+void trivial_claims(diag::FileId root, const elab::Model& model, diag::Diagnostics& diags) {
   for (const elab::Claim& c : model.claims) {
     if (c.span.file != root || c.lhs != c.rhs) continue;
     // `A <=k A + R` and `A =k A` hold by reflexivity whatever A needs; under `not` they can only fail.
@@ -19,13 +17,18 @@ void trivial_claims(const elab::LoadedProgram& loaded, const elab::Model& model,
   }
 }
 
-void lint_program(const elab::LoadedProgram& loaded, const elab::Model& model, diag::Diagnostics& diags,
+SyntaxFacts syntax_facts(const elab::LoadedProgram& loaded, const LintOptions& options) {
+  return {loaded.files.empty() ? std::nullopt : std::optional<diag::FileId>(root_file(loaded)),
+          index::NameUses(loaded.files,
+                          options.pedantic ? index::NameUses::Scopes::with_agents : index::NameUses::Scopes::global)};
+}
+
+void lint_program(const SyntaxFacts& facts, const elab::Model& model, diag::Diagnostics& diags,
                   const LintOptions& options) {
-  const index::NameUses names(
-      loaded.files, options.pedantic ? index::NameUses::Scopes::with_agents : index::NameUses::Scopes::global);
-  unused_declarations(names, loaded, model, diags);
-  if (options.pedantic) idle_resources(names, loaded, model, diags);
-  trivial_claims(loaded, model, diags);
+  if (!facts.root) return;
+  unused_declarations(facts.names, *facts.root, model, diags);
+  if (options.pedantic) idle_resources(facts.names, *facts.root, model, diags);
+  trivial_claims(*facts.root, model, diags);
 }
 
 }  // namespace iinv::lint

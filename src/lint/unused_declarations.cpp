@@ -23,10 +23,8 @@ bool used_in_specs(index::SymbolKind k) {
 
 }  // namespace
 
-void unused_declarations(const index::NameUses& names, const elab::LoadedProgram& loaded, const elab::Model& model,
+void unused_declarations(const index::NameUses& names, diag::FileId root, const elab::Model& model,
                          diag::Diagnostics& diags) {
-  if (loaded.files.empty()) return;
-  const diag::FileId root = root_file(loaded);
   if (!states_goals(model, root)) return;
   for (const auto& [name, uses] : names.names()) {
     // Used nowhere: its declaration is its only occurrence (a name declared twice is an error already).
