@@ -1,7 +1,9 @@
 // `iinv check -j 2` against `-j 1` on the same spec in the same run: the wall-clock speed-up of deciding a
 // file's claims on two threads (src/driver/decide_in_parallel.cpp). Loading and elaborating stay on one
-// thread, so a spec of many small claims gains less than one whose claims weigh more. Wall time, not CPU
-// time: the threads' CPU time adds up to at least one thread's.
+// thread, and a spec whose claims take under half a millisecond each is decided on one thread whatever -j
+// says (driver::ThreadPolicy), so these wide shapes should show a ratio of about 1: the bench is there to
+// catch threads that cost more than they save. Wall time, not CPU time: the threads' CPU time adds up to at
+// least one thread's.
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>

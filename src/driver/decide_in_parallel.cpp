@@ -115,16 +115,10 @@ class Scheduler {
   std::map<std::size_t, std::exception_ptr> failed_;
 };
 
-}  // namespace
+using Report = std::function<void(const elab::Claim&, prover::ClaimResult)>;
 
-std::size_t resolve_jobs(std::size_t jobs) {
-  if (jobs > 0) return jobs;
-  return std::max<std::size_t>(1, std::thread::hardware_concurrency());
-}
-
-void decide_in_parallel(const elab::Model& model, const std::vector<const elab::Claim*>& claims,
-                        const prover::ProverOptions& options, std::size_t jobs,
-                        const std::function<void(const elab::Claim&, prover::ClaimResult)>& report) {
+void decide_on_threads(const elab::Model& model, const std::vector<const elab::Claim*>& claims,
+                       const prover::ProverOptions& options, std::size_t jobs, const Report& report) {
   jobs = std::max<std::size_t>(1, std::min(jobs, claims.size()));
   Scheduler scheduler(claims.size(), jobs);
   const std::size_t chunk = scheduler.chunk_size();
@@ -199,6 +193,48 @@ void decide_in_parallel(const elab::Model& model, const std::vector<const elab::
     throw;
   }
   for (std::thread& t : helpers) t.join();
+}
+
+}  // namespace
+
+std::size_t resolve_jobs(std::size_t jobs) {
+  if (jobs > 0) return jobs;
+  return std::max<std::size_t>(1, std::thread::hardware_concurrency());
+}
+
+void decide_in_parallel(const elab::Model& model, const std::vector<const elab::Claim*>& claims,
+                        const prover::ProverOptions& options, std::size_t jobs, const Report& report,
+                        const ThreadPolicy& policy) {
+  // Threads pay for themselves only when claims weigh: a claim decided in tens of microseconds allocates
+  // and frees at a rate where the allocator's locks, taken when one thread frees what another allocated
+  // (the report releases each claim's evidence), cost more than a second thread saves (a wide spec of
+  // 38,700 such claims took 2.6 times as long on two threads). So the first claims are decided here, for
+  // up to a tenth of a second, and the rest go to threads only if they took half a millisecond or more each
+  // (ThreadPolicy's defaults).
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  calc::CoverMemo memo(model.resources);
+  prover::ProverOptions mine = options;
+  mine.covers = &memo;
+  std::size_t first = 0;
+  const auto decide_here = [&](std::size_t i) {
+    const elab::Claim& c = *claims[i];
+    if (options.observer) options.observer->begin("claim " + c.text);
+    prover::ClaimResult r = prover::decide_claim(model.resources, model.skills, c, std::move(*model.side(c.lhs)),
+                                                 std::move(*model.side(c.rhs)), mine);
+    if (options.observer) options.observer->end();
+    report(c, std::move(r));
+  };
+  while (first < claims.size() && Clock::now() - start < policy.probe) decide_here(first++);
+  if (first == claims.size()) return;
+  const auto spent = Clock::now() - start;
+  if (spent < policy.least_claim * first) {
+    while (first < claims.size()) decide_here(first++);
+    return;
+  }
+  decide_on_threads(model,
+                    std::vector<const elab::Claim*>(claims.begin() + static_cast<std::ptrdiff_t>(first), claims.end()),
+                    options, jobs, report);
 }
 
 }  // namespace iinv::driver

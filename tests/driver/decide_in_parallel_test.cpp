@@ -1,6 +1,6 @@
-// Deciding a program's claims on several threads (driver::decide_all with jobs, src/driver/decide_in_parallel.cpp):
-// the reference for every assertion is the same program decided on one thread, the path every other test
-// of the prover exercises; what may differ between the two is only when the work is done.
+// Deciding a program's claims on several threads (src/driver/decide_in_parallel.cpp): the reference for every
+// assertion is each claim decided by the prover alone, one after the other, the path every other test of the
+// prover exercises; what may differ is only when the work is done.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -11,6 +11,7 @@
 
 #include "codec/certificate_json.hpp"
 #include "driver/check.hpp"
+#include "driver/decide_in_parallel.hpp"
 
 namespace iinv::driver {
 namespace {
@@ -51,75 +52,129 @@ std::string spec() {
   return t;
 }
 
-CheckedProgram decided(std::size_t jobs, std::uint64_t budget) {
-  CheckedProgram p = load_text("parallel.iinv", spec());
-  EXPECT_FALSE(p.input_errors());
-  prover::ProverOptions options;
-  options.budget = budget;
-  decide_all(p, options, {}, jobs);
-  return p;
+using Results = std::vector<prover::ClaimResult>;
+
+std::vector<const elab::Claim*> claims_of(const CheckedProgram& p) {
+  std::vector<const elab::Claim*> out;
+  for (const elab::Claim& c : p.model.claims) out.push_back(&c);
+  return out;
 }
 
-void expect_same(const CheckedProgram& one, const CheckedProgram& many) {
-  ASSERT_EQ(one.claims.size(), many.claims.size());
-  for (std::size_t i = 0; i < one.claims.size(); ++i) {
-    const CheckedClaim& a = one.claims[i];
-    const CheckedClaim& b = many.claims[i];
-    SCOPED_TRACE(a.source->text);
-    EXPECT_EQ(a.source->span.begin, b.source->span.begin);  // the order they were written in
-    EXPECT_EQ(a.result.verdict, b.result.verdict);
-    EXPECT_EQ(a.result.as_written, b.result.as_written);
-    EXPECT_EQ(a.result.nodes, b.result.nodes);
-    EXPECT_TRUE(b.result.kernel.accepted());
-    ASSERT_EQ(a.result.certificate != nullptr, b.result.certificate != nullptr);
-    if (a.result.certificate) {
-      EXPECT_EQ(codec::to_json_with_digests(*a.result.certificate), codec::to_json_with_digests(*b.result.certificate));
+// The reference: each claim decided by the prover alone, one after the other, nothing shared.
+Results one_by_one(const CheckedProgram& p, const prover::ProverOptions& options) {
+  Results out;
+  for (const elab::Claim& c : p.model.claims) {
+    out.push_back(prover::decide_claim(p.model.resources, p.model.skills, c, *p.model.side(c.lhs), *p.model.side(c.rhs),
+                                       options));
+  }
+  return out;
+}
+
+// On threads from the first claim, whatever the machine's speed.
+constexpr ThreadPolicy always_threads{std::chrono::milliseconds(0), std::chrono::microseconds(0)};
+
+Results on_threads(const CheckedProgram& p, const prover::ProverOptions& options, std::size_t jobs) {
+  Results out;
+  decide_in_parallel(
+      p.model, claims_of(p), options, jobs,
+      [&](const elab::Claim& c, prover::ClaimResult r) {
+        EXPECT_EQ(&c, &p.model.claims[out.size()]);  // in the order written
+        out.push_back(std::move(r));
+      },
+      always_threads);
+  return out;
+}
+
+void expect_same(const Results& one, const Results& many) {
+  ASSERT_EQ(one.size(), many.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    const prover::ClaimResult& a = one[i];
+    const prover::ClaimResult& b = many[i];
+    SCOPED_TRACE(a.claim.text);
+    EXPECT_EQ(a.claim.text, b.claim.text);
+    EXPECT_EQ(a.verdict, b.verdict);
+    EXPECT_EQ(a.as_written, b.as_written);
+    EXPECT_EQ(a.nodes, b.nodes);
+    EXPECT_TRUE(b.kernel.accepted());
+    ASSERT_EQ(a.certificate != nullptr, b.certificate != nullptr);
+    if (a.certificate) {
+      EXPECT_EQ(codec::to_json(*a.certificate), codec::to_json(*b.certificate));
     }
   }
 }
 
-TEST(DecideInParallel, GivesTheOneThreadResultsInTheirOrder) {
-  const CheckedProgram one = decided(1, prover::default_budget);
-  ASSERT_EQ(one.claims.size(), 40u);  // 4 claims for each of the 10 needs, as written in spec()
-  expect_same(one, decided(4, prover::default_budget));
-  expect_same(one, decided(2, prover::default_budget));
+CheckedProgram loaded() {
+  CheckedProgram p = load_text("parallel.iinv", spec());
+  EXPECT_FALSE(p.input_errors());
+  EXPECT_EQ(p.model.claims.size(), 40u);  // 4 claims for each of the 10 needs, as written in spec()
+  return p;
+}
+
+TEST(DecideInParallel, GivesWhatEachClaimAloneGivesInTheirOrder) {
+  const CheckedProgram p = loaded();
+  const Results reference = one_by_one(p, {});
+  expect_same(reference, on_threads(p, {}, 4));
+  expect_same(reference, on_threads(p, {}, 2));
 }
 
 TEST(DecideInParallel, BudgetsRunOutAlikeOnEveryThread) {
   // The budget is per claim, so a claim runs out after the same nodes whichever thread decides it.
-  const CheckedProgram one = decided(1, 3);
+  const CheckedProgram p = loaded();
+  prover::ProverOptions small;
+  small.budget = 3;
+  const Results reference = one_by_one(p, small);
   std::size_t unknown = 0;
-  for (const CheckedClaim& c : one.claims) unknown += c.result.verdict == prover::Verdict::unknown ? 1 : 0;
+  for (const prover::ClaimResult& r : reference) unknown += r.verdict == prover::Verdict::unknown ? 1 : 0;
   EXPECT_GT(unknown, 0u);  // the bound exercises the flagged path, not only the decided one
-  expect_same(one, decided(3, 3));
+  expect_same(reference, on_threads(p, small, 3));
 }
 
 TEST(DecideInParallel, ReportsOnTheCallingThread) {
-  CheckedProgram p = load_text("parallel.iinv", spec());
+  const CheckedProgram p = loaded();
   const std::thread::id caller = std::this_thread::get_id();
   std::size_t reported = 0;
-  decide_all(
-      p, {},
-      [&](const CheckedProgram& program, CheckedClaim& c) {
+  decide_in_parallel(
+      p.model, claims_of(p), {}, 4,
+      [&](const elab::Claim&, prover::ClaimResult) {
         EXPECT_EQ(std::this_thread::get_id(), caller);
-        EXPECT_EQ(&c, &program.claims.back());  // as on one thread: the claims so far, this one last
         ++reported;
       },
-      4);
+      always_threads);
   EXPECT_EQ(reported, 40u);
 }
 
 TEST(DecideInParallel, AFailingReportStopsTheWorkersAndPropagates) {
-  CheckedProgram p = load_text("parallel.iinv", spec());
+  const CheckedProgram p = loaded();
   std::size_t reported = 0;
-  EXPECT_THROW(decide_all(
-                   p, {},
-                   [&](const CheckedProgram&, CheckedClaim&) {
+  EXPECT_THROW(decide_in_parallel(
+                   p.model, claims_of(p), {}, 4,
+                   [&](const elab::Claim&, prover::ClaimResult) {
                      if (++reported == 3) throw std::runtime_error("the report's disk is full");
                    },
-                   4),
+                   always_threads),
                std::runtime_error);
   EXPECT_EQ(reported, 3u);  // no claim is reported after the failure
+}
+
+TEST(DecideInParallel, DecideAllWithJobsKeepsItsOneThreadReport) {
+  // Through the driver, as `iinv check -j` runs it: the claims so far, this one last, on this thread.
+  CheckedProgram one = loaded();
+  decide_all(one, {});
+  CheckedProgram many = loaded();
+  std::size_t reported = 0;
+  decide_all(
+      many, {},
+      [&](const CheckedProgram& program, CheckedClaim& c) {
+        EXPECT_EQ(&c, &program.claims.back());
+        ++reported;
+      },
+      4);
+  EXPECT_EQ(reported, 40u);
+  ASSERT_EQ(one.claims.size(), many.claims.size());
+  for (std::size_t i = 0; i < one.claims.size(); ++i) {
+    EXPECT_EQ(codec::to_json_with_digests(*one.claims[i].result.certificate),
+              codec::to_json_with_digests(*many.claims[i].result.certificate));
+  }
 }
 
 }  // namespace
