@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <set>
 
@@ -37,6 +38,12 @@ const Shape shapes[] = {
     {25, 40, 2, 3, 1, true},  {35, 50, 4, 5, 0, false}, {45, 70, 3, 4, 3, true},  {55, 80, 2, 4, 0, false},
 };
 
+// IINV_SET_COVER_ONLY=N runs only instance #N of `shapes` (for profiling one instance).
+bool skipped(std::size_t i) {
+  const char* only = std::getenv("IINV_SET_COVER_ONLY");
+  return only && *only && std::to_string(i) != only;
+}
+
 calc::ClaimStatement claim_of(const std::string& from, const std::string& to, const calc::ResourceCounts& r,
                               bool minimal) {
   calc::ClaimStatement c;
@@ -53,6 +60,7 @@ void set_cover(benchmark::State& state) {
   int instances = 0, undecided = 0;
   for (auto _ : state) {
     for (std::size_t i = 0; i < std::size(shapes); ++i) {
+      if (skipped(i)) continue;
       const Shape& s = shapes[i];
       SetCoverShape shape{s.kinds, s.providers, s.lo, s.hi, s.supplied, s.second};
       const SetCoverSpec spec = set_cover_spec(1000 + i, shape);

@@ -29,9 +29,9 @@ constexpr WidePrice no_limit = std::numeric_limits<WidePrice>::max();
 // cost reaches the limit. The bound gives each unserved demand the least, over its servers left, of the
 // server's price divided by the number of unserved demands it serves (rounded down): a feasible dual of
 // the set-cover LP of the rest (a server's shares add up to at most its price), so at most what any
-// completion pays. Shares given by the prover (LeftOutEvidence) bound it too: their sum over the unserved
-// demands, the larger of the two counting. In `least` mode the limit drops to each set found, so the last one found is
-// least.
+// completion pays. Shares given by the prover (LeftOutEvidence) bound it too, raised at each node by dual
+// ascent (rest_bound), the larger of the two counting. In `least` mode the limit drops to each set found, so the last
+// one found is least.
 class PricedWalk {
  public:
   PricedWalk(const ResourceTable& resources, const std::vector<ResourceId>& shared, const CoverPrices& prices,
@@ -53,6 +53,11 @@ class PricedWalk {
     }
     space_.sort_servers_by(key);
     for (std::size_t c = 0; c < candidates; ++c) unserved_of_.push_back(space_.served_by(c).size());
+    for (std::size_t c = 0; c < candidates; ++c) {
+      WidePrice borne = 0;
+      for (std::size_t d : space_.served_by(c)) borne += share_[d];
+      shares_feasible_ = shares_feasible_ && borne <= price_[c];
+    }
   }
 
   void run() {
@@ -67,14 +72,21 @@ class PricedWalk {
   bool capped = false;
 
  private:
+  // The larger of the ratio bound and dual ascent from the shares (when they are feasible: no server's
+  // shares above its price, which then holds at every node, since serving a demand or forbidding a server
+  // only frees slack). Ascent lets each unserved demand in turn raise its share by the least slack among
+  // its servers left: a feasible dual of the set-cover LP of the rest, at least
+  // the shares' sum, and deeper in the walk it gains what the served demands and the forbidden servers
+  // free, which the shares fixed at the root cannot. So a walk in a wide band (B's free instances leaving
+  // the prices degenerate) cuts most of its partial covers.
   WidePrice rest_bound() const {
     // A server's ratio is the same for every demand it serves, so it is worked out once per call, at the
     // first demand that asks (-1: not yet).
     ratio_.assign(price_.size(), -1);
-    WidePrice sum = 0, shared = 0;
+    order_.clear();
+    WidePrice sum = 0;
     for (std::size_t d = 0; d < space_.demand_count(); ++d) {
       if (space_.served(d)) continue;
-      shared += share_[d];
       WidePrice least = no_limit;
       for (std::size_t c : space_.servers(d)) {
         if (space_.forbidden(c)) continue;
@@ -83,8 +95,36 @@ class PricedWalk {
       }
       if (least == no_limit) return no_limit;
       sum += least;
+      order_.push_back(d);
     }
-    return std::max(sum, shared);
+    return std::max(sum, ascent());
+  }
+
+  WidePrice shared_sum() const {
+    WidePrice shared = 0;
+    for (std::size_t d : order_) shared += share_[d];
+    return shared;
+  }
+
+  // Ascent over order_ (the unserved demands); from the shares when they are feasible, else from 0.
+  WidePrice ascent() const {
+    slack_ = price_;
+    if (shares_feasible_) {
+      for (std::size_t d : order_)
+        for (std::size_t c : space_.servers(d))
+          if (!space_.forbidden(c)) slack_[c] -= share_[d];
+    }
+    WidePrice sum = 0;
+    for (std::size_t d : order_) {
+      WidePrice raise = no_limit;
+      for (std::size_t c : space_.servers(d))
+        if (!space_.forbidden(c)) raise = std::min(raise, slack_[c]);
+      for (std::size_t c : space_.servers(d))
+        if (!space_.forbidden(c)) slack_[c] -= raise;
+      sum += raise + (shares_feasible_ ? share_[d] : 0);
+    }
+    // Shares that are not feasible bound nothing, but callers have had their sum counted: kept as it was.
+    return shares_feasible_ ? sum : std::max(sum, shared_sum());
   }
 
   WidePrice price_per_unserved(std::size_t c) const {
@@ -141,9 +181,12 @@ class PricedWalk {
 
   HittingSpace space_;
   std::vector<WidePrice> price_;
-  std::vector<std::size_t> unserved_of_;  // per server, how many of its demands no chosen server serves yet
-  mutable std::vector<WidePrice> ratio_;  // rest_bound's scratch: per server, price per unserved demand
-  std::vector<WidePrice> share_;          // per demand
+  std::vector<std::size_t> unserved_of_;    // per server, how many of its demands no chosen server serves yet
+  mutable std::vector<WidePrice> ratio_;    // rest_bound's scratch: per server, price per unserved demand
+  mutable std::vector<WidePrice> slack_;    // ascent's scratch: per server, price less the shares it bears
+  mutable std::vector<std::size_t> order_;  // rest_bound's scratch: the unserved demands
+  bool shares_feasible_ = true;             // no server's shares of the demands it serves above its price
+  std::vector<WidePrice> share_;            // per demand
   WidePrice below_;
   std::size_t cap_;
   bool least_;
@@ -191,9 +234,15 @@ CoverList minimal_covers_below(const ResourceTable& resources, const Demand& dem
 }
 
 std::optional<Cover> least_priced_cover(const ResourceTable& resources, const Demand& demand, const CoverPrices& prices,
-                                        const ResourceCounts& shares, std::uint64_t steps, bool* proved) {
+                                        const ResourceCounts& shares, std::uint64_t steps, bool* proved,
+                                        WidePrice below) {
   const Split s = split(resources, demand);
-  PricedWalk walk(resources, s.shared, prices, shares, no_limit, 1, true);
+  const WidePrice fixed = cover_price(s.exclusive_part, prices);
+  if (below != no_limit && fixed >= below) {
+    if (proved) *proved = true;
+    return std::nullopt;
+  }
+  PricedWalk walk(resources, s.shared, prices, shares, below == no_limit ? no_limit : below - fixed, 1, true);
   walk.step_cap_ = steps;
   walk.run();
   if (proved) *proved = !walk.capped;

@@ -3,6 +3,7 @@
 /// out"): the least-priced minimal cover, every minimal cover below a price, and the check that a cover
 /// list with prices leaves out only covers that cannot bring an assignment below a tree's threshold.
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,10 +38,12 @@ CoverList minimal_covers_below(const ResourceTable& resources, const Demand& dem
                                WidePrice below, std::size_t cap, const ResourceCounts& shares = {});
 
 /// A minimal cover of least price (ties: the first the walk finds) within `steps` steps of the walk; past
-/// them the cheapest found, and `proved` (when given) says which. None when no cover was found.
+/// them the cheapest found, and `proved` (when given) says which. Only covers priced below `below` count
+/// (the walk cuts at it). None when no cover was found.
 std::optional<Cover> least_priced_cover(const ResourceTable& resources, const Demand& demand, const CoverPrices& prices,
                                         const ResourceCounts& shares = {}, std::uint64_t steps = cover_walk_cap,
-                                        bool* proved = nullptr);
+                                        bool* proved = nullptr,
+                                        WidePrice below = std::numeric_limits<WidePrice>::max());
 
 /// A price that no minimal cover of `demand` goes below: its exclusive units' price plus the walk's bound on
 /// the shared demands, the larger of the ratio bound and the sum of the shares.

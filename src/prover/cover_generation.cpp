@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include <ClpSimplex.hpp>
@@ -88,6 +89,9 @@ calc::ResourceCounts set_cover_shares(const calc::ResourceTable& resources, cons
 
 }  // namespace
 
+// Steps of the walk for a list's first cover.
+constexpr std::uint64_t start_steps = 100'000;
+
 void start_incomplete_lists(const calc::ResourceTable& resources, calc::CoveringProblem& problem) {
   for (calc::DemandGroup& g : problem.groups) {
     if (g.all_listed) continue;
@@ -98,7 +102,10 @@ void start_incomplete_lists(const calc::ResourceTable& resources, calc::Covering
             std::min<std::uint64_t>(resources[s].cost, calc::largest_price / calc::price_scale) * calc::price_scale);
       }
     }
-    std::optional<calc::Cover> least = calc::least_priced_cover(resources, g.demand, cost);
+    // With the set-cover LP's shares the walk's bound starts at the LP's; its steps are capped since any
+    // cover will do as a start (the best found then).
+    std::optional<calc::Cover> least =
+        calc::least_priced_cover(resources, g.demand, cost, set_cover_shares(resources, g.demand, cost), start_steps);
     if (least) g.covers = {*least};
     else g.covers.resize(std::min<std::size_t>(g.covers.size(), 1));  // the enumeration's first: still a cover
   }
@@ -146,6 +153,25 @@ calc::LeftOutEvidence free_at_zero(const calc::ResourceTable& resources, const c
   return evidence;
 }
 
+// Adds to each incomplete list the least cover at the weights (B's and the extra's instances free), which
+// the walk finds exactly; true when some list grew. The LP's prices may leave a wide gap between the LP's
+// bound and the least over the listed covers, and every cover inside that gap would have to be listed: the
+// cover an agent would take alone narrows it, since the search over the lists then finds a least cost close
+// to the true one. Asked only once the band holds too many covers: on most problems pricing suffices.
+bool add_least_at_weights(const calc::ResourceTable& resources, calc::CoveringProblem& problem,
+                          const calc::Measure& measure) {
+  calc::CoverPrices weights;
+  price_unfree(resources, problem, measure, weights);
+  bool grew = false;
+  for (calc::DemandGroup& g : problem.groups) {
+    if (g.all_listed) continue;
+    const calc::ResourceCounts shares = set_cover_shares(resources, g.demand, weights);
+    const std::optional<calc::Cover> alone = calc::least_priced_cover(resources, g.demand, weights, shares);
+    if (alone) grew = add_cover(g, *alone) || grew;
+  }
+  return grew;
+}
+
 // Steps of the walk that looks for a cheaper cover to add (column generation's pricing): its answer only
 // improves the prices, so a cover cheaper than the listed ones found within them is enough.
 constexpr std::uint64_t pricing_steps = 20'000;
@@ -173,12 +199,12 @@ LeftOutPrices list_enough_covers(const calc::ResourceTable& resources, calc::Cov
       calc::DemandGroup& g = problem.groups[i];
       if (g.all_listed) continue;
       evidence.shares[i] = set_cover_shares(resources, g.demand, evidence.prices);
-      const std::optional<calc::Cover> cheapest =
-          calc::least_priced_cover(resources, g.demand, evidence.prices, evidence.shares[i], pricing_steps);
-      if (!cheapest) continue;
-      calc::WidePrice listed = calc::cover_price(g.covers.front(), evidence.prices);
+      // Only a cover cheaper than every listed one improves the LP: the walk cuts at the cheapest listed.
+      calc::WidePrice listed = std::numeric_limits<calc::WidePrice>::max();
       for (const calc::Cover& c : g.covers) listed = std::min(listed, calc::cover_price(c, evidence.prices));
-      if (calc::cover_price(*cheapest, evidence.prices) < listed) added = add_cover(g, *cheapest) || added;
+      const std::optional<calc::Cover> cheapest = calc::least_priced_cover(
+          resources, g.demand, evidence.prices, evidence.shares[i], pricing_steps, nullptr, listed);
+      if (cheapest && calc::cover_price(*cheapest, evidence.prices) < listed) added = add_cover(g, *cheapest) || added;
     }
     if (added) {
       out.grew = true;
@@ -192,8 +218,13 @@ LeftOutPrices list_enough_covers(const calc::ResourceTable& resources, calc::Cov
       evidence = free_at_zero(resources, problem, measure, std::move(evidence));
       left = calc::covers_left_out(resources, problem, measure, threshold, evidence);
     }
+    if (left.capped && !out.grew && add_least_at_weights(resources, problem, measure)) {
+      out.grew = true;
+    }
     if (left.capped) {
-      out.capped = true;
+      // Covers added in this call may bring the search's least below the threshold, which narrows the
+      // band of covers to list: the caller searches again before this counts as too many.
+      out.capped = !out.grew;
       return out;
     }
     if (left.missing.empty()) {

@@ -4,6 +4,9 @@
 // the only one of some demand, and every other hitting set holds one of these.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <random>
+
 #include "calculus/priced_covers.hpp"
 
 namespace iinv::calc {
@@ -93,6 +96,112 @@ TEST(PricedCovers, ATreeLeavesOutOnlyCoversTooDearToMatter) {
   // A price above a resource's cost is refused.
   LeftOutEvidence dear{{{e.p, 5 * price_scale}}, {}};
   EXPECT_NE(left_out_error(e.resources, e.one_agent({e.cover({e.a, e.q})}), by_cost, dear), "");
+}
+
+// The priced walk against brute force on random small demands: every subset of the servers is tried, the
+// minimal covers kept (each demand served, each server the only one of some demand) and priced. Prices
+// sit anywhere in [0, cost], many at 0 (B's free instances: the degenerate prices under which the walk's
+// bound, dual ascent from the shares, has to cut), with the ratio dual as shares, shares of 0, or none.
+// Whatever the bound, the walk must find exactly the covers below each price and the least price.
+TEST(PricedCovers, TheWalkFindsWhatBruteForceFinds) {
+  std::mt19937_64 rng(20261225);
+  auto pick = [&](std::uint64_t lo, std::uint64_t hi) {
+    return std::uniform_int_distribution<std::uint64_t>(lo, hi)(rng);
+  };
+  for (int instance = 0; instance < 60; ++instance) {
+    ResourceTable resources;
+    const std::size_t kinds = pick(4, 7), providers = pick(3, 6);
+    std::vector<ResourceId> all;
+    for (std::size_t k = 0; k < kinds; ++k) {
+      Resource r;
+      r.name = "b" + std::to_string(k);
+      r.kind = Kind::sensor;
+      r.cost = pick(1, 9);
+      all.push_back(resources.add(std::move(r)));
+    }
+    for (std::size_t p = 0; p < providers; ++p) {
+      Resource r;
+      r.name = "p" + std::to_string(p);
+      r.kind = Kind::sensor;
+      std::vector<ResourceId> some = all;
+      std::shuffle(some.begin(), some.end(), rng);
+      some.resize(pick(2, 3));
+      std::sort(some.begin(), some.end());
+      r.provides = some;
+      r.cost = pick(2, 12);
+      all.push_back(resources.add(std::move(r)));
+    }
+    resources.close();
+    Demand demand;
+    for (std::size_t k = 0; k < kinds; ++k)
+      if (k < 3 || pick(0, 3) > 0) demand.units[all[k]] = 1;
+    CoverPrices prices;
+    for (ResourceId r : all) {
+      const std::uint64_t y = pick(0, 2) == 0 ? 0 : pick(0, resources[r].cost * price_scale);
+      if (y > 0) prices[r] = y;
+    }
+    auto price_of = [&](ResourceId r) -> WidePrice {
+      auto it = prices.find(r);
+      return it == prices.end() ? 0 : it->second;
+    };
+    // Brute force: every subset of the servers.
+    std::vector<ResourceId> servers;
+    for (const auto& [d, n] : demand.units)
+      for (ResourceId s : resources.servers_of(d)) servers.push_back(s);
+    std::sort(servers.begin(), servers.end());
+    servers.erase(std::unique(servers.begin(), servers.end()), servers.end());
+    std::vector<std::pair<WidePrice, Cover>> minimal;
+    for (std::uint64_t mask = 1; mask < (std::uint64_t{1} << servers.size()); ++mask) {
+      Cover c;
+      WidePrice price = 0;
+      for (std::size_t i = 0; i < servers.size(); ++i)
+        if (mask >> i & 1) c[servers[i]] = 1, price += price_of(servers[i]);
+      bool covers = true;
+      std::map<ResourceId, std::size_t> alone;
+      for (const auto& [d, n] : demand.units) {
+        std::size_t serving = 0;
+        ResourceId which = 0;
+        for (const auto& [s, one] : c)
+          if (resources.serves(s, d)) ++serving, which = s;
+        covers = covers && serving > 0;
+        if (serving == 1) ++alone[which];
+      }
+      if (covers && alone.size() == c.size()) minimal.emplace_back(price, c);
+    }
+    ASSERT_FALSE(minimal.empty());
+    WidePrice least = minimal.front().first;
+    for (const auto& [price, c] : minimal) least = std::min(least, price);
+    // Shares: the ratio dual (each demand the least price per demand served over its servers, feasible
+    // since a server's demands then share at most its price), none, or 0.
+    ResourceCounts ratio;
+    for (const auto& [d, n] : demand.units) {
+      WidePrice share = price_of(resources.servers_of(d).front()) * 1000;
+      for (ResourceId s : resources.servers_of(d)) {
+        std::size_t served = 0;
+        for (const auto& [d2, n2] : demand.units) served += resources.serves(s, d2) ? 1 : 0;
+        share = std::min(share, price_of(s) / static_cast<WidePrice>(served));
+      }
+      if (share > 0) ratio[d] = static_cast<std::uint64_t>(share);
+    }
+    for (const ResourceCounts& shares : {ResourceCounts{}, ratio}) {
+      EXPECT_LE(cover_price_floor(resources, demand, prices, shares), least) << instance;
+      bool proved = false;
+      const std::optional<Cover> found = least_priced_cover(resources, demand, prices, shares, cover_walk_cap, &proved);
+      ASSERT_TRUE(found.has_value()) << instance;
+      EXPECT_TRUE(proved);
+      EXPECT_EQ(cover_price(*found, prices), least) << instance;
+      for (WidePrice band :
+           {WidePrice{1}, WidePrice{price_scale}, 3 * WidePrice{price_scale}, 20 * WidePrice{price_scale}}) {
+        std::vector<Cover> expected;
+        for (const auto& [price, c] : minimal)
+          if (price < least + band) expected.push_back(c);
+        std::sort(expected.begin(), expected.end());
+        const CoverList listed = minimal_covers_below(resources, demand, prices, least + band, 100000, shares);
+        EXPECT_FALSE(listed.capped);
+        EXPECT_EQ(listed.covers, expected) << instance;
+      }
+    }
+  }
 }
 
 }  // namespace
