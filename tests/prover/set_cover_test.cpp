@@ -137,7 +137,9 @@ TEST(SetCover, LeastCostAndEveryLeastAdditionWithFreeProviders) {
         for (const auto& [id, n] : a) names.insert(r[id].name);
         found.insert(names);
       }
-      if (!d.least.alternatives_capped) EXPECT_EQ(found, expected) << seed << " " << supplied;
+      if (!d.least.alternatives_capped) {
+        EXPECT_EQ(found, expected) << seed << " " << supplied;
+      }
       // And `need <= base + R* minimal` for the first, kernel-checked.
       calc::ClaimStatement c;
       c.lhs = "need";
