@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "calculus/cover_memo.hpp"
 #include "design/team_check.hpp"
 #include "design/team_lp.hpp"
 
@@ -118,7 +119,13 @@ void find_ties(FrontPoint& point, const std::vector<std::unique_ptr<TeamLp>>& lp
 
 }  // namespace
 
-DesignResult run_design(const elab::Model& model, const DesignQuery& query, const prover::ProverOptions& options) {
+DesignResult run_design(const elab::Model& model, const DesignQuery& query, const prover::ProverOptions& given) {
+  // Every serving claim (a point's and each listed tie's) covers the same task's demands over the same
+  // robot types: their covers and signatures are computed once per query, not once per claim (the options
+  // given may bring a memo of their own, over the same table). The kernel recomputes its own.
+  calc::CoverMemo memo(model.resources);
+  prover::ProverOptions options = given;
+  if (!options.covers || &options.covers->resources() != &model.resources) options.covers = &memo;
   DesignResult out;
   out.query = query;
   auto cat = model.catalogues.find(query.catalogue);

@@ -85,6 +85,9 @@ TeamLp::TeamLp(const TeamProblem& p) : p_(p), model_(std::make_unique<ClpSimplex
   // larger ones. Only memory changes, not the pivots: every solution is the one CLP gave without it.
   // (Set after loading: CLP copies the loaded matrix into its permanent arrays.)
   model_->setPersistenceFlag(1);
+  // Unscaled: CLP scaled the whole matrix again at every solve (a tenth of a tie search's time on labs with
+  // many covers per demand, whose matrices are the largest), and its entries are small whole counts.
+  model_->scaling(0);
 }
 
 TeamLp::~TeamLp() = default;
@@ -96,9 +99,13 @@ TeamLpSolution TeamLp::solve(const TeamRegion& region, std::uint64_t min_bodies,
   }
   model_->setRowBounds(body_row_, static_cast<double>(min_bodies), static_cast<double>(max_bodies));
   // Only bounds change between solves, so CLP keeps its work areas (option 1): building and freeing them
-  // on every solve was a large part of a search's time. (Keeping the factorization too, option 2, trips
-  // an assertion of CLP's dual after bound changes.)
-  model_->dual(0, 1);
+  // on every solve was a large part of a search's time. It also skips what it can of their set-up (option
+  // 4, by CLP's record of what changed: only bounds): with the model unscaled (see the constructor), 10-15%
+  // off the whole query on substitutes 20 x 400 labs, whose matrices are the largest; with scaling on it
+  // had changed nothing measurable (docs/design.md, "Measured"). Only speed rides on this: the prices are checked
+  // exactly, and a solve that fails gives no prices, which bound nothing but are still true. (Keeping the factorization
+  // too, option 2, trips an assertion of CLP's dual after bound changes.)
+  model_->dual(0, 5);
   TeamLpSolution out;
   if (!model_->isProvenOptimal()) return out;
   out.solved = true;

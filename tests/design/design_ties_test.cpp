@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "calculus/cover_memo.hpp"
+#include "calculus/signature.hpp"
 #include "design/front.hpp"
 #include "design/team_problem.hpp"
 #include "driver/check.hpp"
@@ -83,6 +85,32 @@ TEST(DesignTies, TheListIsCappedButTheCountIsNot) {
   EXPECT_EQ(r.front[0].teams_here, static_cast<std::uint64_t>(types));
   EXPECT_EQ(r.front[0].ties.size(), design::tie_list_cap);
   EXPECT_TRUE(r.front[0].ties_complete);
+}
+
+TEST(DesignTies, TheServingClaimsShareOneMemoOfCovers) {
+  // The case above by hand (6 teams at (10, 0, 2)), each listed tie's serving claim decided through one
+  // memo of covers: the caller's over the same table, or the query's own when the caller's is over another
+  // table (another program, its ids naming other resources, its memo filled by its own claims' demands).
+  const std::string spec = identical_types(3, 2, " limit 2");
+  driver::CheckedProgram p = driver::load_text("ties.iinv", spec);
+  ASSERT_FALSE(p.input_errors());
+  driver::CheckedProgram other =
+      driver::load_text("other.iinv",
+                        "resource eye : sensor;\nresource motor : effector;\nrobot B has eye;\nskill s uses eye;\n"
+                        "protocol q { agent a[2] : B runs s; }\n");
+  ASSERT_FALSE(other.input_errors());
+  calc::CoverMemo same(p.model.resources), foreign(other.model.resources);
+  calc::signature(other.model.resources, other.model.skills, *other.model.side("q"), &foreign);
+  for (calc::CoverMemo* memo : {&same, &foreign}) {
+    prover::ProverOptions options;
+    options.covers = memo;
+    const design::DesignResult r =
+        design::run_design(p.model, design::DesignQuery{"task from lab", {"task"}, "lab", {}, {}}, options);
+    ASSERT_TRUE(expect_one_point(r, 10, 2, 6));
+    ASSERT_EQ(r.front[0].ties.size(), 5u);
+    EXPECT_TRUE(r.front[0].serving.kernel.accepted());
+    for (const design::TiedPoint& t : r.front[0].ties) EXPECT_TRUE(t.serving.kernel.accepted()) << t.serving.claim.text;
+  }
 }
 
 TEST(DesignTies, AUniqueTeamHasNoTies) {
