@@ -227,6 +227,7 @@ Action register_check(CLI::App& app, CommonOptions& o) {
                                      "diagnostics, and the summary when the exit code is not 0");
   cmd->add_option("-j,--jobs", co->jobs,
                   "Threads deciding claims (0: one per hardware thread); the report is the same whatever the number")
+      ->check(CLI::Range(0, 1024))
       ->capture_default_str();
   add_common(*cmd, o, true, {"text", "json", "sarif"});
   quiet->excludes(cmd->get_option("-v"));

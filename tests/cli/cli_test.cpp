@@ -240,6 +240,10 @@ TEST_F(Cli, JobsGiveTheSameReportAsOneThread) {
       }
     }
   }
+  // A negative count is a usage error, not a wrapped-around number of threads.
+  const RunResult negative = iinv("check seer.iinv -j -1");
+  EXPECT_EQ(negative.exit_code, 2);
+  EXPECT_NE(negative.err.find("--jobs"), std::string::npos) << negative.err;
 }
 
 TEST_F(Cli, HelpAndVersion) {
