@@ -117,8 +117,19 @@ class Scheduler {
 
 using Report = std::function<void(const elab::Claim&, prover::ClaimResult)>;
 
+// One claim, its progress told to `options.observer` if any.
+prover::ClaimResult decide_one(const elab::Model& model, const elab::Claim& c, const prover::ProverOptions& options) {
+  if (options.observer) options.observer->begin("claim " + c.text);
+  prover::ClaimResult r = prover::decide_claim(model.resources, model.skills, c, std::move(*model.side(c.lhs)),
+                                               std::move(*model.side(c.rhs)), options);
+  if (options.observer) options.observer->end();
+  return r;
+}
+
+// `mine`: the calling thread's options, with its memo.
 void decide_on_threads(const elab::Model& model, const std::vector<const elab::Claim*>& claims,
-                       const prover::ProverOptions& options, std::size_t jobs, const Report& report) {
+                       const prover::ProverOptions& options, const prover::ProverOptions& mine, std::size_t jobs,
+                       const Report& report) {
   jobs = std::max<std::size_t>(1, std::min(jobs, claims.size()));
   Scheduler scheduler(claims.size(), jobs);
   const std::size_t chunk = scheduler.chunk_size();
@@ -128,15 +139,11 @@ void decide_on_threads(const elab::Model& model, const std::vector<const elab::C
   std::vector<std::atomic<std::size_t>> running(jobs - 1);
   for (auto& r : running) r = claims.size();
   // Each thread keeps its own memo: it is not thread-safe, and it changes no result (calculus/cover_memo.hpp).
-  const auto decide_chunk = [&](std::size_t k, prover::ProverOptions& mine, std::atomic<std::size_t>* at) {
+  const auto decide_chunk = [&](std::size_t k, const prover::ProverOptions& with, std::atomic<std::size_t>* at) {
     Results out;
     for (std::size_t i = k * chunk; i < std::min(claims.size(), (k + 1) * chunk); ++i) {
-      const elab::Claim& c = *claims[i];
       if (at) *at = i;
-      if (mine.observer) mine.observer->begin("claim " + c.text);
-      out.push_back(prover::decide_claim(model.resources, model.skills, c, std::move(*model.side(c.lhs)),
-                                         std::move(*model.side(c.rhs)), mine));
-      if (mine.observer) mine.observer->end();
+      out.push_back(decide_one(model, *claims[i], with));
     }
     return out;
   };
@@ -145,12 +152,12 @@ void decide_on_threads(const elab::Model& model, const std::vector<const elab::C
   for (std::size_t w = 0; w + 1 < jobs; ++w) {
     helpers.emplace_back([&, w] {
       calc::CoverMemo memo(model.resources);
-      prover::ProverOptions mine = options;
-      mine.covers = &memo;
-      mine.observer = options.observer ? &slots[w] : nullptr;
+      prover::ProverOptions own = options;
+      own.covers = &memo;
+      own.observer = options.observer ? &slots[w] : nullptr;
       while (const std::optional<std::size_t> k = scheduler.take(true)) {
         try {
-          scheduler.finish(*k, decide_chunk(*k, mine, &running[w]));
+          scheduler.finish(*k, decide_chunk(*k, own, &running[w]));
         } catch (...) {
           scheduler.fail(*k, std::current_exception());
         }
@@ -159,9 +166,6 @@ void decide_on_threads(const elab::Model& model, const std::vector<const elab::C
   }
   // The calling thread decides chunks too while the next one to report is not there, and reports them in
   // order.
-  calc::CoverMemo memo(model.resources);
-  prover::ProverOptions mine = options;
-  mine.covers = &memo;
   try {
     for (std::size_t k = 0; k < scheduler.chunks(); ++k) {
       bool shown = false;
@@ -217,14 +221,7 @@ void decide_in_parallel(const elab::Model& model, const std::vector<const elab::
   prover::ProverOptions mine = options;
   mine.covers = &memo;
   std::size_t first = 0;
-  const auto decide_here = [&](std::size_t i) {
-    const elab::Claim& c = *claims[i];
-    if (options.observer) options.observer->begin("claim " + c.text);
-    prover::ClaimResult r = prover::decide_claim(model.resources, model.skills, c, std::move(*model.side(c.lhs)),
-                                                 std::move(*model.side(c.rhs)), mine);
-    if (options.observer) options.observer->end();
-    report(c, std::move(r));
-  };
+  const auto decide_here = [&](std::size_t i) { report(*claims[i], decide_one(model, *claims[i], mine)); };
   while (first < claims.size() && Clock::now() - start < policy.probe) decide_here(first++);
   if (first == claims.size()) return;
   const auto spent = Clock::now() - start;
@@ -234,7 +231,7 @@ void decide_in_parallel(const elab::Model& model, const std::vector<const elab::
   }
   decide_on_threads(model,
                     std::vector<const elab::Claim*>(claims.begin() + static_cast<std::ptrdiff_t>(first), claims.end()),
-                    options, jobs, report);
+                    options, mine, jobs, report);
 }
 
 }  // namespace iinv::driver
