@@ -28,7 +28,7 @@ class NameUses {
     SymbolKind declared_kind{};             // what declared_at declares
   };
   /// (scope, name): scope is an agent's protocol. Copies, not views: the counts outlive the trees they were
-  /// counted in, which elaboration may release (elab::elaborate).
+  /// counted in, which elaboration may release (elab::elaborate_releasing).
   using ScopedName = std::pair<std::string, std::string>;
 
   /// By scope and name. An agent re-bound through an alias counts under the protocol the alias names as its
